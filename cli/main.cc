@@ -1,0 +1,185 @@
+// The `towsim` command: run and validate scenes, and solve the cable alone.
+// Exit codes (docs/errors.md): 0 success, 2 bad input (scene, --set or command line),
+// 3 the run stopped on numerical trouble, 4 output cannot be written, 130 interrupted.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "engine/runner.h"
+#include "engine/scene_io.h"
+#include "hydro/catenary.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitNumerical = 3;
+constexpr int kExitOutput = 4;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop.store(true); }
+
+towsim::SceneDef Load(const std::string& path, const std::vector<std::string>& sets) {
+  std::vector<towsim::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(towsim::ParseOverride(s));
+  return towsim::LoadSceneFile(path, overrides);
+}
+
+// A bar on a terminal, plain lines every 10 % otherwise.
+std::function<void(double, double)> MakeProgress() {
+  const bool tty = isatty(STDERR_FILENO);
+  auto last_decile = std::make_shared<int>(-1);
+  return [tty, last_decile](double t, double T) {
+    const double f = T > 0 ? t / T : 1.0;
+    if (tty) {
+      const int width = 40, filled = static_cast<int>(f * width + 0.5);
+      std::fprintf(stderr, "\r[%s%s] %5.1f%%  t = %.1f / %.1f s",
+                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                   f * 100, t, T);
+      if (f >= 1.0) std::fprintf(stderr, "\n");
+    } else {
+      const int decile = static_cast<int>(f * 10 + 1e-9);
+      if (decile != *last_decile) {
+        *last_decile = decile;
+        std::fprintf(stderr, "progress: %3d%%  t = %.1f s\n", decile * 10, t);
+      }
+    }
+  };
+}
+
+int RunCommand(const std::string& scene_path, const std::string& out,
+               const std::vector<std::string>& sets, bool quiet) {
+  const towsim::SceneDef scene = Load(scene_path, sets);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  towsim::RunOptions opt;
+  opt.out_dir = out;
+  if (!quiet) opt.progress = MakeProgress();
+  opt.should_stop = [] { return g_stop.load(); };
+  towsim::RunResult r;
+  try {
+    r = towsim::RunScene(scene, opt);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "towsim: " << scene_path << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!r.completed) {
+    std::cerr << "\ntowsim: run stopped: " << r.message << "\n"
+              << "towsim: results up to that time are in " << out
+              << " (summary.json says complete: false)\n";
+    return g_stop.load() ? kExitInterrupted : kExitNumerical;
+  }
+  if (!quiet) std::cerr << "towsim: wrote " << r.rows << " rows to " << out << "/timeseries.csv\n";
+  return 0;
+}
+
+int CatenaryCommand(double span_x, double span_z, double length, double stiffness,
+                    double mass_per_length, double gravity, bool json) {
+  towsim::hydro::CatenaryParams p;
+  p.unstretched_length_m = length;
+  p.axial_stiffness_N = stiffness * length;
+  p.weight_per_length_N_per_m = mass_per_length * gravity;
+  const std::string bad = towsim::hydro::ValidateCatenaryParams(p);
+  if (!bad.empty()) {
+    std::cerr << "towsim catenary: " << bad << "\n";
+    return kExitBadInput;
+  }
+  const towsim::hydro::CatenarySolution s =
+      towsim::hydro::SolveCatenary(p, span_x, span_z, nullptr);
+  if (s.status != towsim::hydro::CatenaryStatus::kOk) {
+    std::cerr << "towsim catenary: " << towsim::hydro::ToString(s.status) << "\n";
+    return kExitNumerical;
+  }
+  if (json) {
+    std::printf(
+        "{\"force_top_N\": [%.9g, %.9g], \"force_bottom_N\": [%.9g, %.9g], "
+        "\"tension_top_N\": %.9g, \"tension_bottom_N\": %.9g, \"horizontal_tension_N\": %.9g, "
+        "\"iterations\": %d}\n",
+        s.force_on_top_N.x(), s.force_on_top_N.y(), s.force_on_bottom_N.x(),
+        s.force_on_bottom_N.y(), s.tension_top_N, s.tension_bottom_N, s.horizontal_tension_N,
+        s.iterations);
+  } else {
+    std::printf("force on top end     [N]: Fx = %.6g, Fz = %.6g\n", s.force_on_top_N.x(),
+                s.force_on_top_N.y());
+    std::printf("force on bottom end  [N]: Fx = %.6g, Fz = %.6g\n", s.force_on_bottom_N.x(),
+                s.force_on_bottom_N.y());
+    std::printf("tension top / bottom [N]: %.6g / %.6g\n", s.tension_top_N, s.tension_bottom_N);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"towsim: simulator of underwater towed systems (ship, cable, depth-controlled "
+               "vehicle) in waves"};
+  app.require_subcommand(1);
+
+  std::string scene_path, out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "run a scene and write timeseries.csv, summary.json, "
+                                            "scene.yaml");
+  run->add_option("scene", scene_path, "scene file (YAML)")->required();
+  run->add_option("--out,-o", out_dir, "output folder (created if missing)")->required();
+  run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  run->add_flag("--quiet,-q", quiet, "no progress output");
+
+  CLI::App* validate = app.add_subcommand("validate", "check a scene without running it");
+  validate->add_option("scene", scene_path, "scene file (YAML)")->required();
+  validate->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  bool print_scene = false;
+  validate->add_flag("--print", print_scene, "print the scene as it would run");
+
+  CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit and default");
+
+  double span_x = 0, span_z = 0, length = 0, stiffness = 0, mpl = 0, gravity = 9.80665;
+  bool json = false;
+  CLI::App* cat = app.add_subcommand("catenary", "solve the elastic catenary alone (bottom end "
+                                                 "at the origin, top end at (X, Z), z up)");
+  cat->add_option("--span-x", span_x, "horizontal span X [m]")->required();
+  cat->add_option("--span-z", span_z, "vertical span Z [m]")->required();
+  cat->add_option("--length", length, "unstretched length L [m]")->required();
+  cat->add_option("--stiffness", stiffness, "stiffness k [N/m]; EA = k L")->required();
+  cat->add_option("--mass-per-length", mpl, "mass per length [kg/m]")->required();
+  cat->add_option("--gravity", gravity, "gravity [m/s^2]");
+  cat->add_flag("--json", json, "print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "towsim: " << e.what() << "\n"
+              << "Run 'towsim --help' for usage.\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*run) return RunCommand(scene_path, out_dir, sets, quiet);
+    if (*validate) {
+      const towsim::SceneDef scene = Load(scene_path, sets);
+      if (print_scene) std::cout << towsim::SceneToYaml(scene);
+      std::cerr << scene_path << ": ok\n";
+      return 0;
+    }
+    if (*keys) {
+      std::cout << towsim::SceneKeysMarkdown();
+      return 0;
+    }
+    if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);
+  } catch (const towsim::SceneError& e) {
+    std::cerr << "towsim: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "towsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  return 0;
+}

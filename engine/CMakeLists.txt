@@ -1,0 +1,19 @@
+# towsim::engine — scenes, the Bullet adapters and world, the controller and the runner.
+add_library(towsim_engine
+  scene.cc
+  scene_io.cc
+  pid.cc
+  stats.cc
+  bullet_adapters.cc
+  simulation.cc
+  runner.cc
+)
+add_library(towsim::engine ALIAS towsim_engine)
+target_include_directories(towsim_engine PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/towsim>)
+# Bullet is PUBLIC: bullet_adapters.h exposes its types, and BT_USE_DOUBLE_PRECISION must reach
+# every translation unit that sees them.
+target_link_libraries(towsim_engine
+  PUBLIC towsim::hydro PkgConfig::BULLET
+  PRIVATE yaml-cpp towsim_warnings)

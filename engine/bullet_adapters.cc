@@ -1,0 +1,151 @@
+#include "engine/bullet_adapters.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace towsim {
+
+hydro::PlanarState ReadPlanarState(const btRigidBody& body) {
+  const btTransform& tf = body.getCenterOfMassTransform();
+  const btVector3 x_axis = tf.getBasis().getColumn(0);
+  hydro::PlanarState s;
+  s.position_W = {tf.getOrigin().x(), tf.getOrigin().z()};
+  s.pitch_rad = std::atan2(x_axis.z(), x_axis.x());
+  s.velocity_W = {body.getLinearVelocity().x(), body.getLinearVelocity().z()};
+  // Nose up is a negative rotation about +y.
+  s.pitch_rate_radps = -body.getAngularVelocity().y();
+  return s;
+}
+
+btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B) {
+  return body.getCenterOfMassTransform() * btVector3(p_B.x(), 0.0, p_B.y());
+}
+
+void ApplyPlanarForceAt(btRigidBody& body, const Eigen::Vector2d& f, const btVector3& p_W,
+                        double dt) {
+  const btVector3 impulse(f.x() * dt, 0.0, f.y() * dt);
+  body.applyImpulse(impulse, p_W - body.getCenterOfMassPosition());
+}
+
+void GravityAction::updateAction(btCollisionWorld*, btScalar dt) {
+  body_->applyCentralImpulse(btVector3(0.0, 0.0, -mass_ * g_ * dt));
+}
+
+AddedMassSplit SplitAddedMass(double dry_mass, double dry_inertia, const hydro::AddedMass& a,
+                              bool surge_free) {
+  AddedMassSplit s;
+  const double a_iso = surge_free ? std::max(a.a11_kg, a.a33_kg) : a.a33_kg;
+  s.bullet_mass_kg = dry_mass + a_iso;
+  s.bullet_pitch_inertia_kgm2 = dry_inertia + a.a55_kgm2;
+  s.surge_remainder_kg = surge_free ? a.a11_kg - a_iso : 0.0;
+  s.heave_remainder_kg = a.a33_kg - a_iso;
+  s.coupling_kgm = a.a35_kgm;
+  if (std::abs(s.coupling_kgm) >= 0.5 * std::sqrt(s.bullet_mass_kg * s.bullet_pitch_inertia_kgm2)) {
+    throw std::invalid_argument(
+        "heave-pitch added-mass coupling A35 is too large for the explicit remainder; move the "
+        "body origin (CG) closer to the hull's centre of added mass");
+  }
+  return s;
+}
+
+HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
+                                 const hydro::RegularWave* waves, const SimClock* clock,
+                                 const AddedMassSplit& split)
+    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split) {}
+
+void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
+  const hydro::PlanarState s = ReadPlanarState(*body_);
+  last_ = model_->Forces(s, *waves_, clock_->t_s);
+  Eigen::Vector2d force = last_.total.force_W;
+  double moment = last_.total.moment_Nm;
+  // Explicit added-mass remainder from the acceleration over the last step.
+  if (has_prev_ && dt > 0) {
+    const Eigen::Vector2d a_W = (s.velocity_W - prev_.velocity_W) / dt;
+    const double qdot = (s.pitch_rate_radps - prev_.pitch_rate_radps) / dt;
+    const Eigen::Vector2d a_B = hydro::WorldToBody(s.pitch_rad, a_W);
+    const Eigen::Vector2d f_B(-split_.surge_remainder_kg * a_B.x(),
+                              -split_.heave_remainder_kg * a_B.y() - split_.coupling_kgm * qdot);
+    force += hydro::BodyToWorld(s.pitch_rad, f_B);
+    moment += -split_.coupling_kgm * a_B.y();
+  }
+  prev_ = s;
+  has_prev_ = true;
+  body_->applyCentralImpulse(btVector3(force.x() * dt, 0.0, force.y() * dt));
+  body_->applyTorqueImpulse(btVector3(0.0, -moment * dt, 0.0));
+}
+
+CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
+                                         btRigidBody* bottom_body,
+                                         const Eigen::Vector2d& bottom_B,
+                                         const hydro::CatenaryParams& params)
+    : top_(top_body), top_B_(top_B), bottom_(bottom_body), bottom_B_(bottom_B), params_(params) {}
+
+void CatenaryCableAction::Evaluate() {
+  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
+  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  span_ = {p_top.x() - p_bot.x(), p_top.z() - p_bot.z()};
+  last_ = hydro::SolveCatenary(params_, span_.x(), span_.y(), &warm_);
+  if (last_.status != hydro::CatenaryStatus::kOk && !failed_) {
+    failed_ = true;
+    failure_ = std::string("cable solve failed (") + hydro::ToString(last_.status) +
+               ") at span x = " + std::to_string(span_.x()) + " m, z = " +
+               std::to_string(span_.y()) + " m";
+  }
+}
+
+void CatenaryCableAction::updateAction(btCollisionWorld*, btScalar dt) {
+  Evaluate();
+  if (last_.status != hydro::CatenaryStatus::kOk) return;
+  ApplyPlanarForceAt(*top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_), dt);
+  ApplyPlanarForceAt(*bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_), dt);
+}
+
+WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle,
+                                     btRigidBody* weight, const Eigen::Vector2d& neutral_B,
+                                     const ControllerDef& controller, const WeightDef& weight_def,
+                                     const SimClock* clock, double dt_s)
+    : slider_(slider),
+      vehicle_(vehicle),
+      weight_(weight),
+      neutral_B_(neutral_B),
+      def_(controller),
+      weight_def_(weight_def),
+      clock_(clock),
+      pid_(controller.kp, controller.ki, controller.kd, controller.soft_limit_m),
+      target_(std::numeric_limits<double>::quiet_NaN()) {
+  steps_per_control_ = std::max(1L, std::lround(controller.period_s / dt_s));
+  // Held at L = 0 until control starts.
+  slider_->setLowerLinLimit(0.0);
+  slider_->setUpperLinLimit(0.0);
+  slider_->setPoweredLinMotor(true);
+  slider_->setTargetLinMotorVelocity(0.0);
+  slider_->setMaxLinMotorForce(weight_def.max_force_N);
+}
+
+double WeightDriveAction::WeightPosition() const {
+  const btVector3 neutral = BodyPointInWorld(*vehicle_, neutral_B_);
+  const btVector3 aft = -vehicle_->getCenterOfMassTransform().getBasis().getColumn(0);
+  return (weight_->getCenterOfMassPosition() - neutral).dot(aft);
+}
+
+void WeightDriveAction::updateAction(btCollisionWorld*, btScalar) {
+  const long step = step_++;
+  if (step % steps_per_control_ != 0) return;
+  double z_target = 0.0;
+  const bool has_target = def_.enabled && TargetAt(def_.schedule, clock_->t_s, &z_target);
+  if (!has_target) return;
+  if (!active_) {
+    // Control starts: release the weight within its hard stops.
+    active_ = true;
+    slider_->setLowerLinLimit(-weight_def_.travel_limit_m);
+    slider_->setUpperLinLimit(weight_def_.travel_limit_m);
+  }
+  target_ = z_target;
+  const double z = vehicle_->getCenterOfMassPosition().z();
+  const double v = pid_.Update(z, z_target, WeightPosition());
+  command_ = std::clamp(v, -weight_def_.max_speed_mps, weight_def_.max_speed_mps);
+  slider_->setTargetLinMotorVelocity(command_);
+}
+
+}  // namespace towsim

@@ -1,0 +1,173 @@
+// Thin adapters that put towsim's hydro kernels, cable and controller into a Bullet world as
+// btActionInterface objects (Bullet's hook for per-step forces). Each reads its bodies' states,
+// calls a kernel and applies the result as impulses; they can be added to any
+// btDiscreteDynamicsWorld whose up axis is +z (hydro/frames.h).
+//
+// Step-order contract: Bullet calls actions after it has integrated positions, in the order they
+// were added. Forces computed from the new state are applied as impulses F·dt, so they act over
+// the next step (semi-implicit Euler). Add a ClockAction first so that all adapters agree on t.
+#pragma once
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <string>
+
+#include "engine/pid.h"
+#include "hydro/catenary.h"
+#include "hydro/strip_body.h"
+
+namespace towsim {
+
+/// Simulated time shared by the adapters of one world.
+struct SimClock {
+  double t_s = 0.0;
+};
+
+/// Advances a SimClock by each internal step. Add it to the world before the other adapters.
+class ClockAction : public btActionInterface {
+ public:
+  explicit ClockAction(SimClock* clock) : clock_(clock) {}
+  void updateAction(btCollisionWorld*, btScalar dt) override { clock_->t_s += dt; }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  SimClock* clock_;
+};
+
+/// Reads a Bullet body's planar state (x–z plane, pitch nose up) at its centre of mass.
+hydro::PlanarState ReadPlanarState(const btRigidBody& body);
+
+/// World position of a body-frame point (x_B, z_B) of a body.
+btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B);
+
+/// Applies a planar force (world x, z) at world point p, for a step dt, as an impulse.
+void ApplyPlanarForceAt(btRigidBody& body, const Eigen::Vector2d& force_W, const btVector3& p_W,
+                        double dt);
+
+/// Applies gravity of a given (dry) mass to a body, whatever its Bullet mass holds (added
+/// mass folded into the Bullet mass must not weigh anything).
+class GravityAction : public btActionInterface {
+ public:
+  GravityAction(btRigidBody* body, double mass_kg, double g_mps2)
+      : body_(body), mass_(mass_kg), g_(g_mps2) {}
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  btRigidBody* body_;
+  double mass_;
+  double g_;
+};
+
+/// How a body's added mass is split between Bullet's mass and explicit forces. Bullet has a
+/// scalar mass and applying −A·a from the previous step's acceleration is unstable once A
+/// exceeds the body's mass. So the largest translational added mass A_iso and the pitch added
+/// inertia go into the Bullet mass and inertia (implicit, always stable); what is left — the
+/// surge deficit A11 − A_iso (<= 0) and the heave–pitch coupling A35 — is applied explicitly
+/// from the previous step's acceleration. With ΔA <= 0 that lagged term converges
+/// monotonically (ratio |ΔA|/m_bullet < 1), and the coupling is checked to stay below the
+/// Bullet inertia (|A35| < √(m I)/2).
+struct AddedMassSplit {
+  double bullet_mass_kg = 0.0;        ///< dry mass + A_iso
+  double bullet_pitch_inertia_kgm2 = 0.0;  ///< dry inertia + A55
+  double surge_remainder_kg = 0.0;    ///< A11 − A_iso (<= 0)
+  double heave_remainder_kg = 0.0;    ///< A33 − A_iso (<= 0)
+  double coupling_kgm = 0.0;          ///< A35
+};
+
+/// Builds the split; throws std::invalid_argument if the explicit coupling would be unstable.
+AddedMassSplit SplitAddedMass(double dry_mass_kg, double dry_pitch_inertia_kgm2,
+                              const hydro::AddedMass& a, bool surge_free);
+
+/// Strip-theory hydrodynamics on one body, plus the explicit added-mass remainder.
+class HydroBodyAction : public btActionInterface {
+ public:
+  /// `model`, `waves` and `clock` must outlive the action.
+  HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::RegularWave* waves,
+                  const SimClock* clock, const AddedMassSplit& split);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Forces of the last update (for outputs).
+  const hydro::StripForces& last_forces() const { return last_; }
+
+ private:
+  btRigidBody* body_;
+  const hydro::StripBody* model_;
+  const hydro::RegularWave* waves_;
+  const SimClock* clock_;
+  AddedMassSplit split_;
+  hydro::PlanarState prev_;
+  bool has_prev_ = false;
+  hydro::StripForces last_;
+};
+
+/// A quasi-static elastic catenary between a top point on one body and a bottom point on another.
+class CatenaryCableAction : public btActionInterface {
+ public:
+  CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
+                      btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
+                      const hydro::CatenaryParams& params);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Solves for the current body states without applying forces (for initial outputs).
+  void Evaluate();
+  const hydro::CatenarySolution& last_solution() const { return last_; }
+  /// Span (top − bottom) of the last solve, world x–z.
+  const Eigen::Vector2d& last_span() const { return span_; }
+  /// True once a solve has failed; the message says why.
+  bool failed() const { return failed_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  btRigidBody* top_;
+  Eigen::Vector2d top_B_;
+  btRigidBody* bottom_;
+  Eigen::Vector2d bottom_B_;
+  hydro::CatenaryParams params_;
+  hydro::CatenaryWarmStart warm_;
+  hydro::CatenarySolution last_;
+  Eigen::Vector2d span_ = Eigen::Vector2d::Zero();
+  bool failed_ = false;
+  std::string failure_;
+};
+
+/// Drives the shifting weight's slider from the depth PID every control period. Before the
+/// first schedule entry (or with the controller disabled) the weight is locked at L = 0.
+class WeightDriveAction : public btActionInterface {
+ public:
+  /// The slider's axis must point aft (its linear position is L). `vehicle` is the body whose
+  /// origin z is controlled.
+  WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle, btRigidBody* weight,
+                    const Eigen::Vector2d& neutral_B, const ControllerDef& controller,
+                    const WeightDef& weight_def, const SimClock* clock, double dt_s);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Position L of the weight along −x_B from its neutral point [m], from the body poses.
+  double WeightPosition() const;
+  double command_mps() const { return command_; }
+  bool active() const { return active_; }
+  /// Target depth in force now; NaN before the schedule starts.
+  double target_z_m() const { return target_; }
+
+ private:
+  btSliderConstraint* slider_;
+  btRigidBody* vehicle_;
+  btRigidBody* weight_;
+  Eigen::Vector2d neutral_B_;
+  ControllerDef def_;
+  WeightDef weight_def_;
+  const SimClock* clock_;
+  DepthPid pid_;
+  long steps_per_control_ = 1;
+  long step_ = 0;
+  bool active_ = false;
+  double command_ = 0.0;
+  double target_;
+};
+
+}  // namespace towsim

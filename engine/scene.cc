@@ -1,0 +1,56 @@
+#include "engine/scene.h"
+
+namespace towsim {
+
+SceneDef DefaultScene() {
+  SceneDef s;
+  s.name = "default";
+  // Ship: a 9 × 2 × 2.09 m box; CG 0.8 m above the keel, so the hull centre is 0.245 m above it.
+  hydro::StripBodyDef& ship = s.ship.hull;
+  ship.shape = hydro::HullShape::kBox;
+  ship.length_m = 9.0;
+  ship.beam_m = 2.0;
+  ship.height_m = 2.09;
+  ship.hull_center_B = {0.0, 0.245};
+  ship.strips = 36;
+  ship.crossflow_drag_coefficient = 1.0;
+  ship.radiation_damping = true;
+  ship.diffraction_inertia = true;
+  s.ship.towpoint_B = {-4.5, -0.69};
+
+  // Vehicle: an ellipsoidal body (scaled to its displacement) with a wing and a tail.
+  hydro::StripBodyDef& veh = s.vehicle.hull;
+  veh.shape = hydro::HullShape::kEllipsoid;
+  veh.length_m = 1.971;
+  veh.beam_m = 0.42;
+  veh.height_m = 0.42;
+  veh.hull_center_B = {0.0, 0.1};
+  veh.strips = 20;
+  veh.crossflow_drag_coefficient = 1.2;
+  veh.axial_drag_coefficient = 0.6;
+  veh.axial_reference_area_m2 = 0.3;
+  veh.surge_added_mass_coefficient = 0.06;
+  veh.radiation_damping = true;
+  veh.diffraction_inertia = true;
+  hydro::LiftingSurfaceDef wing;
+  wing.area_m2 = 1.2;
+  wing.span_m = 1.24;
+  wing.center_B = {-0.05, 0.0};
+  wing.incidence_rad = -0.8 * hydro::kPi / 180.0;
+  wing.zero_lift_drag = 0.02;
+  wing.stall_angle_rad = 20.0 * hydro::kPi / 180.0;
+  hydro::LiftingSurfaceDef tail;
+  tail.area_m2 = 0.2;
+  tail.span_m = 1.24;
+  tail.center_B = {-0.85, 0.0};
+  tail.zero_lift_drag = 0.02;
+  tail.stall_angle_rad = 20.0 * hydro::kPi / 180.0;
+  veh.surfaces = {wing, tail};
+  s.vehicle.attach_B = {0.2, 0.4};
+  s.vehicle.weight.z_B_m = -0.1;
+
+  s.controller.schedule = {{100.0, -14.5}, {200.0, -17.0}, {300.0, -18.0}};
+  return s;
+}
+
+}  // namespace towsim

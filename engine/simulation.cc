@@ -1,0 +1,297 @@
+#include "engine/simulation.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/bullet_adapters.h"
+#include "hydro/catenary.h"
+#include "hydro/waves.h"
+
+namespace towsim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / hydro::kPi;
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+// A body constrained to the x–z plane with pitch about y only.
+std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass,
+                                            double pitch_inertia, const btVector3& position,
+                                            double pitch_rad, const btVector3& linear_factor) {
+  const btVector3 inertia(pitch_inertia, pitch_inertia, pitch_inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
+  // Nose-up pitch is a negative rotation about +y.
+  info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 1, 0), -pitch_rad), position);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setLinearFactor(linear_factor);
+  body->setAngularFactor(btVector3(0, 1, 0));
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setDamping(0, 0);
+  return body;
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  SceneDef scene;
+  hydro::RegularWave waves = hydro::RegularWave::Calm();
+  std::unique_ptr<hydro::StripBody> ship_model, vehicle_model;
+  double ship_eq_z = 0.0;
+  double encounter = 0.0;
+  long step = 0;
+  SimClock clock;
+
+  // Bullet world (declaration order = construction order; destroyed in reverse).
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btSphereShape marker{0.05};
+  std::unique_ptr<btRigidBody> ship, vehicle, weight;
+  std::unique_ptr<btSliderConstraint> slider;
+
+  std::unique_ptr<ClockAction> clock_action;
+  std::unique_ptr<GravityAction> ship_gravity, vehicle_gravity, weight_gravity;
+  std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
+  std::unique_ptr<CatenaryCableAction> cable;
+  std::unique_ptr<WeightDriveAction> drive;
+  Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();
+
+  ~Impl() {
+    for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+             clock_action.get(), ship_gravity.get(), vehicle_gravity.get(), weight_gravity.get(),
+             ship_hydro.get(), vehicle_hydro.get(), cable.get(), drive.get()}) {
+      if (a) world.removeAction(a);
+    }
+    if (slider) world.removeConstraint(slider.get());
+    for (btRigidBody* b : {ship.get(), vehicle.get(), weight.get()}) {
+      if (b) world.removeRigidBody(b);
+    }
+  }
+};
+
+Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.scene = scene;
+  const double g = scene.simulation.gravity_mps2;
+  const double rho = scene.water.density_kgpm3;
+
+  // Waves.
+  hydro::RegularWaveSettings ws;
+  ws.enabled = scene.waves.enabled;
+  ws.height_m = scene.waves.height_m;
+  ws.length_m = scene.waves.length_m;
+  ws.period_s = scene.waves.period_s;
+  ws.depth_m = scene.water.depth_m;
+  ws.phase_rad = scene.waves.phase_rad;
+  ws.gravity_mps2 = g;
+  ws.density_kgpm3 = rho;
+  m.waves = hydro::RegularWave::Create(ws);
+  m.encounter = m.waves.encounter_frequency_radps(scene.ship.speed_mps);
+  if (m.waves.amplitude_m() == 0.0) m.encounter = 0.0;
+
+  // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave
+  // frequency in calm water, or fixed).
+  hydro::StripBodyDef ship_def = scene.ship.hull;
+  m.ship_model = std::make_unique<hydro::StripBody>(hydro::StripBody::Create(ship_def));
+  try {
+    m.ship_eq_z = m.ship_model->FloatingHeave(scene.ship.mass_kg, rho);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("ship.mass: the ship hull cannot float " +
+                                std::to_string(scene.ship.mass_kg) + " kg");
+  }
+  hydro::PlanarState ship0;
+  ship0.position_W = {0.0, m.ship_eq_z};
+  const hydro::AddedMass ship_am = m.ship_model->AddedMassAt(ship0, rho);
+  if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
+    ship_def.radiation_frequency_radps = scene.ship.radiation_frequency_radps;
+  } else if (m.encounter > 0.0) {
+    ship_def.radiation_frequency_radps = m.encounter;
+  } else {
+    const double wp_area = ship_def.beam_m * ship_def.length_m;
+    ship_def.radiation_frequency_radps =
+        std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + ship_am.a33_kg));
+  }
+  m.ship_model = std::make_unique<hydro::StripBody>(hydro::StripBody::Create(ship_def));
+
+  // Vehicle hull, scaled to its displacement if asked.
+  const VehicleDef& vd = scene.vehicle;
+  hydro::StripBodyDef veh_def = vd.hull;
+  const double target_volume = (vd.mass_in_air_kg - vd.mass_in_water_kg) / rho;
+  if (vd.match_displacement) {
+    const double v0 = hydro::StripBody::Create(veh_def).Volume();
+    const double f = std::sqrt(target_volume / v0);
+    veh_def.beam_m *= f;
+    veh_def.height_m *= f;
+  }
+  m.vehicle_model = std::make_unique<hydro::StripBody>(hydro::StripBody::Create(veh_def));
+
+  // Bullet world: no gravity (the adapters apply dry-mass gravity), no contacts.
+  m.world.setGravity(btVector3(0, 0, 0));
+  m.world.getSolverInfo().m_numIterations = scene.simulation.solver_iterations;
+  const double U = scene.ship.speed_mps;
+
+  // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
+  const double ship_inertia = scene.ship.mass_kg * std::pow(scene.ship.pitch_gyradius_m, 2);
+  const AddedMassSplit ship_split = SplitAddedMass(scene.ship.mass_kg, ship_inertia, ship_am, false);
+  m.ship = MakePlanarBody(&m.marker, ship_split.bullet_mass_kg,
+                          ship_split.bullet_pitch_inertia_kgm2, btVector3(0, 0, m.ship_eq_z), 0.0,
+                          btVector3(0, 0, 1));
+  m.ship->setLinearVelocity(btVector3(U, 0, 0));
+
+  // Vehicle: placed so the cable starts just short of taut, behind and below the towing point.
+  const double body_mass = vd.mass_in_air_kg - vd.weight.mass_kg;
+  const double body_inertia = body_mass * vd.pitch_gyradius_m * vd.pitch_gyradius_m;
+  hydro::PlanarState veh0;
+  veh0.position_W = {0.0, vd.initial_depth_m};
+  veh0.pitch_rad = vd.initial_pitch_rad;
+  const hydro::AddedMass veh_am = m.vehicle_model->AddedMassAt(veh0, rho);
+  AddedMassSplit veh_split;
+  try {
+    veh_split = SplitAddedMass(body_mass, body_inertia, veh_am, true);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("vehicle.hull: ") + e.what());
+  }
+  const Eigen::Vector2d p_s = Eigen::Vector2d(0.0, m.ship_eq_z) + scene.ship.towpoint_B;
+  const Eigen::Vector2d attach_W = hydro::BodyToWorld(vd.initial_pitch_rad, vd.attach_B);
+  const double chord = vd.initial_chord_ratio * scene.cable.length_m;
+  const double dz = p_s.y() - (vd.initial_depth_m + attach_W.y());
+  Require(std::abs(dz) < chord,
+          "vehicle.initial_depth: the cable (cable.length × vehicle.initial_chord_ratio = " +
+              std::to_string(chord) + " m) cannot reach that depth");
+  const double x_t = p_s.x() - std::sqrt(chord * chord - dz * dz);
+  const btVector3 veh_pos(x_t - attach_W.x(), 0, vd.initial_depth_m);
+  m.vehicle = MakePlanarBody(&m.marker, veh_split.bullet_mass_kg,
+                             veh_split.bullet_pitch_inertia_kgm2, veh_pos, vd.initial_pitch_rad,
+                             btVector3(1, 0, 1));
+  m.vehicle->setLinearVelocity(btVector3(U, 0, 0));
+
+  // Shifting weight on a slider whose axis points aft (its linear position is L).
+  m.weight_neutral_B = {0.0, vd.weight.z_B_m};
+  const double wr = 0.1;  // radius of gyration of the weight block itself [m]
+  m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
+                            BodyPointInWorld(*m.vehicle, m.weight_neutral_B), vd.initial_pitch_rad,
+                            btVector3(1, 0, 1));
+  m.weight->setLinearVelocity(btVector3(U, 0, 0));
+  const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
+  const btTransform frame_in_vehicle(aft, btVector3(m.weight_neutral_B.x(), 0, m.weight_neutral_B.y()));
+  const btTransform frame_in_weight(aft, btVector3(0, 0, 0));
+  m.slider = std::make_unique<btSliderConstraint>(*m.vehicle, *m.weight, frame_in_vehicle,
+                                                  frame_in_weight, true);
+  m.slider->setLowerAngLimit(0.0);
+  m.slider->setUpperAngLimit(0.0);
+
+  for (btRigidBody* b : {m.ship.get(), m.vehicle.get(), m.weight.get()}) {
+    m.world.addRigidBody(b, 0, 0);  // group and mask 0: no collisions at all
+  }
+  m.world.addConstraint(m.slider.get(), true);
+
+  // Adapters, in the order Bullet will call them.
+  hydro::CatenaryParams cp;
+  cp.unstretched_length_m = scene.cable.length_m;
+  cp.axial_stiffness_N = scene.cable.stiffness_Npm * scene.cable.length_m;
+  const double d = scene.cable.diameter_m;
+  cp.weight_per_length_N_per_m =
+      scene.cable.mass_per_length_kgpm * g -
+      (scene.cable.weight == CableWeight::kSubmerged ? rho * g * hydro::kPi * d * d / 4.0 : 0.0);
+  Require(cp.weight_per_length_N_per_m >= 0.0,
+          "cable.weight: the submerged cable is buoyant; the catenary needs weight >= 0");
+  m.clock_action = std::make_unique<ClockAction>(&m.clock);
+  m.ship_gravity = std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g);
+  m.vehicle_gravity = std::make_unique<GravityAction>(m.vehicle.get(), body_mass, g);
+  m.weight_gravity = std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g);
+  m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), m.ship_model.get(), &m.waves,
+                                                   &m.clock, ship_split);
+  m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),
+                                                      &m.waves, &m.clock, veh_split);
+  m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B,
+                                                  m.vehicle.get(), vd.attach_B, cp);
+  m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
+                                                m.weight_neutral_B, scene.controller, vd.weight,
+                                                &m.clock, scene.simulation.dt_s);
+  for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+           m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
+           m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get(),
+           m.drive.get()}) {
+    m.world.addAction(a);
+  }
+  // Forces at t = 0 act over the first step, as every later step's do over the next.
+  const double dt = scene.simulation.dt_s;
+  for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+           m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
+           m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get()}) {
+    a->updateAction(&m.world, dt);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+StepStatus Simulation::Step() {
+  Impl& m = *impl_;
+  const double dt = m.scene.simulation.dt_s;
+  m.world.stepSimulation(dt, 0, dt);
+  ++m.step;
+  // Keep the clock exact (no accumulation of round-off over 40 000 steps).
+  m.clock.t_s = static_cast<double>(m.step) * dt;
+  StepStatus st;
+  if (m.cable->failed()) {
+    st.ok = false;
+    st.message = m.cable->failure() + "; try a smaller simulation.dt";
+    return st;
+  }
+  for (const auto& [name, body] : {std::pair{"ship", m.ship.get()},
+                                   std::pair{"vehicle", m.vehicle.get()},
+                                   std::pair{"weight", m.weight.get()}}) {
+    const btVector3& p = body->getCenterOfMassPosition();
+    const btVector3& v = body->getLinearVelocity();
+    if (!std::isfinite(p.x()) || !std::isfinite(p.z()) || !std::isfinite(v.x()) ||
+        !std::isfinite(v.z()) || std::abs(p.z()) > 1e4) {
+      st.ok = false;
+      st.message = std::string(name) + " state became non-finite or left the domain at t = " +
+                   std::to_string(m.clock.t_s) + " s; try a smaller simulation.dt";
+      return st;
+    }
+  }
+  return st;
+}
+
+Sample Simulation::CurrentSample() const {
+  const Impl& m = *impl_;
+  Sample s;
+  s.t_s = m.clock.t_s;
+  const hydro::PlanarState ship = ReadPlanarState(*m.ship);
+  const hydro::PlanarState veh = ReadPlanarState(*m.vehicle);
+  s.ship_heave_m = ship.position_W.y() - m.ship_eq_z;
+  s.ship_pitch_deg = ship.pitch_rad * kRadToDeg;
+  s.wave_at_ship_m = m.waves.Elevation(ship.position_W.x(), s.t_s);
+  const btVector3 p_s = BodyPointInWorld(*m.ship, m.scene.ship.towpoint_B);
+  s.towpoint_z_m = p_s.z();
+  s.vehicle_x_m = veh.position_W.x() - p_s.x();
+  s.vehicle_z_m = veh.position_W.y();
+  s.vehicle_pitch_deg = veh.pitch_rad * kRadToDeg;
+  s.weight_pos_m = m.drive->WeightPosition();
+  const btVector3 r = m.weight->getCenterOfMassPosition() - m.vehicle->getCenterOfMassPosition();
+  s.weight_moment_Nm = hydro::NoseUpMoment(
+      {r.x(), r.z()}, {0.0, -m.scene.vehicle.weight.mass_kg * m.scene.simulation.gravity_mps2});
+  const Eigen::Vector2d f = m.vehicle_hydro->last_forces().dynamic_force_W;
+  s.vehicle_lift_N = f.y();
+  s.vehicle_drag_N = -f.x();
+  s.tension_towpoint_N = m.cable->last_solution().tension_top_N;
+  s.tension_vehicle_N = m.cable->last_solution().tension_bottom_N;
+  s.target_z_m = m.drive->target_z_m();
+  s.weight_command_mps = m.drive->command_mps();
+  return s;
+}
+
+double Simulation::time_s() const { return impl_->clock.t_s; }
+const SceneDef& Simulation::scene() const { return impl_->scene; }
+double Simulation::ship_equilibrium_z_m() const { return impl_->ship_eq_z; }
+double Simulation::vehicle_volume_m3() const { return impl_->vehicle_model->Volume(); }
+double Simulation::encounter_frequency_radps() const { return impl_->encounter; }
+
+}  // namespace towsim

@@ -1,0 +1,67 @@
+// The towed system as a Bullet world: ship, vehicle and shifting weight as constrained rigid
+// bodies, with towsim's hydro, cable and controller adapters. Built from a SceneDef; stepped at
+// the scene's fixed time step. Bullet stays behind a pimpl so this header is cheap to include.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "engine/scene.h"
+
+namespace towsim {
+
+/// One row of outputs (SI; angles in degrees, pitch nose up; z up; L positive aft).
+struct Sample {
+  double t_s = 0.0;
+  double ship_heave_m = 0.0;       ///< ship CG z minus its calm-water equilibrium
+  double ship_pitch_deg = 0.0;
+  double wave_at_ship_m = 0.0;     ///< incident elevation at the ship's CG x
+  double towpoint_z_m = 0.0;       ///< P_s
+  double vehicle_x_m = 0.0;        ///< vehicle O_2 x relative to the towing point
+  double vehicle_z_m = 0.0;        ///< vehicle O_2 z
+  double vehicle_pitch_deg = 0.0;
+  double weight_pos_m = 0.0;       ///< L, positive aft
+  double weight_moment_Nm = 0.0;   ///< moment of the weight's gravity about O_2, nose up
+  double vehicle_lift_N = 0.0;     ///< hydrodynamic (non-pressure) force, world z
+  double vehicle_drag_N = 0.0;     ///< hydrodynamic (non-pressure) force, −world x
+  double tension_towpoint_N = 0.0;
+  double tension_vehicle_N = 0.0;
+  double target_z_m = 0.0;         ///< NaN while no target is set
+  double weight_command_mps = 0.0; ///< controller output after the drive's speed limit
+};
+
+/// What a stopped step reports.
+struct StepStatus {
+  bool ok = true;
+  std::string message;  ///< what went wrong and which setting to change
+};
+
+class Simulation {
+ public:
+  /// Builds the world. Throws std::invalid_argument (message names the scene key) when the scene
+  /// describes something that cannot be built (e.g. a ship that cannot float).
+  explicit Simulation(const SceneDef& scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one fixed step. Returns a failed status (and stays at that time) if the cable
+  /// solve fails or a body state becomes non-finite.
+  StepStatus Step();
+  /// Current outputs.
+  Sample CurrentSample() const;
+  double time_s() const;
+  const SceneDef& scene() const;
+  /// Calm-water equilibrium z of the ship's CG.
+  double ship_equilibrium_z_m() const;
+  /// Vehicle hull volume after displacement matching [m³].
+  double vehicle_volume_m3() const;
+  /// Encounter frequency of the regular wave at the ship's speed (0 in calm water).
+  double encounter_frequency_radps() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace towsim

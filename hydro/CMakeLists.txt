@@ -1,0 +1,13 @@
+# towsim::hydro — waves, strip hydrodynamics, lifting surfaces, catenary. Eigen only.
+add_library(towsim_hydro
+  waves.cc
+  sections.cc
+  strip_body.cc
+  lifting_surface.cc
+  catenary.cc
+)
+add_library(towsim::hydro ALIAS towsim_hydro)
+target_include_directories(towsim_hydro PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/towsim>)
+target_link_libraries(towsim_hydro PUBLIC Eigen3::Eigen PRIVATE towsim_warnings)

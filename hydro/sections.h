@@ -1,0 +1,61 @@
+// Two-dimensional cross-sections of a strip body: immersed geometry below a horizontal
+// waterline, sectional added mass (Lewis forms, submerged ellipses) and heave radiation damping.
+//
+// A section lies in the body's y–z plane. Its local vertical coordinate ζ is measured from the
+// section's centre (positive up); the section spans ζ ∈ [−D/2, D/2] and has beam B.
+#pragma once
+
+namespace towsim::hydro {
+
+/// Section shape.
+enum class SectionShape { kRectangle, kEllipse };
+
+/// A section: shape, beam B and height D [m] (both >= 0).
+struct Section {
+  SectionShape shape = SectionShape::kRectangle;
+  double beam_m = 0.0;
+  double height_m = 0.0;
+};
+
+/// Geometry of the part of a section below the local waterline ζ = h (section coordinates).
+struct ImmersedSection {
+  double area_m2 = 0.0;             ///< immersed area
+  double centroid_zeta_m = 0.0;     ///< ζ of the immersed area's centroid (0 if dry)
+  double bottom_zeta_m = 0.0;       ///< lowest wetted ζ (−D/2)
+  double top_zeta_m = 0.0;          ///< highest wetted ζ: min(h, D/2)
+  double waterline_beam_m = 0.0;    ///< breadth at the waterline (0 if dry or fully submerged)
+  double draft_m = 0.0;             ///< wetted height top − bottom
+  bool fully_submerged = false;     ///< h >= D/2
+};
+
+/// Immersed geometry below the waterline ζ = h. Exact for rectangles and ellipses.
+ImmersedSection Immerse(const Section& s, double waterline_zeta_m);
+
+/// Full-section area [m²].
+double SectionArea(const Section& s);
+
+/// Breadth of the section at height ζ (0 outside [−D/2, D/2]).
+double BreadthAt(const Section& s, double zeta_m);
+
+/// Lewis-form heave added-mass coefficient C33 for a surface-piercing section with half-beam to
+/// draft ratio H0 = B/(2T) and area coefficient σ = A/(B T): a33 = C33 · ρ π B² / 8 (the
+/// infinite-frequency value of the conformal Lewis map; C33 = 1 for a semicircle). The Lewis
+/// parameters are clamped into the range where the map has no loops; `clamped` reports it.
+double LewisHeaveCoefficient(double half_beam_to_draft, double area_coefficient,
+                             bool* clamped = nullptr);
+
+/// Sectional heave added mass [kg/m] of a section immersed to waterline h, in fluid of density
+/// ρ: surface-piercing sections use the Lewis form of (waterline beam, draft, area); fully
+/// submerged ones the 2-D double-body value — ellipse ρ π (B/2)², rectangle by its Lewis
+/// double-body approximation ρ π (B/2)² · C33(B/D, σ) — and for a circle of radius R both give
+/// ρ π R² (submerged) and ρ π R²/2 (floating at its centre).
+double HeaveAddedMassPerLength(const Section& s, double waterline_zeta_m, double density_kgpm3);
+
+/// Heave radiation damping [N s/m per m] of a surface-piercing section of waterline beam B and
+/// draft T at frequency ω, b33 = ρ g² Ā² / ω³, with the wave amplitude ratio approximated as
+/// Ā = 2 sin(k B/2) e^{−k T}, k = ω²/g (Journée & Massie, Offshore Hydromechanics §6.3, the
+/// low-frequency approximation of Tasai's ratio). Zero for dry or fully submerged sections.
+double HeaveRadiationDampingPerLength(double waterline_beam_m, double draft_m, double omega_radps,
+                                      double density_kgpm3, double gravity_mps2);
+
+}  // namespace towsim::hydro

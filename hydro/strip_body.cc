@@ -1,0 +1,218 @@
+#include "hydro/strip_body.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace towsim::hydro {
+namespace {
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+double PlateAddedMass(double area, double span, double rho) {
+  if (area <= 0.0 || span <= 0.0) return 0.0;
+  const double chord = area / span;
+  const double aspect = span / chord;
+  return rho * kPi * chord * chord * span / 4.0 * aspect / std::sqrt(1.0 + aspect * aspect);
+}
+
+StripBody StripBody::Create(const StripBodyDef& d) {
+  Require(Finite(d.length_m) && d.length_m > 0.0, "hull.length must be > 0");
+  Require(Finite(d.beam_m) && d.beam_m > 0.0, "hull.beam must be > 0");
+  Require(Finite(d.height_m) && d.height_m > 0.0, "hull.height must be > 0");
+  Require(d.strips >= 2 && d.strips <= 100000, "hull.strips must be in [2, 100000]");
+  Require(Finite(d.crossflow_drag_coefficient) && d.crossflow_drag_coefficient >= 0.0,
+          "crossflow_drag_coefficient must be >= 0");
+  Require(Finite(d.axial_drag_coefficient) && d.axial_drag_coefficient >= 0.0,
+          "axial_drag_coefficient must be >= 0");
+  Require(Finite(d.axial_reference_area_m2) && d.axial_reference_area_m2 >= 0.0,
+          "axial_reference_area must be >= 0");
+  Require(Finite(d.radiation_frequency_radps) && d.radiation_frequency_radps >= 0.0,
+          "radiation frequency must be >= 0");
+  Require(Finite(d.surface_added_mass_factor) && d.surface_added_mass_factor >= 0.0,
+          "surface added_mass_factor must be >= 0");
+  for (size_t i = 0; i < d.surfaces.size(); ++i) {
+    const LiftingSurfaceDef& s = d.surfaces[i];
+    const std::string at = "surfaces[" + std::to_string(i) + "].";
+    Require(Finite(s.area_m2) && s.area_m2 > 0.0, at + "area must be > 0");
+    Require(Finite(s.span_m) && s.span_m > 0.0, at + "span must be > 0");
+    Require(Finite(s.center_B.x()) && Finite(s.center_B.y()), at + "position must be finite");
+    Require(Finite(s.incidence_rad), at + "incidence must be finite");
+    Require(Finite(s.section_lift_slope_per_rad) && s.section_lift_slope_per_rad > 0.0,
+            at + "section_lift_slope must be > 0");
+    Require(Finite(s.zero_lift_drag) && s.zero_lift_drag >= 0.0, at + "zero_lift_drag >= 0");
+    Require(Finite(s.oswald_efficiency) && s.oswald_efficiency > 0.0, at + "oswald_efficiency > 0");
+    Require(Finite(s.stall_angle_rad) && s.stall_angle_rad > 0.0, at + "stall_angle must be > 0");
+  }
+  StripBody b;
+  b.def_ = d;
+  // Equal-length strips; each takes the section at its mid-station.
+  const double dx = d.length_m / d.strips;
+  b.strips_.reserve(d.strips);
+  for (int i = 0; i < d.strips; ++i) {
+    const double xi = -0.5 * d.length_m + (i + 0.5) * dx;  // relative to the hull centre
+    Strip s;
+    s.x_B = d.hull_center_B.x() + xi;
+    s.length_m = dx;
+    s.center_z_B = d.hull_center_B.y();
+    if (d.shape == HullShape::kBox) {
+      s.section = {SectionShape::kRectangle, d.beam_m, d.height_m};
+    } else {
+      // Ellipsoid: the section at xi has semi-axes scaled by √(1 − (2xi/L)²); strips use the
+      // mean section area over their length so the strip volumes sum to the ellipsoid's.
+      const double u0 = (xi - 0.5 * dx) / (0.5 * d.length_m);
+      const double u1 = (xi + 0.5 * dx) / (0.5 * d.length_m);
+      const double mean_sq = 1.0 - (u1 * u1 * u1 - u0 * u0 * u0) / (3.0 * (u1 - u0));
+      const double f = std::sqrt(std::max(0.0, mean_sq));
+      s.section = {SectionShape::kEllipse, d.beam_m * f, d.height_m * f};
+    }
+    b.strips_.push_back(s);
+  }
+  double max_area = 0.0;
+  for (const Strip& s : b.strips_) max_area = std::max(max_area, SectionArea(s.section));
+  b.axial_area_m2_ = d.axial_reference_area_m2 > 0.0 ? d.axial_reference_area_m2 : max_area;
+  return b;
+}
+
+double StripBody::Volume() const {
+  double v = 0.0;
+  for (const Strip& s : strips_) v += SectionArea(s.section) * s.length_m;
+  return v;
+}
+
+StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {
+  StripForces out;
+  const double rho = w.density_kgpm3();
+  const double g = w.gravity_mps2();
+  const double th = st.pitch_rad;
+  const Eigen::Vector2d n_W = BodyToWorld(th, {0.0, 1.0});  // z_B in the world
+  const Eigen::Vector2d x_W = BodyToWorld(th, {1.0, 0.0});  // x_B in the world
+  double volume = 0.0;
+  for (const Strip& s : strips_) {
+    // Where the strip is and how deep its section sits below the local incident surface.
+    const Eigen::Vector2d r_W = BodyToWorld(th, {s.x_B, s.center_z_B});
+    const Eigen::Vector2d p = st.position_W + r_W;
+    const double eta = w.Elevation(p.x(), t);
+    const ImmersedSection im = Immerse(s.section, eta - p.y());
+    if (im.area_m2 <= 0.0) continue;
+    volume += im.area_m2 * s.length_m;
+    const Eigen::Vector2d c(p.x(), p.y() + im.centroid_zeta_m);  // immersed centroid, world
+    const Eigen::Vector2d r_c = c - st.position_W;
+
+    // Hydrostatic + Froude–Krylov: −∫∫∇p dA over the immersed area. Vertical part exact for
+    // rectangles (B·(p_bottom − p_top)); otherwise, and for the horizontal part, the gradient at
+    // the centroid times the area (exact for hydrostatics, O((k d)³) for the wave part).
+    const Vec2 grad = w.PressureGradient(c.x(), c.y(), t);
+    Eigen::Vector2d f_p(-grad.x() * im.area_m2, -grad.y() * im.area_m2);
+    if (s.section.shape == SectionShape::kRectangle) {
+      const double p_bot = w.TotalPressure(p.x(), p.y() + im.bottom_zeta_m, t);
+      const double p_top = im.fully_submerged ? w.TotalPressure(p.x(), p.y() + im.top_zeta_m, t)
+                                              : 0.0;
+      f_p.y() = s.section.beam_m * (p_bot - p_top);
+    }
+    f_p *= s.length_m;
+    out.pressure_force_W += f_p;
+    out.total.moment_Nm += NoseUpMoment(r_c, f_p);
+
+    // Velocity of the strip relative to the water, normal component in the body frame.
+    const Eigen::Vector2d v_p = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
+    const Vec2 u_f = w.Velocity(c.x(), c.y(), t);
+    const double w_rel = (v_p - u_f).dot(n_W);
+    double f_n = 0.0;
+    // Cross-flow drag on the wetted breadth.
+    const double breadth = im.top_zeta_m >= 0.0 ? s.section.beam_m : BreadthAt(s.section, im.top_zeta_m);
+    f_n -= 0.5 * rho * def_.crossflow_drag_coefficient * breadth * std::abs(w_rel) * w_rel;
+    if (im.fully_submerged) {
+      // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.
+      if (def_.diffraction_inertia) {
+        const double a33 = HeaveAddedMassPerLength(s.section, eta - p.y(), rho);
+        f_n += a33 * w.Acceleration(c.x(), c.y(), t).dot(n_W);
+      }
+    } else if (def_.radiation_damping && def_.radiation_frequency_radps > 0.0) {
+      // Radiation damping on the velocity relative to the incident flow.
+      const double b33 = HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m,
+                                                        def_.radiation_frequency_radps, rho, g);
+      f_n -= b33 * w_rel;
+    }
+    const Eigen::Vector2d f_d = f_n * s.length_m * n_W;
+    out.dynamic_force_W += f_d;
+    out.total.moment_Nm += NoseUpMoment(r_W, f_d);
+  }
+  out.immersed_volume_m3 = volume;
+
+  // Axial resistance on the immersed fraction of the hull, at the hull centre.
+  const double hull_volume = Volume();
+  if (def_.axial_drag_coefficient > 0.0 && volume > 0.0 && hull_volume > 0.0) {
+    const Eigen::Vector2d r_W = BodyToWorld(th, def_.hull_center_B);
+    const Eigen::Vector2d c = st.position_W + r_W;
+    const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
+    const double u_rel = (v_c - w.Velocity(c.x(), c.y(), t)).dot(x_W);
+    const double frac = volume / hull_volume;
+    const Eigen::Vector2d f = -0.5 * rho * def_.axial_drag_coefficient * axial_area_m2_ * frac *
+                              std::abs(u_rel) * u_rel * x_W;
+    out.dynamic_force_W += f;
+    out.total.moment_Nm += NoseUpMoment(r_W, f);
+  }
+
+  // Lifting surfaces whose aerodynamic centre is under water.
+  for (const LiftingSurfaceDef& ls : def_.surfaces) {
+    const Eigen::Vector2d r_W = BodyToWorld(th, ls.center_B);
+    const Eigen::Vector2d c = st.position_W + r_W;
+    if (c.y() > w.Elevation(c.x(), t)) continue;
+    const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
+    const LiftingSurfaceForce lf =
+        ComputeLiftingSurfaceForce(ls, th, v_c, w.Velocity(c.x(), c.y(), t), rho);
+    out.dynamic_force_W += lf.force_W;
+    out.surfaces_lift_N += lf.lift_N;
+    out.total.moment_Nm += NoseUpMoment(r_W, lf.force_W);
+  }
+  out.total.force_W = out.pressure_force_W + out.dynamic_force_W;
+  return out;
+}
+
+AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {
+  AddedMass a;
+  const double th = st.pitch_rad;
+  for (const Strip& s : strips_) {
+    const Eigen::Vector2d p = st.position_W + BodyToWorld(th, {s.x_B, s.center_z_B});
+    const double m = HeaveAddedMassPerLength(s.section, -p.y(), rho) * s.length_m;
+    a.a33_kg += m;
+    a.a35_kgm += m * s.x_B;
+    a.a55_kgm2 += m * s.x_B * s.x_B;
+  }
+  for (const LiftingSurfaceDef& ls : def_.surfaces) {
+    const Eigen::Vector2d p = st.position_W + BodyToWorld(th, ls.center_B);
+    if (p.y() > 0.0) continue;
+    const double m = def_.surface_added_mass_factor * PlateAddedMass(ls.area_m2, ls.span_m, rho);
+    a.a33_kg += m;
+    a.a35_kgm += m * ls.center_B.x();
+    a.a55_kgm2 += m * ls.center_B.x() * ls.center_B.x();
+  }
+  a.a11_kg = def_.surge_added_mass_coefficient * rho * Volume();
+  return a;
+}
+
+double StripBody::FloatingHeave(double mass_kg, double rho) const {
+  Require(mass_kg > 0.0, "mass must be > 0");
+  Require(rho * Volume() > mass_kg, "the hull's volume cannot float its mass");
+  const RegularWave calm = RegularWave::Calm(rho);
+  // Bisection on the heave: the buoyancy falls monotonically as the body rises.
+  const double reach = def_.length_m + def_.height_m + def_.hull_center_B.norm();
+  double lo = -reach, hi = reach;
+  for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    PlanarState s;
+    s.position_W = {0.0, mid};
+    const double displaced = Forces(s, calm, 0.0).immersed_volume_m3 * rho;
+    (displaced > mass_kg ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace towsim::hydro

@@ -1,0 +1,102 @@
+// Strip-theory model of a body in waves: the hull is cut into N strips along x_B; each strip
+// gets the nonlinear hydrostatic + Froude–Krylov pressure force on its part below the
+// instantaneous incident-wave surface, cross-flow drag, radiation damping (surface-piercing
+// strips) or diffraction inertia (fully submerged strips); plus the body's axial resistance and
+// its lifting surfaces. A pure kernel: state in, forces out (frames in hydro/frames.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "hydro/frames.h"
+#include "hydro/lifting_surface.h"
+#include "hydro/sections.h"
+#include "hydro/waves.h"
+
+namespace towsim::hydro {
+
+/// Parametric hull: a box (rectangular sections, constant beam and height) or an ellipsoid
+/// (elliptic sections whose semi-axes follow x²/a² + y²/b² + z²/c² = 1).
+enum class HullShape { kBox, kEllipsoid };
+
+/// Everything a strip body is made of. Immutable once built.
+struct StripBodyDef {
+  HullShape shape = HullShape::kBox;
+  double length_m = 0.0;     ///< hull length along x_B (> 0)
+  double beam_m = 0.0;       ///< largest beam (> 0)
+  double height_m = 0.0;     ///< largest section height (> 0)
+  Eigen::Vector2d hull_center_B = Eigen::Vector2d::Zero();  ///< hull's geometric centre in B
+  int strips = 20;           ///< number of strips (>= 2)
+  double crossflow_drag_coefficient = 1.0;  ///< C_D on the wetted breadth for normal flow
+  double axial_drag_coefficient = 0.0;      ///< C_D on `axial_reference_area_m2`
+  double axial_reference_area_m2 = 0.0;     ///< reference area for axial drag (0: max section)
+  double surge_added_mass_coefficient = 0.0;  ///< A11 = k1 ρ V (Lamb's k1 for the hull)
+  bool radiation_damping = true;            ///< heave radiation damping on surface-piercing strips
+  double radiation_frequency_radps = 0.0;   ///< ω at which b33 is taken (> 0 to enable)
+  bool diffraction_inertia = true;          ///< a33 · fluid acceleration on submerged strips
+  std::vector<LiftingSurfaceDef> surfaces;  ///< wings and fins
+  double surface_added_mass_factor = 1.0;   ///< scales the plates' normal added mass
+};
+
+/// One strip: station x_B of its centre, length, section and the section centre's z_B.
+struct Strip {
+  double x_B = 0.0;
+  double length_m = 0.0;
+  double center_z_B = 0.0;
+  Section section;
+};
+
+/// Rigid-body added-mass terms about the body origin in B (surge, heave, pitch, nose-up sign).
+struct AddedMass {
+  double a11_kg = 0.0;     ///< surge
+  double a33_kg = 0.0;     ///< heave
+  double a55_kgm2 = 0.0;   ///< pitch
+  double a35_kgm = 0.0;    ///< heave–pitch coupling: F_z = −a33 ẇ − a35 q̇, M = −a35 ẇ − a55 q̇
+};
+
+/// Diagnostics and result of one evaluation.
+struct StripForces {
+  PlanarWrench total;                  ///< all hydro forces, moment about the body origin
+  Eigen::Vector2d pressure_force_W = Eigen::Vector2d::Zero();  ///< hydrostatic + Froude–Krylov
+  Eigen::Vector2d dynamic_force_W = Eigen::Vector2d::Zero();   ///< all the rest (lift, drag, …)
+  double surfaces_lift_N = 0.0;        ///< sum of lifting-surface lift
+  double immersed_volume_m3 = 0.0;
+};
+
+/// A validated strip body. Build with Create(); evaluate with Forces() (no allocation).
+class StripBody {
+ public:
+  /// Validates `def` and cuts the hull into strips. Throws std::invalid_argument naming the field.
+  static StripBody Create(const StripBodyDef& def);
+
+  const StripBodyDef& def() const { return def_; }
+  const std::vector<Strip>& strips() const { return strips_; }
+  /// Hull volume as the sum of strip volumes [m³].
+  double Volume() const;
+
+  /// Hydrodynamic forces on the body in state `s` at time t in wave field `w`. Sections are
+  /// treated as vertical (small-pitch strip theory: each strip's waterline is the incident
+  /// surface η at the strip's world x).
+  StripForces Forces(const PlanarState& s, const RegularWave& w, double t_s) const;
+
+  /// Added mass at a pose in calm water: strips use the waterline that pose gives them;
+  /// lifting surfaces add their plates' normal added mass when their centre is submerged.
+  AddedMass AddedMassAt(const PlanarState& s, double density_kgpm3) const;
+
+  /// Heave z of the body origin at which the body, level in calm water, displaces `mass_kg`.
+  /// Throws std::invalid_argument if the hull cannot float that mass.
+  double FloatingHeave(double mass_kg, double density_kgpm3) const;
+
+ private:
+  StripBodyDef def_;
+  std::vector<Strip> strips_;
+  double axial_area_m2_ = 0.0;
+};
+
+/// Normal added mass of a flat plate of chord c and span b moving normal to itself:
+/// ρ π c² b / 4 · A/√(1 + A²), A = b/c — the 2-D strip value for long plates, tending to the
+/// slender-wing value ρ π b² c / 4 as A → 0.
+double PlateAddedMass(double area_m2, double span_m, double density_kgpm3);
+
+}  // namespace towsim::hydro

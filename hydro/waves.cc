@@ -1,0 +1,143 @@
+#include "hydro/waves.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hydro/frames.h"
+
+namespace towsim::hydro {
+namespace {
+
+bool IsDeep(double depth_m, double k) { return !std::isfinite(depth_m) || k * depth_m > 20.0; }
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+double FrequencyFromWaveNumber(double k, double depth_m, double g) {
+  if (IsDeep(depth_m, k)) return std::sqrt(g * k);
+  return std::sqrt(g * k * std::tanh(k * depth_m));
+}
+
+double WaveNumberFromFrequency(double omega, double depth_m, double g) {
+  Require(omega > 0.0 && std::isfinite(omega), "wave frequency must be > 0");
+  Require(depth_m > 0.0, "water depth must be > 0");
+  const double k_deep = omega * omega / g;
+  if (!std::isfinite(depth_m) || k_deep * depth_m > 20.0) return k_deep;
+  // Newton on f(k) = g k tanh(kh) − ω², started from the shallow/deep blend (monotone in k).
+  double k = std::max(k_deep, omega / std::sqrt(g * depth_m));
+  for (int i = 0; i < 100; ++i) {
+    const double th = std::tanh(k * depth_m);
+    const double f = g * k * th - omega * omega;
+    const double df = g * th + g * k * depth_m * (1.0 - th * th);
+    const double step = f / df;
+    k -= step;
+    if (std::abs(step) <= 1e-15 * k) break;
+  }
+  return k;
+}
+
+RegularWave RegularWave::Calm(double density_kgpm3, double gravity_mps2) {
+  RegularWave w;
+  w.rho_ = density_kgpm3;
+  w.g_ = gravity_mps2;
+  return w;
+}
+
+RegularWave RegularWave::Create(const RegularWaveSettings& s) {
+  Require(std::isfinite(s.height_m) && s.height_m >= 0.0, "waves.height must be >= 0");
+  Require(s.density_kgpm3 > 0.0 && std::isfinite(s.density_kgpm3), "water density must be > 0");
+  Require(s.gravity_mps2 > 0.0 && std::isfinite(s.gravity_mps2), "gravity must be > 0");
+  Require(s.depth_m > 0.0, "waves.depth must be > 0 (or inf for deep water)");
+  Require(std::isfinite(s.phase_rad), "waves.phase must be finite");
+  RegularWave w = Calm(s.density_kgpm3, s.gravity_mps2);
+  w.depth_ = s.depth_m;
+  if (!s.enabled || s.height_m == 0.0) return w;
+  // Wavelength given: k = 2π/λ; else period given: solve the dispersion relation.
+  if (s.length_m > 0.0) {
+    Require(std::isfinite(s.length_m), "waves.length must be finite");
+    w.k_ = 2.0 * kPi / s.length_m;
+    w.omega_ = FrequencyFromWaveNumber(w.k_, s.depth_m, s.gravity_mps2);
+  } else {
+    Require(s.period_s > 0.0 && std::isfinite(s.period_s),
+            "waves: give length (> 0) or period (> 0)");
+    w.omega_ = 2.0 * kPi / s.period_s;
+    w.k_ = WaveNumberFromFrequency(w.omega_, s.depth_m, s.gravity_mps2);
+  }
+  w.amplitude_ = 0.5 * s.height_m;
+  w.phase_ = s.phase_rad;
+  return w;
+}
+
+double RegularWave::period_s() const { return omega_ > 0.0 ? 2.0 * kPi / omega_ : 0.0; }
+double RegularWave::length_m() const { return k_ > 0.0 ? 2.0 * kPi / k_ : 0.0; }
+double RegularWave::phase_speed_mps() const { return k_ > 0.0 ? omega_ / k_ : 0.0; }
+
+double RegularWave::Elevation(double x, double t) const {
+  if (amplitude_ == 0.0) return 0.0;
+  return amplitude_ * std::cos(k_ * x + omega_ * t + phase_);
+}
+
+bool RegularWave::DecayAt(double z, double eta, Decay* d) const {
+  if (z > eta) return false;
+  // Wheeler stretching maps [−h, η] onto [−h, 0].
+  if (IsDeep(depth_, k_)) {
+    const double e = std::exp(k_ * (z - eta));
+    *d = {e, e, e, e};
+    return true;
+  }
+  const double h = depth_;
+  const double zs = (z - eta) * h / (h + eta);
+  const double c = std::cosh(k_ * (zs + h)), s = std::sinh(k_ * (zs + h));
+  const double sh = std::sinh(k_ * h), ch = std::cosh(k_ * h);
+  *d = {c / sh, s / sh, c / ch, s / ch};
+  return true;
+}
+
+Vec2 RegularWave::Velocity(double x, double z, double t) const {
+  if (amplitude_ == 0.0) return Vec2::Zero();
+  const double th = k_ * x + omega_ * t + phase_;
+  Decay d;
+  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
+  // Potential φ = (gζa/ω)·pc·sin θ for a wave travelling toward −x.
+  return {-amplitude_ * omega_ * d.ch * std::cos(th), -amplitude_ * omega_ * d.sh * std::sin(th)};
+}
+
+Vec2 RegularWave::Acceleration(double x, double z, double t) const {
+  if (amplitude_ == 0.0) return Vec2::Zero();
+  const double th = k_ * x + omega_ * t + phase_;
+  Decay d;
+  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
+  const double w2 = omega_ * omega_;
+  return {amplitude_ * w2 * d.ch * std::sin(th), -amplitude_ * w2 * d.sh * std::cos(th)};
+}
+
+double RegularWave::DynamicPressure(double x, double z, double t) const {
+  if (amplitude_ == 0.0) return 0.0;
+  const double th = k_ * x + omega_ * t + phase_;
+  Decay d;
+  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return 0.0;
+  return rho_ * g_ * amplitude_ * d.pc * std::cos(th);
+}
+
+double RegularWave::TotalPressure(double x, double z, double t) const {
+  if (z > Elevation(x, t)) return 0.0;
+  return -rho_ * g_ * z + DynamicPressure(x, z, t);
+}
+
+Vec2 RegularWave::PressureGradient(double x, double z, double t) const {
+  if (amplitude_ == 0.0) {
+    return z > 0.0 ? Vec2::Zero() : Vec2(0.0, -rho_ * g_);
+  }
+  const double th = k_ * x + omega_ * t + phase_;
+  Decay d;
+  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
+  // Linear theory: ∇p = −ρ g ẑ − ρ ∂u/∂t (Euler's equation without the convective term), with
+  // the pressure decay written consistently in the p-factors (cosh/cosh, sinh/cosh).
+  const double a = rho_ * g_ * amplitude_ * k_;
+  return {-a * d.pc * std::sin(th), -rho_ * g_ + a * d.ps * std::cos(th)};
+}
+
+}  // namespace towsim::hydro

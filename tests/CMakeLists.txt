@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(towsim_hydro_tests
+  hydro/waves_test.cc
+  hydro/sections_test.cc
+  hydro/lifting_surface_test.cc
+  hydro/strip_body_test.cc
+  hydro/catenary_test.cc
+)
+target_link_libraries(towsim_hydro_tests PRIVATE towsim::hydro GTest::gtest_main towsim_warnings)
+gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(towsim_engine_tests
+  engine/pid_test.cc
+  engine/scene_io_test.cc
+  engine/stats_test.cc
+  engine/bullet_test.cc
+  engine/run_test.cc
+)
+target_link_libraries(towsim_engine_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
+target_compile_definitions(towsim_engine_tests PRIVATE
+  TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(towsim_engine_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
+  -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
