@@ -22,14 +22,29 @@ btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B) 
   return body.getCenterOfMassTransform() * btVector3(p_B.x(), 0.0, p_B.y());
 }
 
-void ApplyPlanarForceAt(btRigidBody& body, const Eigen::Vector2d& f, const btVector3& p_W,
-                        double dt) {
+void ImpulseBuffer::AddForceAt(btRigidBody* body, const Eigen::Vector2d& f, const btVector3& p_W,
+                               double dt) {
   const btVector3 impulse(f.x() * dt, 0.0, f.y() * dt);
-  body.applyImpulse(impulse, p_W - body.getCenterOfMassPosition());
+  entries_.push_back({body, impulse, (p_W - body->getCenterOfMassPosition()).cross(impulse)});
+}
+
+void ImpulseBuffer::AddWrench(btRigidBody* body, const Eigen::Vector2d& f, double moment_Nm,
+                              double dt) {
+  // Nose-up moments are negative rotations about +y.
+  entries_.push_back(
+      {body, btVector3(f.x() * dt, 0.0, f.y() * dt), btVector3(0.0, -moment_Nm * dt, 0.0)});
+}
+
+void ImpulseBuffer::updateAction(btCollisionWorld*, btScalar) {
+  for (const Entry& e : entries_) {
+    e.body->applyCentralImpulse(e.linear);
+    e.body->applyTorqueImpulse(e.angular);
+  }
+  entries_.clear();  // keeps its capacity: no allocation after the first steps
 }
 
 void GravityAction::updateAction(btCollisionWorld*, btScalar dt) {
-  body_->applyCentralImpulse(btVector3(0.0, 0.0, -mass_ * g_ * dt));
+  buffer_->AddWrench(body_, {0.0, -mass_ * g_}, 0.0, dt);
 }
 
 AddedMassSplit SplitAddedMass(double dry_mass, double dry_inertia, const hydro::AddedMass& a,
@@ -51,8 +66,8 @@ AddedMassSplit SplitAddedMass(double dry_mass, double dry_inertia, const hydro::
 
 HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
                                  const hydro::RegularWave* waves, const SimClock* clock,
-                                 const AddedMassSplit& split)
-    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split) {}
+                                 const AddedMassSplit& split, ImpulseBuffer* buffer)
+    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {}
 
 void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::PlanarState s = ReadPlanarState(*body_);
@@ -71,15 +86,20 @@ void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
   }
   prev_ = s;
   has_prev_ = true;
-  body_->applyCentralImpulse(btVector3(force.x() * dt, 0.0, force.y() * dt));
-  body_->applyTorqueImpulse(btVector3(0.0, -moment * dt, 0.0));
+  buffer_->AddWrench(body_, force, moment, dt);
 }
 
 CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
                                          btRigidBody* bottom_body,
                                          const Eigen::Vector2d& bottom_B,
-                                         const hydro::CatenaryParams& params)
-    : top_(top_body), top_B_(top_B), bottom_(bottom_body), bottom_B_(bottom_B), params_(params) {}
+                                         const hydro::CatenaryParams& params,
+                                         ImpulseBuffer* buffer)
+    : top_(top_body),
+      top_B_(top_B),
+      bottom_(bottom_body),
+      bottom_B_(bottom_B),
+      params_(params),
+      buffer_(buffer) {}
 
 void CatenaryCableAction::Evaluate() {
   const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
@@ -97,8 +117,8 @@ void CatenaryCableAction::Evaluate() {
 void CatenaryCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   Evaluate();
   if (last_.status != hydro::CatenaryStatus::kOk) return;
-  ApplyPlanarForceAt(*top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_), dt);
-  ApplyPlanarForceAt(*bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_), dt);
+  buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_), dt);
+  buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_), dt);
 }
 
 WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle,

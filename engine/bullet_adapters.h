@@ -4,8 +4,11 @@
 // btDiscreteDynamicsWorld whose up axis is +z (hydro/frames.h).
 //
 // Step-order contract: Bullet calls actions after it has integrated positions, in the order they
-// were added. Forces computed from the new state are applied as impulses F·dt, so they act over
-// the next step (semi-implicit Euler). Add a ClockAction first so that all adapters agree on t.
+// were added. Every adapter reads body states and puts its impulse F·dt into an ImpulseBuffer;
+// the buffer, added last, applies them all at once. So all adapters see the same post-step
+// state whatever their order (an adapter applying its impulse at once would change the velocity
+// the next one reads), and the forces act over the next step (semi-implicit Euler).
+// Add a ClockAction first so that all adapters agree on t, and the ImpulseBuffer last.
 #pragma once
 
 #include <BulletDynamics/Dynamics/btActionInterface.h>
@@ -13,6 +16,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <string>
+#include <vector>
 
 #include "engine/pid.h"
 #include "hydro/catenary.h"
@@ -42,16 +46,33 @@ hydro::PlanarState ReadPlanarState(const btRigidBody& body);
 /// World position of a body-frame point (x_B, z_B) of a body.
 btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B);
 
-/// Applies a planar force (world x, z) at world point p, for a step dt, as an impulse.
-void ApplyPlanarForceAt(btRigidBody& body, const Eigen::Vector2d& force_W, const btVector3& p_W,
-                        double dt);
+/// Collects the adapters' impulses during Bullet's action phase and applies them when its own
+/// updateAction runs. Add it to the world after every adapter that uses it.
+class ImpulseBuffer : public btActionInterface {
+ public:
+  /// A planar force (world x, z) at world point p over a step dt.
+  void AddForceAt(btRigidBody* body, const Eigen::Vector2d& force_W, const btVector3& p_W,
+                  double dt);
+  /// A planar force at the centre of mass and a nose-up moment over a step dt.
+  void AddWrench(btRigidBody* body, const Eigen::Vector2d& force_W, double moment_Nm, double dt);
+  void updateAction(btCollisionWorld*, btScalar) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  struct Entry {
+    btRigidBody* body;
+    btVector3 linear;
+    btVector3 angular;
+  };
+  std::vector<Entry> entries_;
+};
 
 /// Applies gravity of a given (dry) mass to a body, whatever its Bullet mass holds (added
 /// mass folded into the Bullet mass must not weigh anything).
 class GravityAction : public btActionInterface {
  public:
-  GravityAction(btRigidBody* body, double mass_kg, double g_mps2)
-      : body_(body), mass_(mass_kg), g_(g_mps2) {}
+  GravityAction(btRigidBody* body, double mass_kg, double g_mps2, ImpulseBuffer* buffer)
+      : body_(body), mass_(mass_kg), g_(g_mps2), buffer_(buffer) {}
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -59,6 +80,7 @@ class GravityAction : public btActionInterface {
   btRigidBody* body_;
   double mass_;
   double g_;
+  ImpulseBuffer* buffer_;
 };
 
 /// How a body's added mass is split between Bullet's mass and explicit forces. Bullet has a
@@ -86,7 +108,7 @@ class HydroBodyAction : public btActionInterface {
  public:
   /// `model`, `waves` and `clock` must outlive the action.
   HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::RegularWave* waves,
-                  const SimClock* clock, const AddedMassSplit& split);
+                  const SimClock* clock, const AddedMassSplit& split, ImpulseBuffer* buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -99,6 +121,7 @@ class HydroBodyAction : public btActionInterface {
   const hydro::RegularWave* waves_;
   const SimClock* clock_;
   AddedMassSplit split_;
+  ImpulseBuffer* buffer_;
   hydro::PlanarState prev_;
   bool has_prev_ = false;
   hydro::StripForces last_;
@@ -109,7 +132,7 @@ class CatenaryCableAction : public btActionInterface {
  public:
   CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
                       btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
-                      const hydro::CatenaryParams& params);
+                      const hydro::CatenaryParams& params, ImpulseBuffer* buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -128,6 +151,7 @@ class CatenaryCableAction : public btActionInterface {
   btRigidBody* bottom_;
   Eigen::Vector2d bottom_B_;
   hydro::CatenaryParams params_;
+  ImpulseBuffer* buffer_;
   hydro::CatenaryWarmStart warm_;
   hydro::CatenarySolution last_;
   Eigen::Vector2d span_ = Eigen::Vector2d::Zero();

@@ -60,12 +60,13 @@ struct Simulation::Impl {
   std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
   std::unique_ptr<CatenaryCableAction> cable;
   std::unique_ptr<WeightDriveAction> drive;
+  ImpulseBuffer impulses;
   Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();
 
   ~Impl() {
     for (btActionInterface* a : std::initializer_list<btActionInterface*>{
              clock_action.get(), ship_gravity.get(), vehicle_gravity.get(), weight_gravity.get(),
-             ship_hydro.get(), vehicle_hydro.get(), cable.get(), drive.get()}) {
+             ship_hydro.get(), vehicle_hydro.get(), cable.get(), drive.get(), &impulses}) {
       if (a) world.removeAction(a);
     }
     if (slider) world.removeConstraint(slider.get());
@@ -202,29 +203,33 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   Require(cp.weight_per_length_N_per_m >= 0.0,
           "cable.weight: the submerged cable is buoyant; the catenary needs weight >= 0");
   m.clock_action = std::make_unique<ClockAction>(&m.clock);
-  m.ship_gravity = std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g);
-  m.vehicle_gravity = std::make_unique<GravityAction>(m.vehicle.get(), body_mass, g);
-  m.weight_gravity = std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g);
+  m.ship_gravity = std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g,
+                                                   &m.impulses);
+  m.vehicle_gravity = std::make_unique<GravityAction>(m.vehicle.get(), body_mass, g, &m.impulses);
+  m.weight_gravity = std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g,
+                                                     &m.impulses);
   m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), m.ship_model.get(), &m.waves,
-                                                   &m.clock, ship_split);
+                                                   &m.clock, ship_split, &m.impulses);
   m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),
-                                                      &m.waves, &m.clock, veh_split);
+                                                      &m.waves, &m.clock, veh_split,
+                                                      &m.impulses);
   m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B,
-                                                  m.vehicle.get(), vd.attach_B, cp);
+                                                  m.vehicle.get(), vd.attach_B, cp,
+                                                  &m.impulses);
   m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
                                                 m.weight_neutral_B, scene.controller, vd.weight,
                                                 &m.clock, scene.simulation.dt_s);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
            m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get(),
-           m.drive.get()}) {
+           m.drive.get(), &m.impulses}) {
     m.world.addAction(a);
   }
   // Forces at t = 0 act over the first step, as every later step's do over the next.
   const double dt = scene.simulation.dt_s;
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
-           m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get()}) {
+           m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get(), &m.impulses}) {
     a->updateAction(&m.world, dt);
   }
 }

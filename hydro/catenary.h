@@ -1,0 +1,95 @@
+// Quasi-static elastic catenary (Irvine; Yang et al. 2021 eqs (6)-(9)): the end forces of a
+// uniform, elastic, weighted cable hanging between two points, for use as a tow-cable or
+// tether force element inside the time-step loop. No seabed contact, no current drag.
+//
+// Frame ("span frame"): the vertical plane of the cable, bottom end at the origin, top end at
+// (span_x, span_z), z up. span_x may be negative and span_z may have either sign. s is the
+// unstretched arc length measured from the bottom end; w is the weight per unstretched length.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace towsim::hydro {
+
+/// Properties of the cable, SI.
+struct CatenaryParams {
+  double unstretched_length_m = 0.0;       ///< L_r, > 0
+  double axial_stiffness_N = 0.0;          ///< EA = k * L_r, > 0
+  double weight_per_length_N_per_m = 0.0;  ///< w (submerged weight per unstretched length), >= 0
+};
+
+/// Outcome of SolveCatenary.
+enum class CatenaryStatus {
+  kOk,             ///< end position residual <= 1e-10 * max(L, chord, 1 m, w L^2 / EA)
+  kMaxIterations,  ///< no convergence (iteration cap or stalled line search); best iterate returned
+  kInvalidInput,   ///< params or span not finite / out of range; all forces zero
+};
+
+/// Warm-start state carried between calls by the caller (one per cable). Forces in N.
+struct CatenaryWarmStart {
+  double horizontal_tension_N = 0.0;     ///< H of the previous solution (>= 0)
+  double vertical_force_bottom_N = 0.0;  ///< V of the previous solution
+  bool valid = false;                    ///< false: SolveCatenary starts from its own guess
+};
+
+/// Result of SolveCatenary. Forces in N, span frame.
+struct CatenarySolution {
+  CatenaryStatus status = CatenaryStatus::kInvalidInput;
+  double horizontal_tension_N = 0.0;     ///< H >= 0, constant along the cable
+  double vertical_force_bottom_N = 0.0;  ///< V: tension's vertical component at the bottom end
+                                         ///< (> 0 when the cable pulls the bottom end upward)
+  /// Force the cable exerts on the bottom end, (x, z) = (sign(span_x) H, V).
+  Eigen::Vector2d force_on_bottom_N = Eigen::Vector2d::Zero();
+  /// Force the cable exerts on the top end, (x, z) = (-sign(span_x) H, -(V + w L)).
+  Eigen::Vector2d force_on_top_N = Eigen::Vector2d::Zero();
+  double tension_bottom_N = 0.0;  ///< |force_on_bottom_N|
+  double tension_top_N = 0.0;     ///< |force_on_top_N|
+  int iterations = 0;             ///< Newton steps taken (0 for the closed-form cases and when the
+                                  ///< initial guess already meets the tolerance)
+  double residual_m = 0.0;        ///< |end position error| of the returned solution [m]
+                                  ///< (+inf for kInvalidInput)
+};
+
+/// Returns a human-readable message for a status (static string, never null).
+const char* ToString(CatenaryStatus s) noexcept;
+
+/// Validates params (finite, L > 0, EA > 0, w >= 0). Returns an empty string if ok, else a message
+/// naming the bad field. May allocate; not for the step loop.
+std::string ValidateCatenaryParams(const CatenaryParams& p);
+
+/// Solves for the equilibrium of the cable whose bottom end is at the origin and top end at
+/// (span_x_m, span_z_m) [m], span frame. Never throws, never allocates.
+///
+/// warm may be nullptr. If non-null and valid (finite, H > 0), it is a candidate initial guess;
+/// on kOk it is overwritten with the new solution. A warm-started solve after a small end motion
+/// (mm per step) takes 1-3 Newton steps.
+///
+/// Method: damped Newton (analytic Jacobian, line search on the convex complementary energy
+/// whose gradient is the end-position residual) from the lowest-energy of the warm start, a taut
+/// parabolic-sag guess and (cold only) the inextensible catenary. If damped Newton makes poor
+/// progress (near-vertical cables whose tension nearly vanishes somewhere), a nested solve
+/// continues (V balancing z for each H, bracketed Newton on ln x in ln H). At most 100 steps.
+///
+/// Convergence: |end position residual| <= 1e-10 * max(L, chord, 1 m, w L^2 / EA).
+/// Every finite geometry has a unique solution and is handled: slack, taut, stretched beyond L,
+/// vertical (|span_x| <= 1e-13 * the same scale is solved in closed form with H = 0, and the
+/// returned residual then includes |span_x|), level, inverted (span_z < 0), coincident ends
+/// (w > 0: the cable hangs as a loop from both ends). A weightless cable (w <= 1e-200 * EA / L,
+/// including w == 0) is a straight elastic string: tension EA (chord / L - 1) along the chord when
+/// chord > L, and zero tension (forces exactly zero, shape not determined) when chord <= L.
+/// Note: for the elastic cable T_top - T_bottom = w (span_z - (V L + w L^2 / 2) / EA), i.e. w
+/// span_z only up to w times the elastic vertical stretch.
+CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double span_z_m,
+                               CatenaryWarmStart* warm) noexcept;
+
+/// Writes the stretched shape of the solved cable at n >= 2 equally spaced unstretched arc lengths
+/// from the bottom end (index 0 = origin) to the top end (index n - 1, = (span_x, span_z) up to
+/// sol.residual_m) into out_points[0 .. n-1], span frame, x sign following span_x_m. Uses the
+/// parametric equations with sol's H and V. Does nothing if n < 2 or out_points is null; writes
+/// zeros for invalid params. The tensionless weightless string (w == 0, chord <= L) has no
+/// determined shape: all points are then written at the origin. Never throws, never allocates.
+void CatenaryShape(const CatenaryParams& p, const CatenarySolution& sol, double span_x_m, int n,
+                   Eigen::Vector2d* out_points) noexcept;
+
+}  // namespace towsim::hydro

@@ -1,0 +1,48 @@
+# Runs the towsim command as a user would and checks exit codes and messages.
+function(expect_run expected_code)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL ${expected_code})
+    message(FATAL_ERROR "expected exit ${expected_code}, got ${rc}: ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_OUT "${out}" PARENT_SCOPE)
+  set(LAST_ERR "${err}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(SCENE ${SRC}/scenes/paper_head_waves.yaml)
+
+expect_run(0 ${TOWSIM} validate ${SCENE})
+expect_run(0 ${TOWSIM} run ${SCENE} --out ${WORK}/run --set simulation.duration=5 --quiet)
+foreach(f timeseries.csv summary.json scene.yaml)
+  if(NOT EXISTS ${WORK}/run/${f})
+    message(FATAL_ERROR "run did not write ${f}")
+  endif()
+endforeach()
+
+# Bad --set: exit 2, the key named.
+expect_run(2 ${TOWSIM} run ${SCENE} --out ${WORK}/bad --set waves.height=-1)
+if(NOT LAST_ERR MATCHES "--set waves.height: must be >= 0")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+# Bad scene file: exit 2 with file:line:col.
+file(WRITE ${WORK}/bad.yaml "waves:\n  height: 0.5\n  lenght: 36\n")
+expect_run(2 ${TOWSIM} validate ${WORK}/bad.yaml)
+if(NOT LAST_ERR MATCHES "bad.yaml:3:3: waves.lenght: unknown key; did you mean 'length'")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+# Missing scene and unknown option: exit 2.
+expect_run(2 ${TOWSIM} run ${WORK}/missing.yaml --out ${WORK}/m)
+expect_run(2 ${TOWSIM} run ${SCENE})
+expect_run(2 ${TOWSIM} frobnicate)
+
+# The cable alone: JSON with the documented keys.
+expect_run(0 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length 26.5 --stiffness 10000
+           --mass-per-length 0.02 --json)
+foreach(key force_top_N force_bottom_N tension_top_N tension_bottom_N)
+  if(NOT LAST_OUT MATCHES "\"${key}\"")
+    message(FATAL_ERROR "catenary --json lacks ${key}: ${LAST_OUT}")
+  endif()
+endforeach()
+expect_run(2 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length -1 --stiffness 10000
+           --mass-per-length 0.02)

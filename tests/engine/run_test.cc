@@ -1,0 +1,132 @@
+// End-to-end runs of short scenes: the files, their columns, sensible motion, determinism.
+#include "engine/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/scene_io.h"
+
+namespace towsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("towsim_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+uint64_t Fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+SceneDef Short(double duration) {
+  SceneDef s = DefaultScene();
+  s.name = "short";
+  s.simulation.duration_s = duration;
+  s.controller.schedule = {{10.0, -15.0}};
+  return s;
+}
+
+TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
+  const fs::path dir = TempDir("files");
+  const RunResult r = RunScene(Short(20.0), {dir.string(), {}, {}});
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.rows, 201);  // t = 0 and one row per 0.1 s
+  const std::string csv = Read(dir / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header,
+            "t_s,ship_heave_m,ship_pitch_deg,wave_at_ship_m,towpoint_z_m,vehicle_x_m,vehicle_z_m,"
+            "vehicle_pitch_deg,weight_pos_m,weight_moment_Nm,vehicle_lift_N,vehicle_drag_N,"
+            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
+  const std::string summary = Read(dir / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(summary.find("\"stage_1\""), std::string::npos);
+  // The scene as run loads back to the same scene.
+  const SceneDef back = LoadSceneFile((dir / "scene.yaml").string());
+  EXPECT_EQ(SceneToYaml(back), SceneToYaml(Short(20.0)));
+}
+
+TEST(Run, MotionIsPhysicallySensible) {
+  // 60 s of the reference scene without control: the ship heaves with the encounter period
+  // (λ/(c + U) = 3.576 s) about its calm draft, the vehicle hangs behind and well below the
+  // towing point on a nearly taut cable.
+  SceneDef s = Short(60.0);
+  s.controller.enabled = false;
+  Simulation sim(s);
+  std::vector<double> t, heave;
+  Sample last;
+  for (int i = 0; i < 6000; ++i) {
+    ASSERT_TRUE(sim.Step().ok);
+    last = sim.CurrentSample();
+    if (last.t_s >= 20.0) {
+      t.push_back(last.t_s);
+      heave.push_back(last.ship_heave_m);
+    }
+  }
+  double up = 0, first = 0, lastc = 0;
+  int n = 0;
+  for (size_t i = 1; i < heave.size(); ++i) {
+    if (heave[i - 1] < 0 && heave[i] >= 0) {
+      up = t[i];
+      if (n == 0) first = up;
+      lastc = up;
+      ++n;
+    }
+  }
+  ASSERT_GE(n, 5);
+  // Period from up-crossings of zero at 0.01 s sampling: within 0.02 s of the encounter period.
+  EXPECT_NEAR((lastc - first) / (n - 1), 3.576, 0.02);
+  EXPECT_LT(last.vehicle_x_m, -10.0);
+  EXPECT_LT(last.vehicle_z_m, -10.0);
+  EXPECT_GT(last.vehicle_z_m, -26.5);
+  const double chord = std::hypot(last.vehicle_x_m, last.vehicle_z_m - last.towpoint_z_m);
+  EXPECT_GT(chord, 0.95 * 26.5);
+  EXPECT_GT(last.tension_towpoint_N, last.tension_vehicle_N);  // the cable's weight
+}
+
+TEST(Run, SameSceneSameBytes) {
+  const fs::path a = TempDir("det_a"), b = TempDir("det_b");
+  ASSERT_TRUE(RunScene(Short(12.0), {a.string(), {}, {}}).completed);
+  ASSERT_TRUE(RunScene(Short(12.0), {b.string(), {}, {}}).completed);
+  const std::string csv = Read(a / "timeseries.csv");
+  EXPECT_EQ(csv, Read(b / "timeseries.csv"));
+  EXPECT_EQ(Read(a / "summary.json"), Read(b / "summary.json"));
+  // Pinned hash of the reference short run. It changes whenever the physics or the output
+  // format changes on purpose: then update it in the same commit and say why.
+  EXPECT_EQ(Fnv1a(csv), 0xcdaadf77f68420f9ull) << std::hex << "hash is 0x" << Fnv1a(csv);
+}
+
+TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
+  const fs::path dir = TempDir("stop");
+  int polls = 0;
+  const RunResult r = RunScene(Short(20.0), {dir.string(), {}, [&] { return ++polls > 500; }});
+  EXPECT_FALSE(r.completed);
+  const std::string csv = Read(dir / "timeseries.csv");
+  EXPECT_EQ(csv.back(), '\n');
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1 + 50);  // header, t = 0, 5 s
+  EXPECT_NE(Read(dir / "summary.json").find("\"complete\": false"), std::string::npos);
+}
+
+TEST(Run, UnwritableOutputIsReported) {
+  EXPECT_THROW(RunScene(Short(1.0), {"/proc/towsim_cannot_write_here", {}, {}}),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace towsim

@@ -1,0 +1,117 @@
+// Scene loading: every error names the file, line, column and key; round trips are exact.
+#include "engine/scene_io.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace towsim {
+namespace {
+
+std::string ErrorOf(const std::string& yaml, const std::vector<Override>& o = {}) {
+  try {
+    LoadSceneFromString(yaml, "t.yaml", o);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneIo, EmptySceneGivesDefaults) {
+  const SceneDef s = LoadSceneFromString("", "t.yaml");
+  EXPECT_DOUBLE_EQ(s.simulation.dt_s, DefaultScene().simulation.dt_s);
+  EXPECT_EQ(s.controller.schedule.size(), 3u);
+}
+
+TEST(SceneIo, ReadsValuesAndDegrees) {
+  const SceneDef s = LoadSceneFromString(
+      "waves: {height: 1.5, phase_deg: 90}\n"
+      "controller:\n  schedule: [{t: 5, z: -3}]\n",
+      "t.yaml");
+  EXPECT_DOUBLE_EQ(s.waves.height_m, 1.5);
+  EXPECT_NEAR(s.waves.phase_rad, M_PI / 2, 1e-15);
+  ASSERT_EQ(s.controller.schedule.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.controller.schedule[0].z_m, -3.0);
+}
+
+TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
+  EXPECT_EQ(ErrorOf("vehicle:\n  mass_in_air: -3\n"),
+            "t.yaml:2:16: vehicle.mass_in_air: must be > 0, got -3");
+  EXPECT_EQ(ErrorOf("waves:\n  hieght: 1\n"),
+            "t.yaml:2:3: waves.hieght: unknown key; did you mean 'height'?");
+  EXPECT_EQ(ErrorOf("waves:\n  height: .nan\n"), "t.yaml:2:11: waves.height: must be a number, got NaN");
+  EXPECT_EQ(ErrorOf("waves:\n  height: .inf\n"), "t.yaml:2:11: waves.height: must be finite, got .inf");
+  EXPECT_EQ(ErrorOf("waves:\n  height: abc\n"),
+            "t.yaml:2:11: waves.height: must be a number, got 'abc'");
+  EXPECT_EQ(ErrorOf("ship:\n  hull: {shape: sphere}\n"),
+            "t.yaml:2:17: ship.hull.shape: must be one of box, ellipsoid, got 'sphere'");
+  EXPECT_EQ(ErrorOf("controller:\n  schedule: [{t: 5, z: 1}, {t: 2, z: 1}]\n"),
+            "t.yaml:2:13: controller.schedule: times must increase");
+  EXPECT_EQ(ErrorOf("simulation: {dt: 0.01, output_interval: 0.015}\n"),
+            "t.yaml:1:41: simulation.output_interval: must be a whole multiple of simulation.dt");
+  EXPECT_NE(ErrorOf("waves: [1, 2\n").find("t.yaml:"), std::string::npos);
+  EXPECT_NE(ErrorOf("waves: [1, 2\n").find("invalid YAML"), std::string::npos);
+}
+
+TEST(SceneIo, OverridesAreCheckedAndNamed) {
+  const SceneDef s = LoadSceneFromString("", "t.yaml", {ParseOverride("waves.height=1.0")});
+  EXPECT_DOUBLE_EQ(s.waves.height_m, 1.0);
+  const SceneDef s2 = LoadSceneFromString(
+      "", "t.yaml", {ParseOverride("controller.schedule=[{t: 100, z: -16}]")});
+  ASSERT_EQ(s2.controller.schedule.size(), 1u);
+  EXPECT_DOUBLE_EQ(s2.controller.schedule[0].z_m, -16.0);
+  // List elements are addressed by index when the file has the list.
+  const std::string with_list = "vehicle:\n  hull:\n    surfaces: [{area: 1, span: 1}, {area: 2, span: 1}]\n";
+  const SceneDef s3 =
+      LoadSceneFromString(with_list, "t.yaml", {ParseOverride("vehicle.hull.surfaces[1].area=0.5")});
+  EXPECT_DOUBLE_EQ(s3.vehicle.hull.surfaces[1].area_m2, 0.5);
+  EXPECT_EQ(ErrorOf(with_list, {ParseOverride("vehicle.hull.surfaces[7].area=1")}),
+            "--set vehicle.hull.surfaces[7].area: index 7 is out of range for 'surfaces'");
+  EXPECT_EQ(ErrorOf("", {ParseOverride("vehicle.hull.surfaces[0].area=1")}),
+            "--set vehicle.hull.surfaces[0].area: 'surfaces' has no list to index");
+  EXPECT_EQ(ErrorOf("", {ParseOverride("waves.height=-1")}), "--set waves.height: must be >= 0, got -1");
+  EXPECT_EQ(ErrorOf("", {ParseOverride("waves.hight=1")}),
+            "--set waves.hight: unknown key; did you mean 'height'?");
+  EXPECT_THROW(ParseOverride("waves.height"), SceneError);
+}
+
+TEST(SceneIo, SceneAsRunRoundTrips) {
+  SceneDef s = DefaultScene();
+  s.waves.height_m = 0.123456789012345;
+  s.water.depth_m = 30.0;
+  const std::string yaml = SceneToYaml(s);
+  const SceneDef back = LoadSceneFromString(yaml, "as_run.yaml");
+  EXPECT_EQ(SceneToYaml(back), yaml);
+  EXPECT_EQ(back.waves.height_m, s.waves.height_m);
+  // Deep water is written as .inf and read back.
+  EXPECT_TRUE(std::isinf(LoadSceneFromString(SceneToYaml(DefaultScene()), "x").water.depth_m));
+}
+
+TEST(SceneIo, ReferenceSceneLoadsAndEqualsDefaults) {
+  // The committed reference scene spells out the defaults: both must describe the same scene.
+  SceneDef file = LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  SceneDef def = DefaultScene();
+  file.name = def.name;
+  EXPECT_EQ(SceneToYaml(file), SceneToYaml(def));
+}
+
+TEST(SceneIo, MissingFileIsNamed) {
+  try {
+    LoadSceneFile("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.yaml: cannot open scene file");
+  }
+}
+
+TEST(SceneIo, KeyReferenceListsEveryKey) {
+  const std::string md = SceneKeysMarkdown();
+  for (const char* key : {"simulation.duration", "simulation.dt", "waves.height", "waves.length",
+                          "ship.speed", "controller.enabled", "controller.kp", "controller.ki",
+                          "controller.kd", "controller.period", "controller.schedule"}) {
+    EXPECT_NE(md.find(std::string("`") + key + "`"), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace towsim

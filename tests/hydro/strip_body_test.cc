@@ -1,0 +1,151 @@
+// The strip model against closed-form hydrostatics, Froude–Krylov and drag.
+#include "hydro/strip_body.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace towsim::hydro {
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.80665;
+
+StripBodyDef Box(double L, double B, double D, int strips) {
+  StripBodyDef d;
+  d.shape = HullShape::kBox;
+  d.length_m = L;
+  d.beam_m = B;
+  d.height_m = D;
+  d.strips = strips;
+  d.crossflow_drag_coefficient = 0.0;
+  d.radiation_damping = false;
+  d.diffraction_inertia = false;
+  return d;
+}
+
+TEST(StripBody, BoxFloatsAtArchimedesDraft) {
+  // Draft T = m/(ρ L B); the body origin at the hull centre sits D/2 − T above the water.
+  const StripBody box = StripBody::Create(Box(9.0, 2.0, 2.09, 36));
+  const double m = 3867.97;
+  const double T = m / (kRho * 9.0 * 2.0);
+  EXPECT_NEAR(box.FloatingHeave(m, kRho), 2.09 / 2 - T, 1e-9);
+  EXPECT_THROW(box.FloatingHeave(1e6, kRho), std::invalid_argument);
+}
+
+TEST(StripBody, EllipsoidVolumeIsExact) {
+  // The strips carry the mean section area over their length: Σ = (4/3) π a b c exactly.
+  StripBodyDef d = Box(2.0, 0.4, 0.3, 7);
+  d.shape = HullShape::kEllipsoid;
+  EXPECT_NEAR(StripBody::Create(d).Volume(), 4.0 / 3.0 * kPi * 1.0 * 0.2 * 0.15, 1e-12);
+}
+
+TEST(StripBody, FroudeKrylovOnABoxMatchesClosedForm) {
+  // A restrained box (L, B, draft T) in a wave of small amplitude ζ: the linear FK heave force
+  // is ρ g B ζ e^{−kT} L sin σ/σ cos(ωt) with σ = kL/2, and the pitch moment of the bottom
+  // pressure 2 ρ g B ζ e^{−kT} (sin σ − σ cos σ)/k² · sin(ωt) (signs for η = ζ cos(kx + ωt)).
+  // The body origin is put at the immersed centroid's height (−T/2), where the strips' horizontal
+  // Froude–Krylov forces act, so they add no moment and the closed form applies as it stands.
+  const double L = 10.0, B = 2.0, D = 2.0, T = 0.5, zeta = 1e-3;
+  for (double lambda : {40.0, 20.0, 10.0}) {
+    RegularWaveSettings ws;
+    ws.height_m = 2 * zeta;
+    ws.length_m = lambda;
+    const RegularWave w = RegularWave::Create(ws);
+    const double k = w.wave_number_radpm(), sigma = k * L / 2;
+    StripBodyDef def = Box(L, B, D, 400);
+    def.hull_center_B = {0.0, D / 2 - T / 2};
+    const StripBody box = StripBody::Create(def);
+    PlanarState s;
+    s.position_W = {0.0, -T / 2};
+    const double buoyancy = kRho * kG * L * B * T;
+    const double heave_amp = kRho * kG * B * zeta * std::exp(-k * T) * L * std::sin(sigma) / sigma;
+    const double pitch_amp = 2 * kRho * kG * B * zeta * std::exp(-k * T) *
+                             (std::sin(sigma) - sigma * std::cos(sigma)) / (k * k);
+    for (double t : {0.0, 0.4, 1.1}) {
+      const double ph = w.frequency_radps() * t;
+      const StripForces f = box.Forces(s, w, t);
+      // Tolerances: the model is nonlinear in ζ (O(kζ) ~ 1e-3 relative) and midpoint strips
+      // integrate the cosine with O((k dx)²/24) ~ 1e-5 relative error; 1 % of the amplitude
+      // covers both with margin.
+      EXPECT_NEAR(f.pressure_force_W.y() - buoyancy, heave_amp * std::cos(ph),
+                  0.01 * kRho * kG * B * zeta * L)
+          << "lambda " << lambda << " t " << t;
+      // Nose-up moment: for η = ζ cos(kx + ωt) the bow (x > 0) sees the crest after ωt = −kx.
+      EXPECT_NEAR(f.total.moment_Nm, -pitch_amp * std::sin(ph),
+                  0.01 * kRho * kG * B * zeta * L * L / 4)
+          << "lambda " << lambda << " t " << t;
+    }
+    if (lambda == 10.0) {
+      // Wavelength equal to the length: the linear heave force vanishes; what is left is the
+      // model's second-order (kζ ≈ 6e-4) part, below 1e-3 of the force scale ρ g B ζ L.
+      EXPECT_NEAR(box.Forces(s, w, 0.3).pressure_force_W.y() - buoyancy, 0.0,
+                  1e-3 * kRho * kG * B * zeta * L);
+    }
+  }
+}
+
+TEST(StripBody, SubmergedBodyBuoyancyIsArchimedes) {
+  // A fully submerged ellipsoid in calm water: F = ρ g V up, no moment about its centre.
+  StripBodyDef d = Box(2.0, 0.4, 0.4, 20);
+  d.shape = HullShape::kEllipsoid;
+  const StripBody b = StripBody::Create(d);
+  PlanarState s;
+  s.position_W = {0.0, -10.0};
+  const StripForces f = b.Forces(s, RegularWave::Calm(kRho, kG), 0.0);
+  EXPECT_NEAR(f.pressure_force_W.y(), kRho * kG * b.Volume(), 1e-9);
+  EXPECT_NEAR(f.pressure_force_W.x(), 0.0, 1e-9);
+  EXPECT_NEAR(f.total.moment_Nm, 0.0, 1e-9);
+}
+
+TEST(StripBody, CrossflowAndAxialDrag) {
+  // Submerged box sinking at w: F = ½ ρ C_D B L w² upward. Moving ahead at U: ½ ρ C_D A U² aft.
+  StripBodyDef d = Box(4.0, 1.0, 0.5, 10);
+  d.crossflow_drag_coefficient = 1.2;
+  d.axial_drag_coefficient = 0.8;
+  d.axial_reference_area_m2 = 0.3;
+  const StripBody b = StripBody::Create(d);
+  PlanarState s;
+  s.position_W = {0.0, -20.0};
+  s.velocity_W = {0.0, -0.5};
+  const RegularWave calm = RegularWave::Calm(kRho, kG);
+  EXPECT_NEAR(b.Forces(s, calm, 0.0).dynamic_force_W.y(), 0.5 * kRho * 1.2 * 1.0 * 4.0 * 0.25,
+              1e-9);
+  s.velocity_W = {2.0, 0.0};
+  EXPECT_NEAR(b.Forces(s, calm, 0.0).dynamic_force_W.x(), -0.5 * kRho * 0.8 * 0.3 * 4.0, 1e-9);
+}
+
+TEST(StripBody, AddedMassOfSubmergedSpheroidByStrips) {
+  // Strip theory gives each circular section ρ π r², so A33 = ρ V and A55 = ρ Σ A(x) x² dx; for
+  // a spheroid of semi-axes a, r that is ρ V a²/5 (second moment of the volume along x).
+  StripBodyDef d = Box(2.0, 0.5, 0.5, 400);
+  d.shape = HullShape::kEllipsoid;
+  const StripBody b = StripBody::Create(d);
+  PlanarState s;
+  s.position_W = {0.0, -10.0};
+  const AddedMass a = b.AddedMassAt(s, kRho);
+  const double V = b.Volume();
+  EXPECT_NEAR(a.a33_kg, kRho * V, 1e-3 * kRho * V);  // midpoint areas vs mean areas: O(dx²)
+  EXPECT_NEAR(a.a55_kgm2, kRho * V * 1.0 / 5.0, 1e-3 * kRho * V / 5.0);
+  EXPECT_NEAR(a.a35_kgm, 0.0, 1e-9);
+}
+
+TEST(StripBody, PlateAddedMassLimits) {
+  // Long plate: the 2-D value ρ π c²/4 per unit span; slender plate: ρ π b² c/4.
+  const double c = 0.5;
+  EXPECT_NEAR(PlateAddedMass(c * 1000.0, 1000.0, kRho) / 1000.0, kRho * kPi * c * c / 4, 1e-3);
+  const double b = 0.01;
+  EXPECT_NEAR(PlateAddedMass(b * c, b, kRho), kRho * kPi * b * b * c / 4, 1e-4 * kRho * b * b);
+}
+
+TEST(StripBody, RejectsBadDefinitions) {
+  StripBodyDef d = Box(0.0, 1.0, 1.0, 10);
+  EXPECT_THROW(StripBody::Create(d), std::invalid_argument);
+  d = Box(1.0, 1.0, 1.0, 1);
+  EXPECT_THROW(StripBody::Create(d), std::invalid_argument);
+  d = Box(1.0, 1.0, 1.0, 10);
+  d.surfaces.push_back({});
+  EXPECT_THROW(StripBody::Create(d), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace towsim::hydro
