@@ -10,8 +10,8 @@ namespace {
 // Internally all forces are divided by EA (so EA = 1) and lengths stay in metres; w is then
 // the weight per length over EA [1/m]. This keeps every quantity O(strain) whatever the units.
 
-constexpr double kRelTol = 1e-10;            // converged: |residual| <= kRelTol * position scale
-constexpr int kMaxNewtonIterations = 100;    // damped Newton plus nested outer steps
+constexpr double kRelTol = 1e-10;          // converged: |residual| <= kRelTol * position scale
+constexpr int kMaxNewtonIterations = 100;  // damped Newton plus nested outer steps
 constexpr int kMaxBacktracks = 40;
 constexpr int kMaxBadSteps = 3;              // poor damped Newton steps before the nested solve
 constexpr double kArmijo = 1e-4;             // sufficient-decrease constant of the line search
@@ -229,8 +229,8 @@ void ConsiderGuess(const Problem& pb, double h, double v, Guess* best) {
 // is the Jacobian); H decreases along H exp(α dH / H) so it stays > 0. Stops after max_steps
 // steps, after max_bad_steps steps that were damped (α < 1) or reduced the residual less than
 // twofold, or when the line search stalls; *h_io, *v_io, *e_io are then the best iterate.
-int DampedNewton(const Problem& pb, double tol, int max_steps, int max_bad_steps,
-                 const Eval* start, double* h_io, double* v_io, Eval* e_io, bool* converged) {
+int DampedNewton(const Problem& pb, double tol, int max_steps, int max_bad_steps, const Eval* start,
+                 double* h_io, double* v_io, Eval* e_io, bool* converged) {
   double h = *h_io;
   double v = *v_io;
   Eval cur;
@@ -244,8 +244,7 @@ int DampedNewton(const Problem& pb, double tol, int max_steps, int max_bad_steps
   double best_h = h, best_v = v;
   int iterations = 0;
   int bad_steps = 0;
-  while (!*converged && iterations < max_steps && bad_steps < max_bad_steps &&
-         FiniteEval(cur)) {
+  while (!*converged && iterations < max_steps && bad_steps < max_bad_steps && FiniteEval(cur)) {
     // Newton direction d = -J^{-1} F (2x2 symmetric).
     const double dh = (-cur.fx * cur.j22 + cur.fz * cur.j12) / cur.det;
     const double dv = (-cur.fz * cur.j11 + cur.fx * cur.j12) / cur.det;
@@ -329,8 +328,8 @@ void SolveForV(const Problem& pb, double h, double tol_z, double* v_io, Eval* e)
 // Nested solve, robust where Ψ is far from quadratic (near-vertical cables whose tension nearly
 // vanishes somewhere): V(H) balances z for each H, and ln x(H, V(H)) = ln X, which is increasing
 // in ln H (derivative H det J / (J22 x) > 0), is solved by bracketed Newton in ln H.
-int NestedSolve(const Problem& pb, double tol, int max_steps, double* h_io, double* v_io,
-                Eval* e, bool* converged) {
+int NestedSolve(const Problem& pb, double tol, int max_steps, double* h_io, double* v_io, Eval* e,
+                bool* converged) {
   double h = *h_io;
   double v = *v_io;
   const double tol_z = 1e-3 * tol;
@@ -374,8 +373,8 @@ int NestedSolve(const Problem& pb, double tol, int max_steps, double* h_io, doub
 int Solve(const Problem& pb, double tol, const Eval* start, double* h_io, double* v_io,
           double* res_out, bool* converged) {
   Eval e;
-  int iterations = DampedNewton(pb, tol, kMaxNewtonIterations, kMaxBadSteps, start, h_io, v_io,
-                                &e, converged);
+  int iterations =
+      DampedNewton(pb, tol, kMaxNewtonIterations, kMaxBadSteps, start, h_io, v_io, &e, converged);
   if (!*converged) {
     double h = *h_io, v = *v_io;
     Eval en;
@@ -387,8 +386,8 @@ int Solve(const Problem& pb, double tol, const Eval* start, double* h_io, double
     }
   }
   if (!*converged && iterations < kMaxNewtonIterations) {
-    iterations += DampedNewton(pb, tol, kMaxNewtonIterations - iterations, kMaxNewtonIterations,
-                               &e, h_io, v_io, &e, converged);
+    iterations += DampedNewton(pb, tol, kMaxNewtonIterations - iterations, kMaxNewtonIterations, &e,
+                               h_io, v_io, &e, converged);
   }
   *res_out = e.res;
   return iterations;
@@ -414,8 +413,7 @@ bool ParamsValid(const CatenaryParams& p) {
 }
 
 // Writes forces and tensions (physical units) for scaled H, V into sol.
-void FillForces(const CatenaryParams& p, double sign_x, double h, double v,
-                CatenarySolution* sol) {
+void FillForces(const CatenaryParams& p, double sign_x, double h, double v, CatenarySolution* sol) {
   const double ea = p.axial_stiffness_N;
   const double big_h = h * ea;
   const double big_v = v * ea;
@@ -477,8 +475,7 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
   const double sign_x = span_x_m < 0.0 ? -1.0 : 1.0;
   // Position scale: L, chord, 1 m, and the self-weight stretch w L^2 / EA (which only matters for
   // absurdly soft or heavy cables, whose end position is a difference of terms that large).
-  const double tol =
-      kRelTol * std::max({pb.length, pb.chord, 1.0, pb.w * pb.length * pb.length});
+  const double tol = kRelTol * std::max({pb.length, pb.chord, 1.0, pb.w * pb.length * pb.length});
 
   double h = 0.0;
   double v = 0.0;

@@ -26,3 +26,7 @@ gtest_discover_tests(towsim_engine_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
+
+if(TOWSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -46,3 +46,11 @@ foreach(key force_top_N force_bottom_N tension_top_N tension_bottom_N)
 endforeach()
 expect_run(2 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length -1 --stiffness 10000
            --mass-per-length 0.02)
+
+# docs/scene-keys.md is `towsim keys` with a title: the two must not drift apart.
+expect_run(0 ${TOWSIM} keys)
+file(READ ${SRC}/docs/scene-keys.md doc)
+string(FIND "${doc}" "${LAST_OUT}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "docs/scene-keys.md is out of date: run towsim keys > docs/scene-keys.md (keep the title)")
+endif()

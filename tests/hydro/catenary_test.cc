@@ -101,13 +101,14 @@ double Bisect(F f, double lo, double hi) {
 
 // Inextensible limit, level ends. Expected from the classic catenary z = a cosh(x/a): the
 // parameter a solves L = 2 a sinh(X / 2a) (bisection here), H = w a, sag = a (cosh(X/2a) - 1).
-// EA = 1e14 N makes the strain ~1e-13, so the elastic correction to H is far below the 1e-9
-// tolerance (which itself is ~10x the solver's 1e-10 position tolerance mapped to H).
+// EA = 1e14 N makes the strain ~1e-13, so the elastic correction to H is negligible. Tolerance
+// 1e-9 relative: the solver's guaranteed position residual 3e-9 m times the sensitivity
+// dH/dX ~ 0.12 H per m is 3.5e-10 H.
 TEST(CatenaryTest, InextensibleLimitLevelEnds) {
   const double len = 30.0, span = 20.0, w = 2.0;
   const CatenaryParams p = Params(len, 1e14, w);
-  const double a = Bisect([&](double aa) { return 2.0 * aa * std::sinh(span / (2.0 * aa)) - len; },
-                          0.5, 1e4);
+  const double a =
+      Bisect([&](double aa) { return 2.0 * aa * std::sinh(span / (2.0 * aa)) - len; }, 0.5, 1e4);
   const double sag = a * (std::cosh(span / (2.0 * a)) - 1.0);
 
   const CatenarySolution sol = SolveCatenary(p, span, 0.0, nullptr);
@@ -125,6 +126,7 @@ TEST(CatenaryTest, InextensibleLimitLevelEnds) {
 
 // Inextensible limit, inclined ends. Expected from the catenary through two points:
 // sqrt(L^2 - Z^2) = 2 a sinh(X / 2a), H = w a, and V_top + V_bottom = w Z / tanh(X / 2a).
+// Tolerance 1e-9 relative as above (residual 5e-9 m, dH/dX ~ 0.08 H per m: 4e-10 H).
 TEST(CatenaryTest, InextensibleLimitInclinedEnds) {
   const double len = 50.0, x = 30.0, z = 25.0, w = 7.0;
   const CatenaryParams p = Params(len, 1e15, w);
@@ -139,9 +141,9 @@ TEST(CatenaryTest, InextensibleLimitInclinedEnds) {
 }
 
 // Straight elastic spring: for w = 0 (and w = 1e-12 N/m, whose weight 2.7e-11 N is 1e-14 of the
-// tension) the tension is EA (chord/L - 1) along the chord. Tolerance 1e-9 relative: the exact
-// answer is reached to rounding (w = 0 is closed form; w = 1e-12 converges to 1e-10 m, i.e. a
-// tension error of EA/L * 1e-10 m ~ 1e-6 N on 1060 N).
+// tension) the tension is EA (chord/L - 1) = 1060 N along the chord. Tolerance 1e-7 relative:
+// w = 0 is closed form (exact to rounding); for w = 1e-12 the guaranteed position residual
+// 1e-10 * 26.6 m maps through the axial stiffness EA/L = 1e4 N/m to <= 2.7e-5 N = 2.5e-8 T.
 TEST(CatenaryTest, StraightElasticSpring) {
   for (double w : {0.0, 1e-12}) {
     for (double sign : {1.0, -1.0}) {
@@ -151,13 +153,13 @@ TEST(CatenaryTest, StraightElasticSpring) {
       const double t_expected = 265000.0 * (chord / 26.5 - 1.0);
       const CatenarySolution sol = SolveCatenary(p, chord * dir_x, chord * dir_z, nullptr);
       ASSERT_EQ(sol.status, CatenaryStatus::kOk) << "w=" << w;
-      EXPECT_NEAR(sol.tension_bottom_N, t_expected, 1e-9 * t_expected);
-      EXPECT_NEAR(sol.tension_top_N, t_expected, 1e-9 * t_expected);
+      EXPECT_NEAR(sol.tension_bottom_N, t_expected, 1e-7 * t_expected);
+      EXPECT_NEAR(sol.tension_top_N, t_expected, 1e-7 * t_expected);
       // Pulls the bottom end toward the top end along the chord, and vice versa.
-      EXPECT_NEAR(sol.force_on_bottom_N.x(), t_expected * dir_x, 1e-9 * t_expected);
-      EXPECT_NEAR(sol.force_on_bottom_N.y(), t_expected * dir_z, 1e-9 * t_expected);
-      EXPECT_NEAR(sol.force_on_top_N.x(), -t_expected * dir_x, 1e-9 * t_expected);
-      EXPECT_NEAR(sol.force_on_top_N.y(), -t_expected * dir_z, 1e-9 * t_expected);
+      EXPECT_NEAR(sol.force_on_bottom_N.x(), t_expected * dir_x, 1e-7 * t_expected);
+      EXPECT_NEAR(sol.force_on_bottom_N.y(), t_expected * dir_z, 1e-7 * t_expected);
+      EXPECT_NEAR(sol.force_on_top_N.x(), -t_expected * dir_x, 1e-7 * t_expected);
+      EXPECT_NEAR(sol.force_on_top_N.y(), -t_expected * dir_z, 1e-7 * t_expected);
     }
   }
 }
@@ -220,8 +222,8 @@ TEST(CatenaryTest, ShootingCheckAllRegimes) {
     ASSERT_EQ(sol.status, CatenaryStatus::kOk) << ToString(sol.status);
     ASSERT_TRUE(AllFinite(sol));
     EXPECT_LE(sol.residual_m, SolverTol(c.p, c.x, c.z));
-    const Eigen::Vector2d end = ShootEnd(c.p, sol.horizontal_tension_N,
-                                         sol.vertical_force_bottom_N, c.x < 0.0 ? -1.0 : 1.0);
+    const Eigen::Vector2d end = ShootEnd(c.p, sol.horizontal_tension_N, sol.vertical_force_bottom_N,
+                                         c.x < 0.0 ? -1.0 : 1.0);
     const double scale = std::max(c.p.unstretched_length_m, std::hypot(c.x, c.z));
     EXPECT_NEAR(end.x(), c.x, 1e-6 * scale);
     EXPECT_NEAR(end.y(), c.z, 1e-6 * scale);
@@ -290,17 +292,25 @@ TEST(CatenaryTest, ReferenceConfigSweep) {
     if (i == 0) first = sol;
     if (i == 300) last = sol;
   }
-  // Slack end of the sweep: of the order of 8 N (brief); wide band as an order-of-magnitude check.
-  EXPECT_GT(first.tension_top_N, 4.0);
-  EXPECT_LT(first.tension_top_N, 16.0);
+  // Slack end of the sweep (top tension ~8 N): close to the inextensible catenary through the
+  // ends, H = w a with sqrt(L^2 - Z^2) = 2 a sinh(X / 2a). The elastic stretch T L / EA ~ 1 mm
+  // against a slack of L - chord = 0.53 m lowers H by O(0.1 %) (0.06 % here); 1 % is the bound.
+  const double x0 = 0.98 * len * cx, z0 = 0.98 * len * cz;
+  const double a = Bisect(
+      [&](double aa) {
+        return 2.0 * aa * std::sinh(x0 / (2.0 * aa)) - std::sqrt(len * len - z0 * z0);
+      },
+      0.01, 1e6);
+  EXPECT_NEAR(first.horizontal_tension_N, w * a, 0.01 * w * a);
+  EXPECT_NEAR(first.tension_top_N, 8.0, 0.5);  // the brief's "~8 N"
   const double t_spring = ea * 0.01;
   EXPECT_NEAR(last.tension_top_N, t_spring, 1e-3 * t_spring);
 }
 
 // Warm start: after a 1 mm move of the top end, the warm-started solve takes <= 3 Newton steps
 // and agrees with a cold solve of the moved geometry. Both are converged to 1e-10 * 26.5 m in
-// position; with end stiffness <= EA/L = 1e4 N/m this bounds the force difference by ~1e-5 N,
-// hence 1e-7 relative + 1e-5 N.
+// position; the end stiffness J^-1 is at most EA/L = 1e4 N/m, which bounds the force difference
+// by 2 * 2.65e-9 m * 1e4 N/m = 5.3e-5 N, hence 1e-4 N.
 TEST(CatenaryTest, WarmStartAfterSmallMove) {
   const CatenaryParams p = ReferenceParams();
   const double len = p.unstretched_length_m;
@@ -326,10 +336,8 @@ TEST(CatenaryTest, WarmStartAfterSmallMove) {
       ASSERT_EQ(hot.status, CatenaryStatus::kOk);
       ASSERT_EQ(cold.status, CatenaryStatus::kOk);
       EXPECT_LE(hot.iterations, 3);
-      EXPECT_NEAR(hot.horizontal_tension_N, cold.horizontal_tension_N,
-                  1e-7 * cold.horizontal_tension_N + 1e-5);
-      EXPECT_NEAR(hot.vertical_force_bottom_N, cold.vertical_force_bottom_N,
-                  1e-7 * cold.tension_bottom_N + 1e-5);
+      EXPECT_NEAR(hot.horizontal_tension_N, cold.horizontal_tension_N, 1e-4);
+      EXPECT_NEAR(hot.vertical_force_bottom_N, cold.vertical_force_bottom_N, 1e-4);
       EXPECT_EQ(warm.horizontal_tension_N, hot.horizontal_tension_N);
     }
   }
@@ -579,7 +587,8 @@ TEST(CatenaryTest, InvalidInput) {
   EXPECT_STRNE(ToString(CatenaryStatus::kOk), ToString(CatenaryStatus::kMaxIterations));
 }
 
-// A garbage warm start (wrong by orders of magnitude) must still converge, just slower.
+// A garbage warm start (wrong by orders of magnitude) must still converge to the cold answer
+// (force difference bound 1e-4 N as in WarmStartAfterSmallMove).
 TEST(CatenaryTest, BadWarmStartStillConverges) {
   const CatenaryParams p = ReferenceParams();
   for (double h0 : {1e-12, 1e-3, 1e3, 1e9}) {
@@ -588,8 +597,8 @@ TEST(CatenaryTest, BadWarmStartStillConverges) {
       const CatenarySolution hot = SolveCatenary(p, 20.0, 16.0, &warm);
       const CatenarySolution cold = SolveCatenary(p, 20.0, 16.0, nullptr);
       ASSERT_EQ(hot.status, CatenaryStatus::kOk) << h0 << " " << v0;
-      EXPECT_NEAR(hot.horizontal_tension_N, cold.horizontal_tension_N,
-                  1e-7 * cold.horizontal_tension_N + 1e-5);
+      EXPECT_NEAR(hot.horizontal_tension_N, cold.horizontal_tension_N, 1e-4);
+      EXPECT_NEAR(hot.vertical_force_bottom_N, cold.vertical_force_bottom_N, 1e-4);
     }
   }
 }
