@@ -173,7 +173,10 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
                                                       &std::fclose);
   if (!csv) throw std::runtime_error(csv_path.string() + ": cannot write");
   std::string header;
-  for (const std::string& c : TimeseriesColumns()) header += (header.empty() ? "" : ",") + c;
+  for (const std::string& c : TimeseriesColumns()) {
+    if (!header.empty()) header += ',';
+    header += c;
+  }
   std::fprintf(csv.get(), "%s\n", header.c_str());
 
   std::vector<Sample> samples;
@@ -188,7 +191,9 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
                      s.weight_moment_Nm, s.vehicle_lift_N, s.vehicle_drag_N,
                      s.tension_towpoint_N, s.tension_vehicle_N, s.target_z_m,
                      s.weight_command_mps}) {
-      row += (row.empty() ? "" : ",") + Num(v);
+      // Appended in two steps: g++ 12 warns (-Wrestrict, a false positive) on "," + string.
+      if (!row.empty()) row += ',';
+      row += Num(v);
     }
     std::fprintf(csv.get(), "%s\n", row.c_str());
     samples.push_back(s);

@@ -154,7 +154,8 @@ class Reader {
         x = value;
         return;
       }
-      names += (names.empty() ? "" : ", ") + std::string(name);
+      if (!names.empty()) names += ", ";
+      names += name;
     }
     Fail(n, Path(key), "must be one of " + names + ", got '" + (n.IsScalar() ? n.Scalar() : "?") +
                            "'");
