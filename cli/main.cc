@@ -1,13 +1,13 @@
 // The `towsim` command: run and validate scenes, and solve the cable alone.
 // Exit codes (docs/errors.md): 0 success, 2 bad input (scene, --set or command line),
 // 3 the run stopped on numerical trouble, 4 output cannot be written, 130 interrupted.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "engine/runner.h"
 #include "engine/scene_io.h"
@@ -37,9 +37,8 @@ std::function<void(double, double)> MakeProgress() {
     const double f = T > 0 ? t / T : 1.0;
     if (tty) {
       const int width = 40, filled = static_cast<int>(f * width + 0.5);
-      std::fprintf(stderr, "\r[%s%s] %5.1f%%  t = %.1f / %.1f s",
-                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
-                   f * 100, t, T);
+      std::fprintf(stderr, "\r[%s%s] %5.1f%%  t = %.1f / %.1f s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, ' ').c_str(), f * 100, t, T);
       if (f >= 1.0) std::fprintf(stderr, "\n");
     } else {
       const int decile = static_cast<int>(f * 10 + 1e-9);
@@ -115,15 +114,17 @@ int CatenaryCommand(double span_x, double span_z, double length, double stiffnes
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"towsim: simulator of underwater towed systems (ship, cable, depth-controlled "
-               "vehicle) in waves"};
+  CLI::App app{
+      "towsim: simulator of underwater towed systems (ship, cable, depth-controlled "
+      "vehicle) in waves"};
   app.require_subcommand(1);
 
   std::string scene_path, out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
-  CLI::App* run = app.add_subcommand("run", "run a scene and write timeseries.csv, summary.json, "
-                                            "scene.yaml");
+  CLI::App* run = app.add_subcommand("run",
+                                     "run a scene and write timeseries.csv, summary.json, "
+                                     "scene.yaml");
   run->add_option("scene", scene_path, "scene file (YAML)")->required();
   run->add_option("--out,-o", out_dir, "output folder (created if missing)")->required();
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
@@ -139,8 +140,9 @@ int main(int argc, char** argv) {
 
   double span_x = 0, span_z = 0, length = 0, stiffness = 0, mpl = 0, gravity = 9.80665;
   bool json = false;
-  CLI::App* cat = app.add_subcommand("catenary", "solve the elastic catenary alone (bottom end "
-                                                 "at the origin, top end at (X, Z), z up)");
+  CLI::App* cat = app.add_subcommand("catenary",
+                                     "solve the elastic catenary alone (bottom end "
+                                     "at the origin, top end at (X, Z), z up)");
   cat->add_option("--span-x", span_x, "horizontal span X [m]")->required();
   cat->add_option("--span-z", span_z, "vertical span Z [m]")->required();
   cat->add_option("--length", length, "unstretched length L [m]")->required();

@@ -90,10 +90,8 @@ void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
 }
 
 CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
-                                         btRigidBody* bottom_body,
-                                         const Eigen::Vector2d& bottom_B,
-                                         const hydro::CatenaryParams& params,
-                                         ImpulseBuffer* buffer)
+                                         btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
+                                         const hydro::CatenaryParams& params, ImpulseBuffer* buffer)
     : top_(top_body),
       top_B_(top_B),
       bottom_(bottom_body),
@@ -109,8 +107,8 @@ void CatenaryCableAction::Evaluate() {
   if (last_.status != hydro::CatenaryStatus::kOk && !failed_) {
     failed_ = true;
     failure_ = std::string("cable solve failed (") + hydro::ToString(last_.status) +
-               ") at span x = " + std::to_string(span_.x()) + " m, z = " +
-               std::to_string(span_.y()) + " m";
+               ") at span x = " + std::to_string(span_.x()) +
+               " m, z = " + std::to_string(span_.y()) + " m";
   }
 }
 

@@ -11,8 +11,8 @@
 // Add a ClockAction first so that all adapters agree on t, and the ImpulseBuffer last.
 #pragma once
 
-#include <BulletDynamics/Dynamics/btActionInterface.h>
 #include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
+#include <BulletDynamics/Dynamics/btActionInterface.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <string>
@@ -92,11 +92,11 @@ class GravityAction : public btActionInterface {
 /// monotonically (ratio |ΔA|/m_bullet < 1), and the coupling is checked to stay below the
 /// Bullet inertia (|A35| < √(m I)/2).
 struct AddedMassSplit {
-  double bullet_mass_kg = 0.0;        ///< dry mass + A_iso
+  double bullet_mass_kg = 0.0;             ///< dry mass + A_iso
   double bullet_pitch_inertia_kgm2 = 0.0;  ///< dry inertia + A55
-  double surge_remainder_kg = 0.0;    ///< A11 − A_iso (<= 0)
-  double heave_remainder_kg = 0.0;    ///< A33 − A_iso (<= 0)
-  double coupling_kgm = 0.0;          ///< A35
+  double surge_remainder_kg = 0.0;         ///< A11 − A_iso (<= 0)
+  double heave_remainder_kg = 0.0;         ///< A33 − A_iso (<= 0)
+  double coupling_kgm = 0.0;               ///< A35
 };
 
 /// Builds the split; throws std::invalid_argument if the explicit coupling would be unstable.

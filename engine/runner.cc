@@ -64,11 +64,22 @@ std::string StatsJson(const WindowStats& w, bool with_period) {
 }  // namespace
 
 const std::vector<std::string>& TimeseriesColumns() {
-  static const std::vector<std::string> cols = {
-      "t_s",           "ship_heave_m",      "ship_pitch_deg",     "wave_at_ship_m",
-      "towpoint_z_m",  "vehicle_x_m",       "vehicle_z_m",        "vehicle_pitch_deg",
-      "weight_pos_m",  "weight_moment_Nm",  "vehicle_lift_N",     "vehicle_drag_N",
-      "tension_towpoint_N", "tension_vehicle_N", "target_z_m",    "weight_command_mps"};
+  static const std::vector<std::string> cols = {"t_s",
+                                                "ship_heave_m",
+                                                "ship_pitch_deg",
+                                                "wave_at_ship_m",
+                                                "towpoint_z_m",
+                                                "vehicle_x_m",
+                                                "vehicle_z_m",
+                                                "vehicle_pitch_deg",
+                                                "weight_pos_m",
+                                                "weight_moment_Nm",
+                                                "vehicle_lift_N",
+                                                "vehicle_drag_N",
+                                                "tension_towpoint_N",
+                                                "tension_vehicle_N",
+                                                "target_z_m",
+                                                "weight_command_mps"};
   return cols;
 }
 
@@ -136,18 +147,18 @@ std::string SummaryJson(const SceneDef& scene, const Simulation& sim,
         sum_dev += d;
         ++n;
       }
-      j += "     \"deviation_max_pct\": " + JsonNum(max_dev) + ", \"deviation_mean_pct\": " +
-           JsonNum(n ? sum_dev / n : 0.0) + ",\n";
+      j += "     \"deviation_max_pct\": " + JsonNum(max_dev) +
+           ", \"deviation_mean_pct\": " + JsonNum(n ? sum_dev / n : 0.0) + ",\n";
     }
-    j += "     \"vehicle_pitch_deg\": " + StatsJson(stats(&Sample::vehicle_pitch_deg), true) +
-         ",\n";
+    j +=
+        "     \"vehicle_pitch_deg\": " + StatsJson(stats(&Sample::vehicle_pitch_deg), true) + ",\n";
     j += "     \"weight_pos_m\": " + StatsJson(stats(&Sample::weight_pos_m), false) + ",\n";
     j += "     \"vehicle_lift_N\": " + StatsJson(stats(&Sample::vehicle_lift_N), false) + ",\n";
     j += "     \"vehicle_drag_N\": " + StatsJson(stats(&Sample::vehicle_drag_N), false) + ",\n";
     j += "     \"tension_towpoint_N\": " + StatsJson(stats(&Sample::tension_towpoint_N), true) +
          ",\n";
-    j += "     \"tension_vehicle_N\": " + StatsJson(stats(&Sample::tension_vehicle_N), true) +
-         ",\n";
+    j +=
+        "     \"tension_vehicle_N\": " + StatsJson(stats(&Sample::tension_vehicle_N), true) + ",\n";
     j += "     \"towpoint_z_m\": " + StatsJson(stats(&Sample::towpoint_z_m), true) + ",\n";
     j += "     \"ship_heave_m\": " + StatsJson(stats(&Sample::ship_heave_m), true) + ",\n";
     j += "     \"ship_pitch_deg\": " + StatsJson(stats(&Sample::ship_pitch_deg), true) + "}";
@@ -188,9 +199,8 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
     std::string row;
     for (double v : {s.t_s, s.ship_heave_m, s.ship_pitch_deg, s.wave_at_ship_m, s.towpoint_z_m,
                      s.vehicle_x_m, s.vehicle_z_m, s.vehicle_pitch_deg, s.weight_pos_m,
-                     s.weight_moment_Nm, s.vehicle_lift_N, s.vehicle_drag_N,
-                     s.tension_towpoint_N, s.tension_vehicle_N, s.target_z_m,
-                     s.weight_command_mps}) {
+                     s.weight_moment_Nm, s.vehicle_lift_N, s.vehicle_drag_N, s.tension_towpoint_N,
+                     s.tension_vehicle_N, s.target_z_m, s.weight_command_mps}) {
       // Appended in two steps: g++ 12 warns (-Wrestrict, a false positive) on "," + string.
       if (!row.empty()) row += ',';
       row += Num(v);

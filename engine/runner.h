@@ -17,7 +17,7 @@ const std::vector<std::string>& TimeseriesColumns();
 
 /// A control stage and the window its statistics use.
 struct Stage {
-  std::string name;      ///< "free", "stage_1", …
+  std::string name;  ///< "free", "stage_1", …
   double t_start_s = 0.0;
   double t_end_s = 0.0;
   double window_start_s = 0.0;  ///< statistics over [window_start, t_end]
@@ -43,7 +43,7 @@ struct RunOptions {
 
 struct RunResult {
   bool completed = false;
-  std::string message;   ///< why it stopped early
+  std::string message;  ///< why it stopped early
   long rows = 0;
 };
 

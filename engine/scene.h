@@ -13,12 +13,12 @@ namespace towsim {
 
 /// Time stepping and output.
 struct SimulationDef {
-  double duration_s = 400.0;         ///< simulated time
-  double dt_s = 0.01;                ///< fixed internal step of the physics world
-  double output_interval_s = 0.1;    ///< one CSV row per interval (a multiple of dt)
-  int solver_iterations = 50;        ///< Bullet sequential-impulse iterations per step
-  double gravity_mps2 = 9.80665;     ///< magnitude of g (acts along −z)
-  double summary_window_s = 50.0;    ///< stage statistics use the last this-many seconds
+  double duration_s = 400.0;       ///< simulated time
+  double dt_s = 0.01;              ///< fixed internal step of the physics world
+  double output_interval_s = 0.1;  ///< one CSV row per interval (a multiple of dt)
+  int solver_iterations = 50;      ///< Bullet sequential-impulse iterations per step
+  double gravity_mps2 = 9.80665;   ///< magnitude of g (acts along −z)
+  double summary_window_s = 50.0;  ///< stage statistics use the last this-many seconds
 };
 
 /// Water and the regular head wave (hydro/waves.h).
@@ -40,35 +40,35 @@ enum class RadiationFrequency { kEncounter, kFixed };
 
 /// The towing ship: free in heave and pitch, moving at a constant speed toward +x.
 struct ShipDef {
-  double mass_kg = 3867.97;           ///< displacement
-  double speed_mps = 2.572;           ///< constant forward speed
-  double pitch_gyradius_m = 2.25;     ///< radius of gyration about y through the CG
-  hydro::StripBodyDef hull;           ///< body frame origin = CG
+  double mass_kg = 3867.97;        ///< displacement
+  double speed_mps = 2.572;        ///< constant forward speed
+  double pitch_gyradius_m = 2.25;  ///< radius of gyration about y through the CG
+  hydro::StripBodyDef hull;        ///< body frame origin = CG
   RadiationFrequency radiation_frequency = RadiationFrequency::kEncounter;
-  double radiation_frequency_radps = 0.0;  ///< used when radiation_frequency is fixed
+  double radiation_frequency_radps = 0.0;                ///< used when radiation_frequency is fixed
   Eigen::Vector2d towpoint_B = Eigen::Vector2d::Zero();  ///< P_s in the ship's body frame
 };
 
 /// The internal shifting weight, on a slider along the vehicle's x axis (L positive aft).
 struct WeightDef {
   double mass_kg = 15.0;
-  double z_B_m = 0.0;             ///< height of its track in the vehicle frame
-  double travel_limit_m = 0.4;    ///< hard stops at ±limit
-  double max_force_N = 500.0;     ///< drive force limit of the slider motor
-  double max_speed_mps = 0.2;     ///< drive speed limit (commands are clipped to it)
+  double z_B_m = 0.0;           ///< height of its track in the vehicle frame
+  double travel_limit_m = 0.4;  ///< hard stops at ±limit
+  double max_force_N = 500.0;   ///< drive force limit of the slider motor
+  double max_speed_mps = 0.2;   ///< drive speed limit (commands are clipped to it)
 };
 
 /// The towed vehicle: free in surge, heave, pitch. Its body excludes the shifting weight;
 /// its frame's origin O_2 is the CG of the vehicle without the weight.
 struct VehicleDef {
-  double mass_in_air_kg = 194.211;   ///< including the shifting weight
-  double mass_in_water_kg = 7.16;    ///< in-air mass minus the displaced water's mass
-  bool match_displacement = true;    ///< scale hull beam and height so ρV = in-air − in-water
-  double pitch_gyradius_m = 0.5;     ///< of the body without the weight, about O_2
+  double mass_in_air_kg = 194.211;  ///< including the shifting weight
+  double mass_in_water_kg = 7.16;   ///< in-air mass minus the displaced water's mass
+  bool match_displacement = true;   ///< scale hull beam and height so ρV = in-air − in-water
+  double pitch_gyradius_m = 0.5;    ///< of the body without the weight, about O_2
   hydro::StripBodyDef hull;
-  Eigen::Vector2d attach_B = Eigen::Vector2d::Zero();   ///< P_t in the vehicle frame
+  Eigen::Vector2d attach_B = Eigen::Vector2d::Zero();  ///< P_t in the vehicle frame
   WeightDef weight;
-  double initial_depth_m = -15.5;    ///< z of O_2 at t = 0
+  double initial_depth_m = -15.5;  ///< z of O_2 at t = 0
   double initial_pitch_rad = 0.0;
   double initial_chord_ratio = 0.995;  ///< start with |P_s − P_t| = ratio × cable length
 };
@@ -78,11 +78,11 @@ enum class CableWeight { kDry, kSubmerged };
 
 /// The towing cable (quasi-static elastic catenary, hydro/catenary.h).
 struct CableDef {
-  double length_m = 26.5;            ///< unstretched length L_r
+  double length_m = 26.5;  ///< unstretched length L_r
   double mass_per_length_kgpm = 0.02;
   double diameter_m = 0.005;
   double added_mass_coefficient = 0.2;  ///< recorded (Table 1); the quasi-static cable ignores it
-  double stiffness_Npm = 10000.0;    ///< k; EA = k · L_r
+  double stiffness_Npm = 10000.0;       ///< k; EA = k · L_r
   CableWeight weight = CableWeight::kDry;  ///< dry: m0 g (the paper); submerged: m0 g − ρ g π d²/4
 };
 
@@ -95,10 +95,10 @@ struct ScheduleEntry {
 /// PID depth controller, paper eq. (10).
 struct ControllerDef {
   bool enabled = true;
-  double kp = -0.045;       ///< [m/s per m]
-  double ki = -0.000015;    ///< [m/s per m], on the running sum of errors
-  double kd = -8.5;         ///< [m/s per m], on the change of error per control period
-  double period_s = 0.01;   ///< control period
+  double kp = -0.045;         ///< [m/s per m]
+  double ki = -0.000015;      ///< [m/s per m], on the running sum of errors
+  double kd = -8.5;           ///< [m/s per m], on the change of error per control period
+  double period_s = 0.01;     ///< control period
   double soft_limit_m = 0.4;  ///< |L| beyond which the command is zeroed unless it points back
   std::vector<ScheduleEntry> schedule;  ///< targets; before the first the weight is held at 0
 };

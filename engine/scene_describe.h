@@ -60,8 +60,7 @@ template <class V>
 void Describe(V& v, SimulationDef& d) {
   v.Number("duration", d.duration_s, "s", "simulated time", Check::kPositive);
   v.Number("dt", d.dt_s, "s", "fixed physics time step", Check::kPositive);
-  v.Number("output_interval", d.output_interval_s, "s", "time between CSV rows",
-           Check::kPositive);
+  v.Number("output_interval", d.output_interval_s, "s", "time between CSV rows", Check::kPositive);
   v.Integer("solver_iterations", d.solver_iterations, "Bullet constraint solver iterations", 1,
             10000);
   v.Number("gravity", d.gravity_mps2, "m/s^2", "gravitational acceleration", Check::kPositive);

@@ -120,8 +120,9 @@ class Reader {
       Fail(n, p, "must be an integer, got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
     }
     if (v < lo || v > hi) {
-      Fail(n, p, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                     std::to_string(v));
+      Fail(n, p,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+               std::to_string(v));
     }
     x = static_cast<int>(v);
   }
@@ -157,8 +158,8 @@ class Reader {
       if (!names.empty()) names += ", ";
       names += name;
     }
-    Fail(n, Path(key), "must be one of " + names + ", got '" + (n.IsScalar() ? n.Scalar() : "?") +
-                           "'");
+    Fail(n, Path(key),
+         "must be one of " + names + ", got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
   }
 
   void Point(const char* key, Eigen::Vector2d& x, const char*, const char*) {
@@ -344,7 +345,8 @@ void ApplyOverride(YAML::Node root, const Override& o) {
     if (part.key.empty()) throw SceneError("--set " + o.path + ": empty component in key path");
     for (size_t pos = br; pos != std::string::npos; pos = text.find('[', pos + 1)) {
       const size_t close = text.find(']', pos);
-      const std::string idx = close == std::string::npos ? "" : text.substr(pos + 1, close - pos - 1);
+      const std::string idx =
+          close == std::string::npos ? "" : text.substr(pos + 1, close - pos - 1);
       if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) {
         throw SceneError("--set " + o.path + ": bad list index in '" + text + "'");
       }
@@ -358,7 +360,8 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   for (size_t i = 0; i < parts.size(); ++i) {
     const Part& part = parts[i];
     const bool last = i + 1 == parts.size();
-    if (!node.IsMap()) throw SceneError("--set " + o.path + ": '" + part.key + "' is not in a section");
+    if (!node.IsMap())
+      throw SceneError("--set " + o.path + ": '" + part.key + "' is not in a section");
     if (last && part.indices.empty()) {
       node[part.key] = value;
       return;

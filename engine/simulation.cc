@@ -139,10 +139,11 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
 
   // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
   const double ship_inertia = scene.ship.mass_kg * std::pow(scene.ship.pitch_gyradius_m, 2);
-  const AddedMassSplit ship_split = SplitAddedMass(scene.ship.mass_kg, ship_inertia, ship_am, false);
-  m.ship = MakePlanarBody(&m.marker, ship_split.bullet_mass_kg,
-                          ship_split.bullet_pitch_inertia_kgm2, btVector3(0, 0, m.ship_eq_z), 0.0,
-                          btVector3(0, 0, 1));
+  const AddedMassSplit ship_split =
+      SplitAddedMass(scene.ship.mass_kg, ship_inertia, ship_am, false);
+  m.ship =
+      MakePlanarBody(&m.marker, ship_split.bullet_mass_kg, ship_split.bullet_pitch_inertia_kgm2,
+                     btVector3(0, 0, m.ship_eq_z), 0.0, btVector3(0, 0, 1));
   m.ship->setLinearVelocity(btVector3(U, 0, 0));
 
   // Vehicle: placed so the cable starts just short of taut, behind and below the towing point.
@@ -167,9 +168,9 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
               std::to_string(chord) + " m) cannot reach that depth");
   const double x_t = p_s.x() - std::sqrt(chord * chord - dz * dz);
   const btVector3 veh_pos(x_t - attach_W.x(), 0, vd.initial_depth_m);
-  m.vehicle = MakePlanarBody(&m.marker, veh_split.bullet_mass_kg,
-                             veh_split.bullet_pitch_inertia_kgm2, veh_pos, vd.initial_pitch_rad,
-                             btVector3(1, 0, 1));
+  m.vehicle =
+      MakePlanarBody(&m.marker, veh_split.bullet_mass_kg, veh_split.bullet_pitch_inertia_kgm2,
+                     veh_pos, vd.initial_pitch_rad, btVector3(1, 0, 1));
   m.vehicle->setLinearVelocity(btVector3(U, 0, 0));
 
   // Shifting weight on a slider whose axis points aft (its linear position is L).
@@ -180,7 +181,8 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
                             btVector3(1, 0, 1));
   m.weight->setLinearVelocity(btVector3(U, 0, 0));
   const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
-  const btTransform frame_in_vehicle(aft, btVector3(m.weight_neutral_B.x(), 0, m.weight_neutral_B.y()));
+  const btTransform frame_in_vehicle(aft,
+                                     btVector3(m.weight_neutral_B.x(), 0, m.weight_neutral_B.y()));
   const btTransform frame_in_weight(aft, btVector3(0, 0, 0));
   m.slider = std::make_unique<btSliderConstraint>(*m.vehicle, *m.weight, frame_in_vehicle,
                                                   frame_in_weight, true);
@@ -203,19 +205,17 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   Require(cp.weight_per_length_N_per_m >= 0.0,
           "cable.weight: the submerged cable is buoyant; the catenary needs weight >= 0");
   m.clock_action = std::make_unique<ClockAction>(&m.clock);
-  m.ship_gravity = std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g,
-                                                   &m.impulses);
+  m.ship_gravity =
+      std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g, &m.impulses);
   m.vehicle_gravity = std::make_unique<GravityAction>(m.vehicle.get(), body_mass, g, &m.impulses);
-  m.weight_gravity = std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g,
-                                                     &m.impulses);
+  m.weight_gravity =
+      std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g, &m.impulses);
   m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), m.ship_model.get(), &m.waves,
                                                    &m.clock, ship_split, &m.impulses);
   m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),
-                                                      &m.waves, &m.clock, veh_split,
-                                                      &m.impulses);
+                                                      &m.waves, &m.clock, veh_split, &m.impulses);
   m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B,
-                                                  m.vehicle.get(), vd.attach_B, cp,
-                                                  &m.impulses);
+                                                  m.vehicle.get(), vd.attach_B, cp, &m.impulses);
   m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
                                                 m.weight_neutral_B, scene.controller, vd.weight,
                                                 &m.clock, scene.simulation.dt_s);
@@ -249,9 +249,9 @@ StepStatus Simulation::Step() {
     st.message = m.cable->failure() + "; try a smaller simulation.dt";
     return st;
   }
-  for (const auto& [name, body] : {std::pair{"ship", m.ship.get()},
-                                   std::pair{"vehicle", m.vehicle.get()},
-                                   std::pair{"weight", m.weight.get()}}) {
+  for (const auto& [name, body] :
+       {std::pair{"ship", m.ship.get()}, std::pair{"vehicle", m.vehicle.get()},
+        std::pair{"weight", m.weight.get()}}) {
     const btVector3& p = body->getCenterOfMassPosition();
     const btVector3& v = body->getLinearVelocity();
     if (!std::isfinite(p.x()) || !std::isfinite(p.z()) || !std::isfinite(v.x()) ||

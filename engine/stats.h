@@ -11,7 +11,7 @@ struct WindowStats {
   double amplitude = 0.0;  ///< (max − min) / 2
   double min = 0.0;
   double max = 0.0;
-  double period_s = 0.0;   ///< 0 when fewer than two up-crossings
+  double period_s = 0.0;  ///< 0 when fewer than two up-crossings
   int samples = 0;
 };
 

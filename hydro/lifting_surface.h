@@ -8,14 +8,14 @@ namespace towsim::hydro {
 
 /// One lifting surface (a wing or a horizontal fin pair), in its body's frame.
 struct LiftingSurfaceDef {
-  double area_m2 = 0.0;                  ///< planform area S (> 0)
-  double span_m = 0.0;                   ///< span b (> 0); aspect ratio A = b²/S
+  double area_m2 = 0.0;                                ///< planform area S (> 0)
+  double span_m = 0.0;                                 ///< span b (> 0); aspect ratio A = b²/S
   Eigen::Vector2d center_B = Eigen::Vector2d::Zero();  ///< aerodynamic centre (x_B, z_B) [m]
-  double incidence_rad = 0.0;            ///< incidence to x_B, positive leading edge up
+  double incidence_rad = 0.0;  ///< incidence to x_B, positive leading edge up
   double section_lift_slope_per_rad = 6.283185307179586;  ///< 2-D slope a0 (thin airfoil: 2π)
-  double zero_lift_drag = 0.0;           ///< C_D0 on S
-  double oswald_efficiency = 0.9;        ///< e in C_Di = C_L²/(π e A)
-  double stall_angle_rad = 0.35;         ///< |α| beyond which C_L stays at its stall value
+  double zero_lift_drag = 0.0;                            ///< C_D0 on S
+  double oswald_efficiency = 0.9;                         ///< e in C_Di = C_L²/(π e A)
+  double stall_angle_rad = 0.35;  ///< |α| beyond which C_L stays at its stall value
 };
 
 /// Helmbold's lift slope of a finite wing: a = a0 / (√(1 + (a0/(πA))²) + a0/(πA)) [1/rad].
@@ -25,8 +25,8 @@ double HelmboldLiftSlope(double aspect_ratio, double section_slope_per_rad);
 /// Lift and drag on one surface.
 struct LiftingSurfaceForce {
   Eigen::Vector2d force_W = Eigen::Vector2d::Zero();  ///< lift + drag, world x–z [N]
-  double lift_N = 0.0;          ///< component perpendicular to the relative flow (+ upward)
-  double drag_N = 0.0;          ///< component along the relative flow (>= 0)
+  double lift_N = 0.0;  ///< component perpendicular to the relative flow (+ upward)
+  double drag_N = 0.0;  ///< component along the relative flow (>= 0)
   double angle_of_attack_rad = 0.0;
 };
 

@@ -60,8 +60,14 @@ double LewisHeaveCoefficient(double H0, double sigma, bool* clamped) {
   const double sigma_min = 3.0 * kPi / 32.0 * (2.0 - 1.0 / h0);
   const double sigma_max = 3.0 * kPi / 32.0 * (10.0 + h0 + 1.0 / h0);
   double sg = sigma;
-  if (sg < sigma_min) { sg = sigma_min; was_clamped = true; }
-  if (sg > sigma_max) { sg = sigma_max; was_clamped = true; }
+  if (sg < sigma_min) {
+    sg = sigma_min;
+    was_clamped = true;
+  }
+  if (sg > sigma_max) {
+    sg = sigma_max;
+    was_clamped = true;
+  }
   const double r = (h0 - 1.0) / (h0 + 1.0);
   const double c1 = 3.0 + 4.0 * sg / kPi + (1.0 - 4.0 * sg / kPi) * r * r;
   const double disc = std::max(0.0, 9.0 - 2.0 * c1);

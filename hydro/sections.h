@@ -19,13 +19,13 @@ struct Section {
 
 /// Geometry of the part of a section below the local waterline ζ = h (section coordinates).
 struct ImmersedSection {
-  double area_m2 = 0.0;             ///< immersed area
-  double centroid_zeta_m = 0.0;     ///< ζ of the immersed area's centroid (0 if dry)
-  double bottom_zeta_m = 0.0;       ///< lowest wetted ζ (−D/2)
-  double top_zeta_m = 0.0;          ///< highest wetted ζ: min(h, D/2)
-  double waterline_beam_m = 0.0;    ///< breadth at the waterline (0 if dry or fully submerged)
-  double draft_m = 0.0;             ///< wetted height top − bottom
-  bool fully_submerged = false;     ///< h >= D/2
+  double area_m2 = 0.0;           ///< immersed area
+  double centroid_zeta_m = 0.0;   ///< ζ of the immersed area's centroid (0 if dry)
+  double bottom_zeta_m = 0.0;     ///< lowest wetted ζ (−D/2)
+  double top_zeta_m = 0.0;        ///< highest wetted ζ: min(h, D/2)
+  double waterline_beam_m = 0.0;  ///< breadth at the waterline (0 if dry or fully submerged)
+  double draft_m = 0.0;           ///< wetted height top − bottom
+  bool fully_submerged = false;   ///< h >= D/2
 };
 
 /// Immersed geometry below the waterline ζ = h. Exact for rectangles and ellipses.

@@ -112,8 +112,8 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
     Eigen::Vector2d f_p(-grad.x() * im.area_m2, -grad.y() * im.area_m2);
     if (s.section.shape == SectionShape::kRectangle) {
       const double p_bot = w.TotalPressure(p.x(), p.y() + im.bottom_zeta_m, t);
-      const double p_top = im.fully_submerged ? w.TotalPressure(p.x(), p.y() + im.top_zeta_m, t)
-                                              : 0.0;
+      const double p_top =
+          im.fully_submerged ? w.TotalPressure(p.x(), p.y() + im.top_zeta_m, t) : 0.0;
       f_p.y() = s.section.beam_m * (p_bot - p_top);
     }
     f_p *= s.length_m;
@@ -126,7 +126,8 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
     const double w_rel = (v_p - u_f).dot(n_W);
     double f_n = 0.0;
     // Cross-flow drag on the wetted breadth.
-    const double breadth = im.top_zeta_m >= 0.0 ? s.section.beam_m : BreadthAt(s.section, im.top_zeta_m);
+    const double breadth =
+        im.top_zeta_m >= 0.0 ? s.section.beam_m : BreadthAt(s.section, im.top_zeta_m);
     f_n -= 0.5 * rho * def_.crossflow_drag_coefficient * breadth * std::abs(w_rel) * w_rel;
     if (im.fully_submerged) {
       // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.

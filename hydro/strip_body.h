@@ -23,14 +23,14 @@ enum class HullShape { kBox, kEllipsoid };
 /// Everything a strip body is made of. Immutable once built.
 struct StripBodyDef {
   HullShape shape = HullShape::kBox;
-  double length_m = 0.0;     ///< hull length along x_B (> 0)
-  double beam_m = 0.0;       ///< largest beam (> 0)
-  double height_m = 0.0;     ///< largest section height (> 0)
+  double length_m = 0.0;                                    ///< hull length along x_B (> 0)
+  double beam_m = 0.0;                                      ///< largest beam (> 0)
+  double height_m = 0.0;                                    ///< largest section height (> 0)
   Eigen::Vector2d hull_center_B = Eigen::Vector2d::Zero();  ///< hull's geometric centre in B
-  int strips = 20;           ///< number of strips (>= 2)
-  double crossflow_drag_coefficient = 1.0;  ///< C_D on the wetted breadth for normal flow
-  double axial_drag_coefficient = 0.0;      ///< C_D on `axial_reference_area_m2`
-  double axial_reference_area_m2 = 0.0;     ///< reference area for axial drag (0: max section)
+  int strips = 20;                                          ///< number of strips (>= 2)
+  double crossflow_drag_coefficient = 1.0;    ///< C_D on the wetted breadth for normal flow
+  double axial_drag_coefficient = 0.0;        ///< C_D on `axial_reference_area_m2`
+  double axial_reference_area_m2 = 0.0;       ///< reference area for axial drag (0: max section)
   double surge_added_mass_coefficient = 0.0;  ///< A11 = k1 ρ V (Lamb's k1 for the hull)
   bool radiation_damping = true;            ///< heave radiation damping on surface-piercing strips
   double radiation_frequency_radps = 0.0;   ///< ω at which b33 is taken (> 0 to enable)
@@ -49,18 +49,18 @@ struct Strip {
 
 /// Rigid-body added-mass terms about the body origin in B (surge, heave, pitch, nose-up sign).
 struct AddedMass {
-  double a11_kg = 0.0;     ///< surge
-  double a33_kg = 0.0;     ///< heave
-  double a55_kgm2 = 0.0;   ///< pitch
-  double a35_kgm = 0.0;    ///< heave–pitch coupling: F_z = −a33 ẇ − a35 q̇, M = −a35 ẇ − a55 q̇
+  double a11_kg = 0.0;    ///< surge
+  double a33_kg = 0.0;    ///< heave
+  double a55_kgm2 = 0.0;  ///< pitch
+  double a35_kgm = 0.0;  ///< heave–pitch coupling: F_z = −a33 ẇ − a35 q̇, M = −a35 ẇ − a55 q̇
 };
 
 /// Diagnostics and result of one evaluation.
 struct StripForces {
-  PlanarWrench total;                  ///< all hydro forces, moment about the body origin
+  PlanarWrench total;  ///< all hydro forces, moment about the body origin
   Eigen::Vector2d pressure_force_W = Eigen::Vector2d::Zero();  ///< hydrostatic + Froude–Krylov
   Eigen::Vector2d dynamic_force_W = Eigen::Vector2d::Zero();   ///< all the rest (lift, drag, …)
-  double surfaces_lift_N = 0.0;        ///< sum of lifting-surface lift
+  double surfaces_lift_N = 0.0;                                ///< sum of lifting-surface lift
   double immersed_volume_m3 = 0.0;
 };
 

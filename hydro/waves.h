@@ -14,12 +14,12 @@ namespace towsim::hydro {
 
 /// Settings of a regular wave. Give the wavelength or the period (one of them > 0).
 struct RegularWaveSettings {
-  bool enabled = true;          ///< false: calm water (all wave terms zero)
-  double height_m = 0.0;        ///< crest-to-trough height H = 2ζa, >= 0
-  double length_m = 0.0;        ///< wavelength λ (> 0), or 0 to derive from the period
-  double period_s = 0.0;        ///< wave period T (> 0), used only when length_m == 0
+  bool enabled = true;    ///< false: calm water (all wave terms zero)
+  double height_m = 0.0;  ///< crest-to-trough height H = 2ζa, >= 0
+  double length_m = 0.0;  ///< wavelength λ (> 0), or 0 to derive from the period
+  double period_s = 0.0;  ///< wave period T (> 0), used only when length_m == 0
   double depth_m = std::numeric_limits<double>::infinity();  ///< water depth h, inf = deep
-  double phase_rad = 0.0;       ///< phase φ at x = 0, t = 0
+  double phase_rad = 0.0;                                    ///< phase φ at x = 0, t = 0
   double gravity_mps2 = 9.80665;
   double density_kgpm3 = 1025.0;
 };

@@ -1,6 +1,4 @@
 // End-to-end runs of short scenes: the files, their columns, sensible motion, determinism.
-#include "engine/runner.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -8,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/runner.h"
 #include "engine/scene_io.h"
 
 namespace towsim {

@@ -39,8 +39,10 @@ TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
             "t.yaml:2:16: vehicle.mass_in_air: must be > 0, got -3");
   EXPECT_EQ(ErrorOf("waves:\n  hieght: 1\n"),
             "t.yaml:2:3: waves.hieght: unknown key; did you mean 'height'?");
-  EXPECT_EQ(ErrorOf("waves:\n  height: .nan\n"), "t.yaml:2:11: waves.height: must be a number, got NaN");
-  EXPECT_EQ(ErrorOf("waves:\n  height: .inf\n"), "t.yaml:2:11: waves.height: must be finite, got .inf");
+  EXPECT_EQ(ErrorOf("waves:\n  height: .nan\n"),
+            "t.yaml:2:11: waves.height: must be a number, got NaN");
+  EXPECT_EQ(ErrorOf("waves:\n  height: .inf\n"),
+            "t.yaml:2:11: waves.height: must be finite, got .inf");
   EXPECT_EQ(ErrorOf("waves:\n  height: abc\n"),
             "t.yaml:2:11: waves.height: must be a number, got 'abc'");
   EXPECT_EQ(ErrorOf("ship:\n  hull: {shape: sphere}\n"),
@@ -56,20 +58,22 @@ TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
 TEST(SceneIo, OverridesAreCheckedAndNamed) {
   const SceneDef s = LoadSceneFromString("", "t.yaml", {ParseOverride("waves.height=1.0")});
   EXPECT_DOUBLE_EQ(s.waves.height_m, 1.0);
-  const SceneDef s2 = LoadSceneFromString(
-      "", "t.yaml", {ParseOverride("controller.schedule=[{t: 100, z: -16}]")});
+  const SceneDef s2 =
+      LoadSceneFromString("", "t.yaml", {ParseOverride("controller.schedule=[{t: 100, z: -16}]")});
   ASSERT_EQ(s2.controller.schedule.size(), 1u);
   EXPECT_DOUBLE_EQ(s2.controller.schedule[0].z_m, -16.0);
   // List elements are addressed by index when the file has the list.
-  const std::string with_list = "vehicle:\n  hull:\n    surfaces: [{area: 1, span: 1}, {area: 2, span: 1}]\n";
-  const SceneDef s3 =
-      LoadSceneFromString(with_list, "t.yaml", {ParseOverride("vehicle.hull.surfaces[1].area=0.5")});
+  const std::string with_list =
+      "vehicle:\n  hull:\n    surfaces: [{area: 1, span: 1}, {area: 2, span: 1}]\n";
+  const SceneDef s3 = LoadSceneFromString(with_list, "t.yaml",
+                                          {ParseOverride("vehicle.hull.surfaces[1].area=0.5")});
   EXPECT_DOUBLE_EQ(s3.vehicle.hull.surfaces[1].area_m2, 0.5);
   EXPECT_EQ(ErrorOf(with_list, {ParseOverride("vehicle.hull.surfaces[7].area=1")}),
             "--set vehicle.hull.surfaces[7].area: index 7 is out of range for 'surfaces'");
   EXPECT_EQ(ErrorOf("", {ParseOverride("vehicle.hull.surfaces[0].area=1")}),
             "--set vehicle.hull.surfaces[0].area: 'surfaces' has no list to index");
-  EXPECT_EQ(ErrorOf("", {ParseOverride("waves.height=-1")}), "--set waves.height: must be >= 0, got -1");
+  EXPECT_EQ(ErrorOf("", {ParseOverride("waves.height=-1")}),
+            "--set waves.height: must be >= 0, got -1");
   EXPECT_EQ(ErrorOf("", {ParseOverride("waves.hight=1")}),
             "--set waves.hight: unknown key; did you mean 'height'?");
   EXPECT_THROW(ParseOverride("waves.height"), SceneError);

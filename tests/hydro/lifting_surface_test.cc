@@ -30,8 +30,7 @@ TEST(LiftingSurface, LiftAndDragInLevelFlow) {
   s.oswald_efficiency = 1.0;
   const double rho = 1000, U = 2.0, alpha = 0.05;
   // Body pitched nose up by α moving horizontally at U: angle of attack α, lift up.
-  const LiftingSurfaceForce f =
-      ComputeLiftingSurfaceForce(s, alpha, {U, 0.0}, {0.0, 0.0}, rho);
+  const LiftingSurfaceForce f = ComputeLiftingSurfaceForce(s, alpha, {U, 0.0}, {0.0, 0.0}, rho);
   const double a = HelmboldLiftSlope(4.0, 2 * kPi);
   const double q = 0.5 * rho * U * U;
   EXPECT_NEAR(f.angle_of_attack_rad, alpha, 1e-12);
