@@ -77,13 +77,8 @@ StripBody StripBody::Create(const StripBodyDef& d) {
   double max_area = 0.0;
   for (const Strip& s : b.strips_) max_area = std::max(max_area, SectionArea(s.section));
   b.axial_area_m2_ = d.axial_reference_area_m2 > 0.0 ? d.axial_reference_area_m2 : max_area;
+  for (const Strip& s : b.strips_) b.volume_m3_ += SectionArea(s.section) * s.length_m;
   return b;
-}
-
-double StripBody::Volume() const {
-  double v = 0.0;
-  for (const Strip& s : strips_) v += SectionArea(s.section) * s.length_m;
-  return v;
 }
 
 StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {

@@ -72,8 +72,8 @@ class StripBody {
 
   const StripBodyDef& def() const { return def_; }
   const std::vector<Strip>& strips() const { return strips_; }
-  /// Hull volume as the sum of strip volumes [m³].
-  double Volume() const;
+  /// Hull volume as the sum of strip volumes [m³] (computed once at Create()).
+  double Volume() const { return volume_m3_; }
 
   /// Hydrodynamic forces on the body in state `s` at time t in wave field `w`. Sections are
   /// treated as vertical (small-pitch strip theory: each strip's waterline is the incident
@@ -92,6 +92,7 @@ class StripBody {
   StripBodyDef def_;
   std::vector<Strip> strips_;
   double axial_area_m2_ = 0.0;
+  double volume_m3_ = 0.0;
 };
 
 /// Normal added mass of a flat plate of chord c and span b moving normal to itself:

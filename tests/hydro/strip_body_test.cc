@@ -129,6 +129,37 @@ TEST(StripBody, AddedMassOfSubmergedSpheroidByStrips) {
   EXPECT_NEAR(a.a35_kgm, 0.0, 1e-9);
 }
 
+TEST(StripBody, DiffractionInertiaOnSubmergedStrips) {
+  // A restrained, fully submerged spheroid (circular sections of radius r(x)) in a long wave:
+  // the non-pressure force is each strip's 2-D added mass ρπr² per length times the fluid's
+  // vertical acceleration, −ζ ω² e^{k(z−η)} cos(kx + ωt) (deep water, Wheeler), summed.
+  StripBodyDef d = Box(2.0, 0.4, 0.4, 20);
+  d.shape = HullShape::kEllipsoid;
+  d.diffraction_inertia = true;
+  const double z = -3.0;
+  RegularWaveSettings ws;
+  ws.height_m = 0.02;
+  ws.length_m = 2000.0;  // kL ≈ 6e-3: the acceleration is uniform over the body to ~1e-5
+  const RegularWave w = RegularWave::Create(ws);
+  const StripBody cyl = StripBody::Create(d);
+  PlanarState s;
+  s.position_W = {0.0, z};
+  const double t = 0.3;
+  double a33 = 0.0;
+  for (const Strip& st : cyl.strips()) {
+    a33 += kRho * kPi * std::pow(st.section.beam_m / 2, 2) * st.length_m;
+  }
+  const double az = w.Acceleration(0.0, z, t).y();
+  EXPECT_NEAR(az,
+              -0.01 * std::pow(w.frequency_radps(), 2) *
+                  std::exp(w.wave_number_radpm() * (z - w.Elevation(0, t))) *
+                  std::cos(w.frequency_radps() * t),
+              1e-12);
+  // Cross-flow drag is off (C_D = 0), so only the inertia term remains; 1e-3 covers the
+  // variation of the acceleration over the body's length (cos(kx) ≈ 1 − 2e-5).
+  EXPECT_NEAR(cyl.Forces(s, w, t).dynamic_force_W.y(), a33 * az, 1e-3 * std::abs(a33 * az));
+}
+
 TEST(StripBody, PlateAddedMassLimits) {
   // Long plate: the 2-D value ρ π c²/4 per unit span; slender plate: ρ π b² c/4.
   const double c = 0.5;
