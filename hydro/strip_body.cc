@@ -77,7 +77,12 @@ StripBody StripBody::Create(const StripBodyDef& d) {
   double max_area = 0.0;
   for (const Strip& s : b.strips_) max_area = std::max(max_area, SectionArea(s.section));
   b.axial_area_m2_ = d.axial_reference_area_m2 > 0.0 ? d.axial_reference_area_m2 : max_area;
-  for (const Strip& s : b.strips_) b.volume_m3_ += SectionArea(s.section) * s.length_m;
+  for (Strip& s : b.strips_) {
+    b.volume_m3_ += SectionArea(s.section) * s.length_m;
+    // The submerged value does not depend on depth: any waterline above the section will do.
+    s.submerged_added_mass_per_density_m2 =
+        HeaveAddedMassPerLength(s.section, s.section.height_m, 1.0);
+  }
   return b;
 }
 
@@ -127,7 +132,7 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
     if (im.fully_submerged) {
       // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.
       if (def_.diffraction_inertia) {
-        const double a33 = HeaveAddedMassPerLength(s.section, eta - p.y(), rho);
+        const double a33 = rho * s.submerged_added_mass_per_density_m2;
         f_n += a33 * w.Acceleration(c.x(), c.y(), t).dot(n_W);
       }
     } else if (def_.radiation_damping && def_.radiation_frequency_radps > 0.0) {

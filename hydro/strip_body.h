@@ -45,6 +45,9 @@ struct Strip {
   double length_m = 0.0;
   double center_z_B = 0.0;
   Section section;
+  /// Heave added mass per length per unit fluid density when fully submerged [m²]
+  /// (a33 = ρ · this); computed once at Create() for the diffraction term.
+  double submerged_added_mass_per_density_m2 = 0.0;
 };
 
 /// Rigid-body added-mass terms about the body origin in B (surge, heave, pitch, nose-up sign).
