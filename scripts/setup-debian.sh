@@ -12,6 +12,11 @@ packages=(
   libcli11-dev           # command line
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # tests/bench
+  gnuplot-nox            # `towsim plot`: PNG plots (pngcairo terminal)
+  libosmesa6-dev         # render/: off-screen OpenGL (llvmpipe), no display or GPU
+  libassimp-dev          # models/: mesh loading
+  libstb-dev             # render/: PNG writing (stb_image_write)
+  ffmpeg                 # `towsim render --video`
 )
 
 missing=()
