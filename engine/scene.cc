@@ -36,11 +36,11 @@ SceneDef DefaultScene() {
   wing.area_m2 = 1.2;
   wing.span_m = 1.24;
   wing.center_B = {-0.05, 0.0};
-  wing.incidence_rad = -0.8 * hydro::kPi / 180.0;
+  wing.incidence_rad = -0.3 * hydro::kPi / 180.0;
   wing.zero_lift_drag = 0.02;
   wing.stall_angle_rad = 20.0 * hydro::kPi / 180.0;
   hydro::LiftingSurfaceDef tail;
-  tail.area_m2 = 0.2;
+  tail.area_m2 = 0.1;
   tail.span_m = 1.24;
   tail.center_B = {-0.85, 0.0};
   tail.zero_lift_drag = 0.02;

@@ -74,15 +74,17 @@ vehicle:
       - area: 1.2              # [towsim] main wing over most of the 1.24 m width
         span: 1.24
         position: [-0.05, 0]
-        incidence_deg: -0.8    # [towsim] set so free towing settles near z = -15.8 m (between the
-                               # stage I and II targets, as the paper's Figure 9 shows)
+        incidence_deg: -0.3    # [towsim] fitted to Figure 9/14: free towing settles at z = -16.4 m,
+                               # so stage I needs the weight ~0.3 m aft (the paper's value) and
+                               # stage III ~0.3 m forward, both inside the +/-0.4 m travel
         section_lift_slope: 6.283185307179586
         zero_lift_drag: 0.02
         oswald_efficiency: 0.9
         stall_deg: 20
-      - area: 0.2              # [towsim] horizontal tail: enough static pitch stability to damp
-                               # the cable-driven pitch, small enough that the weight's +/-59 N m
-                               # trims the vehicle by a few degrees
+      - area: 0.1              # [towsim] horizontal tail (0.08 m chord): enough static pitch
+                               # stability to damp the cable-driven pitch, small enough that the
+                               # weight's +/-59 N m trims the vehicle by ~2 degrees and moves it
+                               # +/-1.8 m; 0.2 m^2 leaves stage III saturated at the -0.4 m limit
         span: 1.24
         position: [-0.85, 0]
         incidence_deg: 0

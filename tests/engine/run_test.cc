@@ -108,7 +108,7 @@ TEST(Run, SameSceneSameBytes) {
   EXPECT_EQ(Read(a / "summary.json"), Read(b / "summary.json"));
   // Pinned hash of the reference short run. It changes whenever the physics or the output
   // format changes on purpose: then update it in the same commit and say why.
-  EXPECT_EQ(Fnv1a(csv), 0xcdaadf77f68420f9ull) << std::hex << "hash is 0x" << Fnv1a(csv);
+  EXPECT_EQ(Fnv1a(csv), 0x5eb1c4079ccd17b3ull) << std::hex << "hash is 0x" << Fnv1a(csv);
 }
 
 TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
