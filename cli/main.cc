@@ -1,6 +1,7 @@
 // The `towsim` command: run and validate scenes, and solve the cable alone.
 // Exit codes (docs/errors.md): 0 success, 2 bad input (scene, --set or command line),
-// 3 the run stopped on numerical trouble, 4 output cannot be written, 130 interrupted.
+// 3 the run stopped on numerical trouble, 4 output cannot be written, 5 an external tool
+// (gnuplot, ffmpeg) is missing or failed, 130 interrupted.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli/analysis_commands.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
 #include "hydro/catenary.h"
@@ -151,6 +153,17 @@ int main(int argc, char** argv) {
   cat->add_option("--gravity", gravity, "gravity [m/s^2]");
   cat->add_flag("--json", json, "print JSON");
 
+  std::string run_dir, gnuplot = "gnuplot";
+  bool check = false;
+  CLI::App* report = app.add_subcommand(
+      "report", "compare a run of the reference scene with the paper's Section 5 (items 1-9)");
+  report->add_option("run", run_dir, "run folder (from towsim run)")->required();
+  report->add_flag("--check", check, "exit 1 unless every item holds");
+  CLI::App* plot =
+      app.add_subcommand("plot", "plot a run's time histories and stage means (PNG, gnuplot)");
+  plot->add_option("run", run_dir, "run folder (from towsim run)")->required();
+  plot->add_option("--gnuplot", gnuplot, "the gnuplot program");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -175,6 +188,8 @@ int main(int argc, char** argv) {
       std::cout << towsim::SceneKeysMarkdown();
       return 0;
     }
+    if (*report) return towsim::cli::ReportCommand(run_dir, check);
+    if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);
     if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);
   } catch (const towsim::SceneError& e) {
     std::cerr << "towsim: " << e.what() << "\n";

@@ -7,6 +7,8 @@ add_library(towsim_engine
   bullet_adapters.cc
   simulation.cc
   runner.cc
+  timeseries.cc
+  reproduction.cc
 )
 add_library(towsim::engine ALIAS towsim_engine)
 target_include_directories(towsim_engine PUBLIC

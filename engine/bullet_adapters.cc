@@ -133,6 +133,7 @@ WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* ve
       pid_(controller.kp, controller.ki, controller.kd, controller.soft_limit_m),
       target_(std::numeric_limits<double>::quiet_NaN()) {
   steps_per_control_ = std::max(1L, std::lround(controller.period_s / dt_s));
+  control_period_s_ = static_cast<double>(steps_per_control_) * dt_s;
   // Held at L = 0 until control starts.
   slider_->setLowerLinLimit(0.0);
   slider_->setUpperLinLimit(0.0);
@@ -163,6 +164,12 @@ void WeightDriveAction::updateAction(btCollisionWorld*, btScalar) {
   const double z = vehicle_->getCenterOfMassPosition().z();
   const double v = pid_.Update(z, z_target, WeightPosition());
   command_ = std::clamp(v, -weight_def_.max_speed_mps, weight_def_.max_speed_mps);
+  // The servo stops at the travel limit instead of running into the hard stop: no faster than
+  // reaches the limit by the end of this control period. (The slider's limit stays as a
+  // backstop; enforced by impulses alone it let L overshoot by ~0.6 um.)
+  const double L = WeightPosition(), limit = weight_def_.travel_limit_m;
+  command_ = std::clamp(command_, std::min(0.0, (-limit - L) / control_period_s_),
+                        std::max(0.0, (limit - L) / control_period_s_));
   slider_->setTargetLinMotorVelocity(command_);
 }
 

@@ -188,6 +188,7 @@ class WeightDriveAction : public btActionInterface {
   const SimClock* clock_;
   DepthPid pid_;
   long steps_per_control_ = 1;
+  double control_period_s_ = 0.0;
   long step_ = 0;
   bool active_ = false;
   double command_ = 0.0;

@@ -83,6 +83,26 @@ const std::vector<std::string>& TimeseriesColumns() {
   return cols;
 }
 
+const std::vector<double Sample::*>& TimeseriesFields() {
+  static const std::vector<double Sample::*> fields = {&Sample::t_s,
+                                                       &Sample::ship_heave_m,
+                                                       &Sample::ship_pitch_deg,
+                                                       &Sample::wave_at_ship_m,
+                                                       &Sample::towpoint_z_m,
+                                                       &Sample::vehicle_x_m,
+                                                       &Sample::vehicle_z_m,
+                                                       &Sample::vehicle_pitch_deg,
+                                                       &Sample::weight_pos_m,
+                                                       &Sample::weight_moment_Nm,
+                                                       &Sample::vehicle_lift_N,
+                                                       &Sample::vehicle_drag_N,
+                                                       &Sample::tension_towpoint_N,
+                                                       &Sample::tension_vehicle_N,
+                                                       &Sample::target_z_m,
+                                                       &Sample::weight_command_mps};
+  return fields;
+}
+
 std::vector<Stage> StagesOf(const SceneDef& scene) {
   const double T = scene.simulation.duration_s;
   const double W = scene.simulation.summary_window_s;
@@ -197,13 +217,10 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
   samples.reserve(static_cast<size_t>(steps / every + 2));
   const auto write_row = [&](const Sample& s) {
     std::string row;
-    for (double v : {s.t_s, s.ship_heave_m, s.ship_pitch_deg, s.wave_at_ship_m, s.towpoint_z_m,
-                     s.vehicle_x_m, s.vehicle_z_m, s.vehicle_pitch_deg, s.weight_pos_m,
-                     s.weight_moment_Nm, s.vehicle_lift_N, s.vehicle_drag_N, s.tension_towpoint_N,
-                     s.tension_vehicle_N, s.target_z_m, s.weight_command_mps}) {
+    for (double Sample::*field : TimeseriesFields()) {
       // Appended in two steps: g++ 12 warns (-Wrestrict, a false positive) on "," + string.
       if (!row.empty()) row += ',';
-      row += Num(v);
+      row += Num(s.*field);
     }
     std::fprintf(csv.get(), "%s\n", row.c_str());
     samples.push_back(s);

@@ -15,6 +15,9 @@ namespace towsim {
 /// The CSV header, in column order (names are part of the interface).
 const std::vector<std::string>& TimeseriesColumns();
 
+/// The Sample member behind each column of TimeseriesColumns(), in the same order.
+const std::vector<double Sample::*>& TimeseriesFields();
+
 /// A control stage and the window its statistics use.
 struct Stage {
   std::string name;  ///< "free", "stage_1", …

@@ -76,13 +76,7 @@ struct Simulation::Impl {
   }
 };
 
-Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.scene = scene;
-  const double g = scene.simulation.gravity_mps2;
-  const double rho = scene.water.density_kgpm3;
-
-  // Waves.
+hydro::RegularWave WavesOf(const SceneDef& scene) {
   hydro::RegularWaveSettings ws;
   ws.enabled = scene.waves.enabled;
   ws.height_m = scene.waves.height_m;
@@ -90,11 +84,25 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   ws.period_s = scene.waves.period_s;
   ws.depth_m = scene.water.depth_m;
   ws.phase_rad = scene.waves.phase_rad;
-  ws.gravity_mps2 = g;
-  ws.density_kgpm3 = rho;
-  m.waves = hydro::RegularWave::Create(ws);
-  m.encounter = m.waves.encounter_frequency_radps(scene.ship.speed_mps);
-  if (m.waves.amplitude_m() == 0.0) m.encounter = 0.0;
+  ws.gravity_mps2 = scene.simulation.gravity_mps2;
+  ws.density_kgpm3 = scene.water.density_kgpm3;
+  return hydro::RegularWave::Create(ws);
+}
+
+double EncounterFrequencyOf(const SceneDef& scene) {
+  const hydro::RegularWave w = WavesOf(scene);
+  return w.amplitude_m() == 0.0 ? 0.0 : w.encounter_frequency_radps(scene.ship.speed_mps);
+}
+
+Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.scene = scene;
+  const double g = scene.simulation.gravity_mps2;
+  const double rho = scene.water.density_kgpm3;
+
+  // Waves.
+  m.waves = WavesOf(scene);
+  m.encounter = EncounterFrequencyOf(scene);
 
   // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave
   // frequency in calm water, or fixed).

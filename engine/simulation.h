@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/scene.h"
+#include "hydro/waves.h"
 
 namespace towsim {
 
@@ -35,6 +36,12 @@ struct StepStatus {
   bool ok = true;
   std::string message;  ///< what went wrong and which setting to change
 };
+
+/// The scene's regular wave (calm if waves are off). Throws std::invalid_argument on bad
+/// wave settings.
+hydro::RegularWave WavesOf(const SceneDef& scene);
+/// Encounter frequency of the scene's wave at the ship's speed [rad/s]; 0 in calm water.
+double EncounterFrequencyOf(const SceneDef& scene);
 
 class Simulation {
  public:

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages), builds and runs the reference scenario of the paper's Section 5.
-# Results go to out/paper_head_waves/ (timeseries.csv, summary.json, scene.yaml).
+# Results go to out/paper_head_waves/: timeseries.csv, summary.json, scene.yaml, the comparison
+# with the paper (reproduction.md) and the plots (plots/*.png).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target towsim
 ./build/cli/towsim run scenes/paper_head_waves.yaml --out out/paper_head_waves
-echo "summary: out/paper_head_waves/summary.json"
+./build/cli/towsim report out/paper_head_waves
+./build/cli/towsim plot out/paper_head_waves
+echo "summary: out/paper_head_waves/summary.json; report: out/paper_head_waves/reproduction.md"

@@ -23,6 +23,15 @@ target_compile_definitions(towsim_engine_tests PRIVATE
   TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_engine_tests DISCOVERY_TIMEOUT 60)
 
+# The reference paper's Section 5 (issue 3): full runs, label `reproduction`.
+add_executable(towsim_reproduction_tests engine/reproduction_test.cc)
+target_link_libraries(towsim_reproduction_tests PRIVATE towsim::engine GTest::gtest_main
+                      towsim_warnings)
+target_compile_definitions(towsim_reproduction_tests PRIVATE
+  TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(towsim_reproduction_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS reproduction)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)

@@ -1,0 +1,266 @@
+#include "cli/analysis_commands.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/reproduction.h"
+#include "engine/runner.h"
+#include "engine/scene_io.h"
+#include "engine/simulation.h"
+#include "engine/stats.h"
+#include "engine/timeseries.h"
+
+extern char** environ;
+
+namespace towsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitOutput = 4;
+constexpr int kExitTool = 5;
+constexpr double kPi = 3.14159265358979323846;
+
+// The run's scene and time series, with errors that name the file.
+struct RunFolder {
+  SceneDef scene;
+  Timeseries ts;
+};
+
+RunFolder ReadRun(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": not a run folder");
+  const fs::path scene = dir / "scene.yaml", csv = dir / "timeseries.csv";
+  if (!fs::exists(scene)) throw std::runtime_error(scene.string() + ": missing (run the scene)");
+  if (!fs::exists(csv)) throw std::runtime_error(csv.string() + ": missing (run the scene)");
+  RunFolder r{LoadSceneFile(scene.string()), ReadTimeseriesCsv(csv.string())};
+  for (const std::string& c : TimeseriesColumns()) {
+    if (!r.ts.Has(c)) throw std::runtime_error(csv.string() + ":1: no column '" + c + "'");
+  }
+  if (r.ts.rows() < 2) throw std::runtime_error(csv.string() + ": fewer than two rows");
+  return r;
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw std::ios_base::failure(path.string() + ": cannot write");
+}
+
+// gnuplot's 1-based index of a timeseries.csv column.
+int Col(const std::string& name) {
+  const std::vector<std::string>& cols = TimeseriesColumns();
+  for (size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i] == name) return static_cast<int>(i) + 1;
+  }
+  throw std::logic_error("no column " + name);
+}
+
+std::string Quoted(const fs::path& p) {
+  const std::string s = p.string();
+  if (s.find('"') != std::string::npos) {
+    throw std::runtime_error(s + ": a path with a double quote cannot be given to gnuplot");
+  }
+  return "\"" + s + "\"";
+}
+
+// One time-history figure: each curve is (column, title).
+struct Curve {
+  std::string column, title;
+};
+struct Figure {
+  std::string file, ylabel;
+  std::vector<Curve> curves;
+};
+
+std::string FigureScript(const Figure& f, const fs::path& csv, const fs::path& out_dir) {
+  std::string s =
+      "set output " + Quoted(out_dir / f.file) + "\nset ylabel \"" + f.ylabel + "\"\nplot ";
+  for (size_t i = 0; i < f.curves.size(); ++i) {
+    if (i > 0) s += ", \\\n     ";
+    s += Quoted(csv) + " skip 1 using 1:" + std::to_string(Col(f.curves[i].column)) +
+         " with lines lw 1.2 title \"" + f.curves[i].title + "\"";
+  }
+  return s + "\n";
+}
+
+// Stage means as whitespace-separated columns, for the Figure-20 bar charts.
+std::string StageMeansData(const RunFolder& run) {
+  const std::vector<double>& t = run.ts["t_s"];
+  std::string d =
+      "# stage window_start window_end depth_m target_m weight_m pitch_deg lift_N drag_N "
+      "tension_top_N tension_bottom_N\n";
+  for (const Stage& st : StagesOf(run.scene)) {
+    if (t.back() < st.window_start_s) break;
+    const auto mean = [&](const char* c) {
+      return ComputeWindowStats(t, run.ts[c], st.window_start_s, st.t_end_s).mean;
+    };
+    char line[400];
+    std::snprintf(line, sizeof line, "%s %.3f %.3f %.6g %s %.6g %.6g %.6g %.6g %.6g %.6g\n",
+                  st.name.c_str(), st.window_start_s, st.t_end_s, mean("vehicle_z_m"),
+                  st.has_target ? std::to_string(st.target_z_m).c_str() : "nan",
+                  mean("weight_pos_m"), mean("vehicle_pitch_deg"), mean("vehicle_lift_N"),
+                  mean("vehicle_drag_N"), mean("tension_towpoint_N"), mean("tension_vehicle_N"));
+    d += line;
+  }
+  return d;
+}
+
+std::string PlotScript(const RunFolder& run, const fs::path& csv, const fs::path& out,
+                       const fs::path& means) {
+  std::string s =
+      "# Written by `towsim plot`; rerun with `gnuplot plots.gp` after editing.\n"
+      "set terminal pngcairo size 1200,480 font \"Sans,11\" noenhanced\n"
+      "set datafile separator \",\"\nset datafile missing \"nan\"\n"
+      "set grid\nset xlabel \"t [s]\"\nset key top right\n";
+  s += "set xrange [0:" + std::to_string(run.ts["t_s"].back()) + "]\n";
+  // Dashed lines where the controller's target changes.
+  if (run.scene.controller.enabled) {
+    for (const ScheduleEntry& e : run.scene.controller.schedule) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc \"gray40\"\n",
+                    e.t_s, e.t_s);
+      s += buf;
+    }
+  }
+  const std::vector<Figure> figures = {
+      {"fig10_ship_heave.png",
+       "ship heave [m]",
+       {{"ship_heave_m", "ship heave"}, {"wave_at_ship_m", "wave at the ship"}}},
+      {"fig11_ship_pitch.png", "ship pitch [deg, nose up]", {{"ship_pitch_deg", "ship pitch"}}},
+      {"fig12_towpoint_z.png", "towing point z [m]", {{"towpoint_z_m", "P_s"}}},
+      {"fig14_weight_position.png", "weight position L [m, aft +]", {{"weight_pos_m", "L"}}},
+      {"fig15_weight_moment.png",
+       "weight moment about O_2 [N m, nose up]",
+       {{"weight_moment_Nm", "M_W"}}},
+      {"fig16_vehicle_pitch.png",
+       "vehicle pitch [deg, nose up]",
+       {{"vehicle_pitch_deg", "vehicle pitch"}}},
+      {"fig17_vehicle_lift_drag.png",
+       "vehicle force [N]",
+       {{"vehicle_lift_N", "lift (z)"}, {"vehicle_drag_N", "drag (-x)"}}},
+      {"fig18_tension_towpoint.png", "tension at P_s [N]", {{"tension_towpoint_N", "T at P_s"}}},
+      {"fig19_tension_vehicle.png", "tension at P_t [N]", {{"tension_vehicle_N", "T at P_t"}}},
+  };
+  for (const Figure& f : figures) s += FigureScript(f, csv, out);
+
+  // Figure 9: depth with its target, and the deviation in percent.
+  const std::string z = std::to_string(Col("vehicle_z_m")), zt = std::to_string(Col("target_z_m"));
+  s += "set terminal pngcairo size 1200,720 font \"Sans,11\" noenhanced\n";
+  s += "set output " + Quoted(out / "fig09_depth.png") + "\n";
+  s += "set multiplot layout 2,1\nset ylabel \"vehicle z [m]\"\n";
+  s += "plot " + Quoted(csv) + " skip 1 using 1:" + z + " with lines lw 1.2 title \"depth\", " +
+       Quoted(csv) + " skip 1 using 1:" + zt + " with lines lw 1.5 dt 3 title \"target\"\n";
+  s += "set ylabel \"deviation (z - z_target)/|z_target| [%]\"\n";
+  s += "plot " + Quoted(csv) + " skip 1 using 1:(($" + z + "-$" + zt + ")/abs($" + zt +
+       ")*100) with lines lw 1.2 title \"deviation\", 2 dt 2 lc \"red\" title \"+/-2%\", "
+       "-2 dt 2 lc \"red\" notitle\n";
+  s += "unset multiplot\n";
+
+  // Figure 20: stage means as bars.
+  s += "unset arrow\nset xrange [*:*]\nset datafile separator whitespace\nset xlabel \"\"\nunset "
+       "key\n";
+  s += "set autoscale x\nset offsets 0.4, 0.4, graph 0.15, graph 0.15\n";
+  s += "set terminal pngcairo size 1200,720 font \"Sans,11\" noenhanced\n";
+  s += "set output " + Quoted(out / "fig20_stage_means.png") + "\n";
+  s += "set multiplot layout 2,3 title \"means over the last window of each stage\"\n";
+  const std::vector<std::pair<int, std::string>> bars = {
+      {4, "depth [m]"},    {6, "weight L [m]"}, {7, "pitch [deg]"},
+      {8, "lift (z) [N]"}, {9, "drag [N]"},     {10, "tension at P_s [N]"}};
+  for (const auto& [col, label] : bars) {
+    const std::string c = std::to_string(col);
+    s += "set ylabel \"" + label + "\"\nplot " + Quoted(means) + " using 0:" + c +
+         ":xtic(1) with linespoints pt 7 ps 1.5 lw 2, \"\" using 0:" + c +
+         ":(sprintf(\"%.4g\", abs($" + c + ") < 1e-6 ? 0 : $" + c +
+         ")) with labels offset 0, 1.2\n";
+  }
+  s += "unset multiplot\n";
+  return s;
+}
+
+// Runs `program script`; returns its exit status, or -1 if it could not be started.
+int Spawn(const std::string& program, const std::string& script) {
+  std::vector<char*> argv = {const_cast<char*>(program.c_str()), const_cast<char*>(script.c_str()),
+                             nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+}  // namespace
+
+int ReportCommand(const std::string& run_dir, bool check) {
+  RunFolder run;
+  Reproduction r;
+  try {
+    run = ReadRun(run_dir);
+    const double enc = EncounterFrequencyOf(run.scene);
+    r = EvaluateReproduction(run.ts, enc > 0 ? 2 * kPi / enc : 0.0);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim report: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string md = "# Reproduction of Yang et al. (2021), Section 5: " + run.scene.name +
+                         "\n\n" + ReproductionMarkdown(r);
+  std::cout << md;
+  try {
+    WriteText(fs::path(run_dir) / "reproduction.md", md);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim report: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  if (check && !r.AllHold()) {
+    std::cerr << "towsim report: some items do not hold (see the table)\n";
+    return 1;
+  }
+  return 0;
+}
+
+int PlotCommand(const std::string& run_dir, const std::string& gnuplot) {
+  RunFolder run;
+  try {
+    run = ReadRun(run_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim plot: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const fs::path dir = fs::absolute(run_dir), out = dir / "plots";
+  const fs::path script = out / "plots.gp", means = out / "stage_means.dat";
+  try {
+    fs::create_directories(out);
+    WriteText(means, StageMeansData(run));
+    WriteText(script, PlotScript(run, dir / "timeseries.csv", out, means));
+  } catch (const std::exception& e) {
+    std::cerr << "towsim plot: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  const int status = Spawn(gnuplot, script.string());
+  if (status == -1) {
+    std::cerr << "towsim plot: cannot run '" << gnuplot
+              << "': install gnuplot (Debian: apt-get install gnuplot-nox) or pass --gnuplot PATH; "
+                 "the script is in "
+              << script.string() << "\n";
+    return kExitTool;
+  }
+  if (status != 0) {
+    std::cerr << "towsim plot: gnuplot failed (exit " << status << ") on " << script.string()
+              << "\n";
+    return kExitTool;
+  }
+  std::cerr << "towsim plot: wrote " << out.string() << "/fig*.png\n";
+  return 0;
+}
+
+}  // namespace towsim::cli

@@ -1,0 +1,17 @@
+// `towsim report` and `towsim plot`: read a finished (or stopped) run's folder and turn it into
+// the reproduction table and PNG plots. Both only read the run; neither re-simulates.
+#pragma once
+
+#include <string>
+
+namespace towsim::cli {
+
+/// Prints the reference paper's items 1-9 for the run in `run_dir` as Markdown and writes it to
+/// `run_dir`/reproduction.md. Returns a process exit code (2 for an unreadable or unfit run).
+int ReportCommand(const std::string& run_dir, bool check);
+
+/// Writes the plots of the run in `run_dir` to `run_dir`/plots/ (PNG, through gnuplot), with
+/// the gnuplot script and data kept beside them. Returns a process exit code.
+int PlotCommand(const std::string& run_dir, const std::string& gnuplot);
+
+}  // namespace towsim::cli
