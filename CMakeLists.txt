@@ -28,6 +28,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_subdirectory(hydro)
 add_subdirectory(engine)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(TOWSIM_BUILD_TESTS)

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "cli/analysis_commands.h"
+#include "cli/render_command.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
 #include "hydro/catenary.h"
@@ -163,6 +164,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("plot", "plot a run's time histories and stage means (PNG, gnuplot)");
   plot->add_option("run", run_dir, "run folder (from towsim run)")->required();
   plot->add_option("--gnuplot", gnuplot, "the gnuplot program");
+
+  towsim::cli::AddRenderCommand(app);  // runs from its callback, exits with its code
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,371 @@
+#include "cli/render_command.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "engine/scene_io.h"
+#include "render/image.h"
+#include "render/osmesa_renderer.h"
+#include "render/scene_builder.h"
+#include "render/timeline.h"
+
+extern char** environ;
+
+namespace towsim::cli {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitNumerical = 3;
+constexpr int kExitOutput = 4;
+constexpr int kExitTool = 5;
+
+struct RenderOptions {
+  std::string scene_path;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  std::string snapshots;
+  std::string at;
+  std::string size = "1280x720";
+  bool frames = false;
+  double fps = 25.0;
+  std::optional<double> from_s, to_s;
+  std::string camera = "side";
+  std::string video;
+  std::string from_run;
+  std::string models_dir;
+  bool quiet = false;
+};
+
+// A bad option or input: one line, exit 2, found before any rendering.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// ffmpeg missing or failed: exit 5.
+struct ToolError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string dirs = path;
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string file = dirs.substr(start, end - start) + "/" + program;
+    if (access(file.c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+// Everything decided before the first frame: the scene, the states, where the output goes.
+struct Plan {
+  SceneDef scene;
+  int width = 0, height = 0;
+  render::CameraKind camera = render::CameraKind::kSide;
+  std::vector<double> times;
+  std::vector<Sample> run_rows;     // --from-run: the run's rows
+  std::vector<std::string> names;   // output file per time (PNG), empty for a video
+  std::vector<std::string> titles;  // first overlay line per time
+  std::string models_dir;
+};
+
+render::CameraKind ParseCamera(const std::string& s) {
+  if (s == "follow") return render::CameraKind::kFollow;
+  if (s == "orbit") return render::CameraKind::kOrbit;
+  return render::CameraKind::kSide;
+}
+
+// Checks the options and works out what to render. Throws BadInput.
+Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
+              std::unique_ptr<render::SystemView>* view_holder) {
+  if (o.snapshots.empty() == !o.frames) {
+    throw BadInput("give one of --snapshots figure13 or --frames");
+  }
+  if (!o.snapshots.empty() && o.snapshots != "figure13") {
+    throw BadInput("--snapshots: unknown set '" + o.snapshots + "' (known: figure13)");
+  }
+  if (o.frames && !o.at.empty()) throw BadInput("--at applies to --snapshots only");
+  if (!o.frames && (!o.video.empty() || o.from_s || o.to_s)) {
+    throw BadInput("--video, --from and --to apply to --frames only");
+  }
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw BadInput("--fps: must be in (0, 240]");
+  Plan p;
+  try {
+    render::ParseImageSize(o.size, &p.width, &p.height);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  if (!o.video.empty()) {
+    if (p.width % 2 != 0 || p.height % 2 != 0) {
+      throw BadInput("--size: width and height must be even for --video (yuv420p)");
+    }
+    if (!OnPath("ffmpeg")) {
+      throw ToolError("--video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)");
+    }
+  }
+  p.camera = ParseCamera(o.camera);
+  p.models_dir = o.models_dir.empty() ? render::DefaultModelsDir() : o.models_dir;
+
+  // The scene: the file given, or the run's scene.yaml.
+  if (!o.from_run.empty()) {
+    if (!o.scene_path.empty() || !o.sets.empty()) {
+      throw BadInput("--from-run DIR uses DIR/scene.yaml: give no SCENE and no --set with it");
+    }
+    p.scene = LoadSceneFile(o.from_run + "/scene.yaml");
+    try {
+      p.run_rows = render::ReadRunSamples(o.from_run + "/timeseries.csv");
+    } catch (const std::runtime_error& e) {
+      throw BadInput(e.what());
+    }
+  } else {
+    if (o.scene_path.empty()) throw BadInput("give a SCENE file or --from-run DIR");
+    std::vector<Override> overrides;
+    for (const std::string& s : o.sets) overrides.push_back(ParseOverride(s));
+    p.scene = LoadSceneFile(o.scene_path, overrides);
+  }
+  try {
+    *view_holder = std::make_unique<render::SystemView>(p.scene);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  *view_out = view_holder->get();
+  const double t_last = p.run_rows.empty() ? p.scene.simulation.duration_s : p.run_rows.back().t_s;
+  const double t_first = p.run_rows.empty() ? 0.0 : p.run_rows.front().t_s;
+
+  if (!o.snapshots.empty()) {
+    // Figure 13: four phases of one encounter cycle late in the stage.
+    const std::string at = o.at.empty() ? "I" : o.at;
+    try {
+      const Stage stage = render::FindStage(p.scene, at);
+      const std::array<double, 4> t = render::Figure13Times(**view_out, stage);
+      p.times.assign(t.begin(), t.end());
+      static const char* kPhase[] = {"a_trough", "b_trough_to_crest", "c_crest",
+                                     "d_crest_to_trough"};
+      static const char* kText[] = {
+          "(a) ship at the wave trough", "(b) ship between trough and crest",
+          "(c) ship on the wave crest", "(d) ship between crest and trough"};
+      for (int i = 0; i < 4; ++i) {
+        p.names.push_back(std::string("figure13_") + kPhase[i] + ".png");
+        p.titles.push_back(std::string("Figure 13 ") + kText[i] + ", stage " + at);
+      }
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(e.what());
+    }
+    if (p.times.front() < t_first || p.times.back() > t_last + 1e-9) {
+      throw BadInput("--at " + at + ": the snapshots (t = " + std::to_string(p.times.front()) +
+                     " s on) lie outside the results (" + std::to_string(t_first) + " to " +
+                     std::to_string(t_last) + " s)");
+    }
+  } else {
+    const double t0 = o.from_s.value_or(t_first), t1 = o.to_s.value_or(t_last);
+    if (t0 < t_first || t1 > t_last + 1e-9 || !(t1 > t0)) {
+      throw BadInput("--from/--to: need " + std::to_string(t_first) +
+                     " <= from < to <= " + std::to_string(t_last) + " s, got " +
+                     std::to_string(t0) + " to " + std::to_string(t1));
+    }
+    p.times = render::FrameTimes(t0, t1, o.fps);
+    for (std::size_t i = 0; i < p.times.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+      if (o.video.empty()) p.names.emplace_back(name);
+      p.titles.emplace_back(p.scene.name);
+    }
+  }
+  return p;
+}
+
+// ffmpeg reading raw RGB frames on its stdin.
+class VideoPipe {
+ public:
+  VideoPipe(const std::string& path, int width, int height, double fps) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("cannot create a pipe to ffmpeg");
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.9g", fps);
+    std::vector<std::string> args = {
+        "ffmpeg",  "-hide_banner", "-loglevel", "error", "-y", "-f",       "rawvideo", "-pix_fmt",
+        "rgb24",   "-s",           size,        "-r",    rate, "-i",       "-",        "-c:v",
+        "libx264", "-preset",      "veryfast",  "-crf",  "23", "-pix_fmt", "yuv420p",  path};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[1]);
+    const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[0]);
+    if (rc != 0) {
+      close(fds[1]);
+      throw ToolError(std::string("cannot start ffmpeg: ") + std::strerror(rc));
+    }
+    fd_ = fds[1];
+    std::signal(SIGPIPE, SIG_IGN);  // a failed write reports EPIPE instead of killing us
+  }
+  ~VideoPipe() {  // after an error: stop feeding ffmpeg and reap it
+    if (fd_ < 0) return;
+    close(fd_);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  void Write(const render::Image& image) {
+    const std::uint8_t* p = image.rgb.data();
+    std::size_t left = image.rgb.size();
+    while (left > 0) {
+      const ssize_t n = write(fd_, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw ToolError("ffmpeg stopped reading frames (see its message above)");
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+  }
+  // Closes the pipe and waits; throws if ffmpeg failed.
+  void Finish() {
+    close(fd_);
+    fd_ = -1;
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      throw ToolError("ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    }
+  }
+
+ private:
+  pid_t pid_ = 0;
+  int fd_ = -1;
+};
+
+int Run(const RenderOptions& o) {
+  // 1. Options, scene and times: all checked before any work.
+  render::SystemView* view = nullptr;
+  std::unique_ptr<render::SystemView> view_holder;
+  Plan plan;
+  try {
+    plan = MakePlan(o, &view, &view_holder);
+  } catch (const BadInput& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ToolError& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitTool;
+  } catch (const SceneError& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  render::SystemModels models;
+  try {
+    models = render::LoadSystemModels(plan.models_dir);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::cerr << "towsim render: " << o.out_dir << ": cannot create the folder: " << ec.message()
+              << "\n";
+    return kExitOutput;
+  }
+
+  // 2. The states at the frame times: the run's rows, or the scene run here.
+  std::vector<Sample> samples;
+  if (!plan.run_rows.empty()) {
+    for (double t : plan.times) samples.push_back(render::InterpolateSample(plan.run_rows, t));
+  } else {
+    try {
+      samples = render::SimulateAt(plan.scene, plan.times);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "towsim render: " << e.what() << "\n";
+      return kExitNumerical;
+    }
+  }
+
+  // 3. Render, and write PNGs or feed ffmpeg.
+  try {
+    render::OsMesaRenderer renderer(plan.width, plan.height);
+    std::unique_ptr<VideoPipe> video;
+    if (!o.video.empty())
+      video = std::make_unique<VideoPipe>(o.video, plan.width, plan.height, o.fps);
+    const double aspect = static_cast<double>(plan.width) / plan.height;
+    render::Image image;
+    const std::size_t n = samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const render::SystemPose pose = view->PoseOf(samples[i]);
+      std::vector<std::string> overlay = render::StateOverlay(samples[i]);
+      overlay.insert(overlay.begin(), plan.titles[i]);
+      const render::VisualScene vs = render::BuildVisualScene(
+          *view, models, pose, render::MakeCamera(*view, pose, plan.camera, aspect), plan.width,
+          plan.height, overlay);
+      renderer.Render(render::BuildDrawList(vs), &image);
+      if (video) {
+        video->Write(image);
+      } else {
+        render::WritePng(image, o.out_dir + "/" + plan.names[i]);
+      }
+      if (!o.quiet && n >= 20 && (i + 1) % (n / 10) == 0) {
+        std::fprintf(stderr, "towsim render: %zu / %zu frames\n", i + 1, n);
+      }
+    }
+    if (video) video->Finish();
+  } catch (const ToolError& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitTool;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "towsim render: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  if (!o.quiet) {
+    std::cerr << "towsim render: wrote " << samples.size()
+              << (o.video.empty() ? " PNGs to " : " frames to ")
+              << (o.video.empty() ? o.out_dir : o.video) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "draw a scene or a finished run: Figure-13 snapshots, PNG frames or a video");
+  cmd->add_option("scene", o->scene_path, "scene file (YAML); omit with --from-run");
+  cmd->add_option("--set", o->sets, "override a scene key: key.path=value (repeatable)");
+  cmd->add_option("--out,-o", o->out_dir, "output folder (created if missing)")->required();
+  cmd->add_option("--snapshots", o->snapshots, "a set of still images: figure13");
+  cmd->add_option("--at", o->at, "stage of the snapshots: free, I, II, III (default I)");
+  cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT (default 1280x720)");
+  cmd->add_flag("--frames", o->frames, "an image sequence frame_00000.png, ... (or --video)");
+  cmd->add_option("--fps", o->fps, "frames per simulated second (default 25)");
+  cmd->add_option("--from", o->from_s, "first frame time [s] (default: the start)");
+  cmd->add_option("--to", o->to_s, "last frame time [s] (default: the end)");
+  cmd->add_option("--camera", o->camera, "side (default), follow or orbit")
+      ->check(CLI::IsMember({"side", "follow", "orbit"}));
+  cmd->add_option("--video", o->video, "write an H.264 video here through ffmpeg, not PNGs");
+  cmd->add_option("--from-run", o->from_run,
+                  "draw a run's results (DIR/timeseries.csv, scene.yaml)");
+  cmd->add_option("--models", o->models_dir,
+                  "folder of the OBJ models (default: towsim's models/)");
+  cmd->add_flag("--quiet,-q", o->quiet, "no progress output");
+  cmd->callback([o] {
+    const int code = Run(*o);
+    if (code != 0) std::exit(code);
+  });
+}
+
+}  // namespace towsim::cli

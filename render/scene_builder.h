@@ -1,0 +1,83 @@
+// Fills the visual scene from the simulation's state: poses of the ship, vehicle and weight in
+// world coordinates (the Sample row has no absolute x; it follows from the ship's constant
+// speed), the wave surface, the cable's catenary shape, the cameras and the overlay. No GL.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "engine/scene.h"
+#include "engine/simulation.h"
+#include "hydro/catenary.h"
+#include "hydro/waves.h"
+#include "render/models.h"
+#include "render/visual_scene.h"
+
+namespace towsim::render {
+
+/// Where the bodies are at one instant (world x–z plane; pitch nose up).
+struct SystemPose {
+  Sample sample;                                     ///< the row it is made from
+  Eigen::Vector2d ship_W = Eigen::Vector2d::Zero();  ///< ship CG
+  double ship_pitch_rad = 0.0;
+  Eigen::Vector2d towpoint_W = Eigen::Vector2d::Zero();  ///< P_s
+  Eigen::Vector2d vehicle_W = Eigen::Vector2d::Zero();   ///< O_2
+  double vehicle_pitch_rad = 0.0;
+  Eigen::Vector2d attach_W = Eigen::Vector2d::Zero();  ///< P_t
+  Eigen::Vector2d weight_W = Eigen::Vector2d::Zero();  ///< centre of the shifting weight
+};
+
+/// The part of the picture that follows from the scene alone: wave field, cable properties, the
+/// ship's calm-water equilibrium, and a framing of the whole system. Immutable.
+class SystemView {
+ public:
+  /// Builds what the scene implies (as towsim::Simulation does). Throws std::invalid_argument
+  /// if the scene cannot be built.
+  explicit SystemView(const SceneDef& scene);
+
+  const SceneDef& scene() const { return scene_; }
+  const hydro::RegularWave& waves() const { return waves_; }
+  double ship_equilibrium_z_m() const { return ship_eq_z_; }
+
+  /// Absolute poses for a sample: the ship's CG at x = speed · t (it starts at x = 0 and surges
+  /// at the constant scene speed), z = equilibrium + heave; the vehicle at the towing point's x
+  /// plus vehicle_x_m; the weight at body point (−L, weight.z).
+  SystemPose PoseOf(const Sample& s) const;
+
+  /// The cable from P_s to P_t along its elastic catenary (hydro::CatenaryShape), n >= 2
+  /// points from the towing point down to the vehicle. Falls back to the straight chord if the
+  /// catenary does not converge.
+  std::vector<Eigen::Vector3d> CableShape(const SystemPose& pose, int n) const;
+
+  /// A box around the whole towed system for this scene, relative to the ship's CG x: from
+  /// behind the vehicle at the deepest depth the scene asks for to ahead of the bow (x), and
+  /// from below that depth to above the deckhouse (z, absolute).
+  Eigen::AlignedBox2d SystemBoxRelativeToShip() const;
+
+ private:
+  SceneDef scene_;
+  hydro::RegularWave waves_ = hydro::RegularWave::Calm();
+  hydro::CatenaryParams cable_;
+  double ship_eq_z_ = 0.0;
+};
+
+/// The camera kinds of `towsim render --camera`.
+enum class CameraKind { kSide, kFollow, kOrbit };
+
+/// Camera for a pose: side (fixed framing of SystemBoxRelativeToShip, moving with the ship,
+/// from starboard, slightly above the water), follow (close to the vehicle), or orbit (around
+/// the system, one turn per 60 s of simulated time).
+Camera MakeCamera(const SystemView& view, const SystemPose& pose, CameraKind kind, double aspect);
+
+/// Builds the visual scene of one instant: the models at their poses (vehicle hull translucent
+/// so the weight shows), the water box around the camera's target with the wave profile at t,
+/// the cable, the sky, and `overlay` lines of text at the top left.
+VisualScene BuildVisualScene(const SystemView& view, const SystemModels& models,
+                             const SystemPose& pose, const Camera& camera, int width_px,
+                             int height_px, const std::vector<std::string>& overlay);
+
+/// The usual overlay: time, depth and target, pitch, weight position.
+std::vector<std::string> StateOverlay(const Sample& s);
+
+}  // namespace towsim::render

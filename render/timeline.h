@@ -1,0 +1,45 @@
+// The states a render shows and when: samples read back from a run's timeseries.csv or made by
+// running the scene, the frame times of an image sequence, and the four instants of the
+// paper's Figure 13. No GL.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/runner.h"
+#include "engine/scene.h"
+#include "engine/simulation.h"
+#include "render/scene_builder.h"
+
+namespace towsim::render {
+
+/// Reads a timeseries.csv written by `towsim run` (columns by name, engine/runner.h). Throws
+/// std::runtime_error "PATH:LINE: ..." if the file cannot be read, a column is missing or a
+/// value is not a number, or there are no rows.
+std::vector<Sample> ReadRunSamples(const std::string& path);
+
+/// The sample at time t, linear between the two rows around it (rows ascending in t; t clamped
+/// to their range). The target is taken from the earlier row (it changes in steps).
+Sample InterpolateSample(const std::vector<Sample>& rows, double t_s);
+
+/// Runs the scene and returns its sample at each time (ascending, within the duration), taken
+/// at the step nearest to it. Throws std::runtime_error with the simulation's message if the run
+/// stops on numerical trouble before the last time.
+std::vector<Sample> SimulateAt(const SceneDef& scene, const std::vector<double>& times_s);
+
+/// t0, t0 + 1/fps, … up to t1 (inclusive within 1e-9 s).
+std::vector<double> FrameTimes(double t0_s, double t1_s, double fps);
+
+/// The paper's Figure-13 instants in the last whole encounter cycle of `stage`: the ship's CG
+/// at the wave trough, a quarter cycle later between trough and crest (surface rising), on the
+/// crest, and between crest and trough. With x_ship = U t the wave phase at the ship is
+/// ω_e t + φ (ω_e = ω + kU), the trough at phase π. Throws std::invalid_argument if the scene
+/// has no waves or the stage is shorter than one encounter period.
+std::array<double, 4> Figure13Times(const SystemView& view, const Stage& stage);
+
+/// The stage `towsim render --at` names: "free", "I", "II", "III" (or "1", "2", "3"). Throws
+/// std::invalid_argument listing the scene's stages if there is no such stage.
+Stage FindStage(const SceneDef& scene, const std::string& name);
+
+}  // namespace towsim::render

@@ -1,0 +1,132 @@
+// The backend-neutral visual scene: what a picture of the towed system contains — meshes with
+// poses, the sea (surface profile and water volume), the cable, the sky, text — and the camera
+// looking at it, in world coordinates (hydro/frames.h). No GL here: a backend
+// (render/osmesa_renderer.h) draws a DrawList made from it, and tests inspect both without GL.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace towsim::render {
+
+/// Colour, components in [0, 1]; alpha < 1 is drawn translucent after all opaque geometry.
+using Rgba = Eigen::Vector4f;
+
+/// A triangle mesh in its own frame [m]. For body meshes that is the body frame B (x forward,
+/// y to port, z up, origin at the body's reference point).
+struct TriangleMesh {
+  std::string name;  ///< file or part name, for messages
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;  ///< one unit normal per position
+  std::vector<Rgba> colors;              ///< one per position, or empty (white)
+  std::vector<std::uint32_t> indices;    ///< three per triangle
+};
+
+/// A mesh placed in the world.
+struct MeshInstance {
+  std::shared_ptr<const TriangleMesh> mesh;  ///< shared, never modified: backends may cache it
+  Eigen::Isometry3d pose_W = Eigen::Isometry3d::Identity();  ///< mesh frame → world
+  Rgba color = Rgba(1, 1, 1, 1);                             ///< multiplies the vertex colours
+};
+
+/// The sea, drawn as a box of water around the towed system. Waves are long-crested, so the
+/// surface is one elevation profile along x extruded over y ∈ [−half_width, half_width].
+struct WaterVolume {
+  std::vector<Eigen::Vector2d> profile;  ///< (x, η) [m], x strictly increasing, >= 2 samples
+  double half_width_m = 8.0;             ///< y extent of the box
+  double bottom_z_m = -40.0;  ///< z of the box's floor (a drawing limit, not the sea bed)
+  Rgba surface_color = Rgba(0.16f, 0.45f, 0.62f, 0.55f);  ///< the wave surface seen from above
+  Rgba shallow_color = Rgba(0.10f, 0.42f, 0.60f, 0.42f);  ///< side walls at z = 0
+  Rgba deep_color = Rgba(0.02f, 0.12f, 0.28f, 0.70f);     ///< side walls at the floor
+};
+
+/// A cable or other line, drawn as a tube.
+struct Polyline {
+  std::vector<Eigen::Vector3d> points;  ///< world [m], >= 2
+  double radius_m = 0.05;               ///< drawn radius (a thin cable is widened to be seen)
+  Rgba color = Rgba(0.1f, 0.1f, 0.1f, 1.0f);
+};
+
+/// Vertical sky gradient behind everything.
+struct Sky {
+  Rgba zenith = Rgba(0.36f, 0.58f, 0.86f, 1.0f);
+  Rgba horizon = Rgba(0.80f, 0.88f, 0.95f, 1.0f);
+};
+
+/// One line of overlay text; its box's top-left corner in pixels from the image's top-left.
+struct TextLine {
+  std::string text;  ///< printable ASCII
+  float x_px = 0.0f;
+  float y_px = 0.0f;
+  float scale = 2.0f;  ///< glyph cell is about 6 × 7 pixels times this
+  Rgba color = Rgba(1, 1, 1, 1);
+};
+
+/// A perspective camera.
+struct Camera {
+  Eigen::Vector3d eye_W = Eigen::Vector3d(0, -40, 2);
+  Eigen::Vector3d target_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  double vertical_fov_deg = 30.0;
+  double near_m = 0.5;
+  double far_m = 1000.0;
+};
+
+/// Everything one picture shows.
+struct VisualScene {
+  int width_px = 1280;
+  int height_px = 720;
+  Camera camera;
+  Sky sky;
+  WaterVolume water;
+  std::vector<MeshInstance> meshes;
+  std::vector<Polyline> lines;
+  std::vector<TextLine> texts;
+  Eigen::Vector3d light_dir_W = Eigen::Vector3d(0.3, -0.6, 0.75).normalized();  ///< toward the sun
+};
+
+/// OpenGL-style view matrix of the camera, for world points shifted by −origin_W (drawing
+/// relative to a nearby origin keeps single-precision vertices exact far from x = 0).
+Eigen::Matrix4d ViewMatrix(const Camera& camera, const Eigen::Vector3d& origin_W);
+/// OpenGL-style perspective projection (clip z in [−w, w]).
+Eigen::Matrix4d ProjectionMatrix(const Camera& camera, double aspect);
+
+/// Pixel where world point p_W appears: (column, row) from the image's top-left corner, pixel
+/// (i, j) covering [i, i+1) × [j, j+1). Empty when the point is behind the camera.
+std::optional<Eigen::Vector2d> ProjectToPixel(const VisualScene& scene, const Eigen::Vector3d& p_W);
+
+/// A mesh to draw with its model matrix (relative to DrawList::origin_W).
+struct DrawItem {
+  std::shared_ptr<const TriangleMesh> mesh;
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  Rgba color = Rgba(1, 1, 1, 1);
+  bool lit = true;         ///< diffuse lighting from light_dir, else the colour as is
+  bool persistent = true;  ///< the mesh outlives this frame (a backend may keep it on the GPU)
+};
+
+/// The visual scene as triangles, in drawing order: what backends consume.
+struct DrawList {
+  int width_px = 0;
+  int height_px = 0;
+  Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();  ///< positions are relative to it
+  Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f light_dir = Eigen::Vector3f::UnitZ();
+  Sky sky;
+  std::vector<DrawItem> opaque;       ///< depth-tested and written
+  std::vector<DrawItem> translucent;  ///< after opaque, far to near, depth-tested, not written
+  TriangleMesh overlay;               ///< 2-D, positions in pixels from the top-left, z = 0
+};
+
+/// Tessellates the scene: the water's far walls and floor (opaque), meshes, the cable tubes,
+/// then translucent meshes, the wave surface and the near walls, and the overlay text.
+DrawList BuildDrawList(const VisualScene& scene);
+
+/// The surface profile's elevation at x (linear between samples, clamped at the ends).
+double ProfileElevation(const WaterVolume& water, double x_m);
+
+}  // namespace towsim::render
