@@ -36,6 +36,8 @@ add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
 
+add_subdirectory(render)
+
 if(TOWSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,74 @@
+# Runs `towsim render` as a user would: Figure-13 snapshots from the scene and from a run,
+# frames, a video, and the errors that must come before any work (exit 2, one line).
+function(expect_run expected_code)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL ${expected_code})
+    message(FATAL_ERROR "expected exit ${expected_code}, got ${rc}: ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_ERR "${err}" PARENT_SCOPE)
+endfunction()
+function(expect_files)
+  foreach(f ${ARGN})
+    if(NOT EXISTS ${f})
+      message(FATAL_ERROR "not written: ${f}")
+    endif()
+  endforeach()
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(SCENE ${SRC}/scenes/paper_head_waves.yaml)
+set(SHORT --set simulation.duration=8)
+set(F13 figure13_a_trough.png figure13_b_trough_to_crest.png figure13_c_crest.png
+        figure13_d_crest_to_trough.png)
+
+# Snapshots, the scene run here (free towing: the only stage of an 8 s run).
+expect_run(0 ${TOWSIM} render ${SCENE} ${SHORT} --out ${WORK}/snap --snapshots figure13 --at free
+           --size 160x90 --quiet)
+list(TRANSFORM F13 PREPEND ${WORK}/snap/ OUTPUT_VARIABLE snaps)
+expect_files(${snaps})
+
+# The same from a finished run: same images (the run's rows are interpolated at the same
+# instants, so only near-identical, not byte-identical: just check they are written).
+expect_run(0 ${TOWSIM} run ${SCENE} ${SHORT} --out ${WORK}/run --quiet)
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/run --out ${WORK}/snap_run --snapshots figure13
+           --at free --size 160x90 --quiet)
+list(TRANSFORM F13 PREPEND ${WORK}/snap_run/ OUTPUT_VARIABLE snaps)
+expect_files(${snaps})
+
+# Frames: 0, 0.1, 0.2 s; and a short video through ffmpeg.
+expect_run(0 ${TOWSIM} render ${SCENE} ${SHORT} --out ${WORK}/frames --frames --fps 10 --from 0
+           --to 0.2 --size 160x90 --camera follow --quiet)
+expect_files(${WORK}/frames/frame_00000.png ${WORK}/frames/frame_00002.png)
+if(EXISTS ${WORK}/frames/frame_00003.png)
+  message(FATAL_ERROR "--to 0.2 at 10 fps wrote a fourth frame")
+endif()
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/run --out ${WORK}/video --frames --fps 10
+           --to 1 --size 160x90 --camera orbit --video ${WORK}/video/run.mp4 --quiet)
+file(SIZE ${WORK}/video/run.mp4 video_bytes)
+if(video_bytes LESS 1000)
+  message(FATAL_ERROR "video too small: ${video_bytes} bytes")
+endif()
+
+# Bad options: exit 2 with one line naming the problem, nothing written.
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --size 10x10)
+if(NOT LAST_ERR MATCHES "--size: width and height must be in")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --frames)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure12)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --at V)
+if(NOT LAST_ERR MATCHES "--at V: no such stage")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --camera top)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --from 5 --to 1)
+expect_run(2 ${TOWSIM} render --from-run ${WORK}/missing --out ${WORK}/bad --frames)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --models ${WORK}/nomodels)
+if(NOT LAST_ERR MATCHES "nomodels/ship_hull.obj: cannot load mesh")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+if(EXISTS ${WORK}/bad)
+  message(FATAL_ERROR "a rejected command created its output folder")
+endif()

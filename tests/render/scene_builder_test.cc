@@ -1,0 +1,145 @@
+// Filling the visual scene from the simulation: the absolute poses derived from a Sample agree
+// with what the simulation itself reports (towing point z, wave at the ship), the cable follows
+// its catenary between the right ends, the Figure-13 instants are the wave phases they name,
+// and a run's CSV reads back.
+#include "render/scene_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "engine/runner.h"
+#include "engine/scene_io.h"
+#include "render/timeline.h"
+
+namespace towsim::render {
+namespace {
+
+SceneDef Reference() {
+  return LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+}
+
+TEST(SystemView, PoseAgreesWithTheSimulation) {
+  const SceneDef scene = Reference();
+  const SystemView view(scene);
+  Simulation sim(scene);
+  for (int i = 0; i < 1234; ++i) ASSERT_TRUE(sim.Step().ok);
+  const Sample s = sim.CurrentSample();
+  const SystemPose p = view.PoseOf(s);
+  // The towing point is computed from the ship's Bullet pose in the simulation and from the
+  // sample here; both are double-precision rigid transforms of the same numbers (1e-9 m).
+  EXPECT_NEAR(p.towpoint_W.y(), s.towpoint_z_m, 1e-9);
+  // The ship's x (speed · t, derived here) gives back the simulation's wave at the ship; the
+  // Bullet integration of x accumulates round-off of ~1e-12 m over the steps.
+  EXPECT_NEAR(view.waves().Elevation(p.ship_W.x(), s.t_s), s.wave_at_ship_m, 1e-9);
+  EXPECT_NEAR(p.vehicle_W.y(), s.vehicle_z_m, 0.0);
+  EXPECT_NEAR(p.vehicle_W.x() - p.towpoint_W.x(), s.vehicle_x_m, 1e-12);
+}
+
+TEST(SystemView, CableHangsBelowItsChordBetweenItsEnds) {
+  const SceneDef scene = Reference();
+  const SystemView view(scene);
+  Simulation sim(scene);
+  for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step().ok);
+  const SystemPose p = view.PoseOf(sim.CurrentSample());
+  const std::vector<Eigen::Vector3d> c = view.CableShape(p, 32);
+  ASSERT_EQ(c.size(), 32u);
+  // Ends: the catenary meets both end points to its solver tolerance (1e-10 × 26.5 m).
+  EXPECT_NEAR((c.front() - Eigen::Vector3d(p.towpoint_W.x(), 0, p.towpoint_W.y())).norm(), 0.0,
+              1e-8);
+  EXPECT_NEAR((c.back() - Eigen::Vector3d(p.attach_W.x(), 0, p.attach_W.y())).norm(), 0.0, 1e-8);
+  // A weighted cable sags: every interior point lies strictly below the straight chord.
+  for (std::size_t i = 1; i + 1 < c.size(); ++i) {
+    const double f = (c[i].x() - c.front().x()) / (c.back().x() - c.front().x());
+    const double chord_z = c.front().z() + f * (c.back().z() - c.front().z());
+    EXPECT_LT(c[i].z(), chord_z) << "point " << i;
+    EXPECT_EQ(c[i].y(), 0.0);
+  }
+}
+
+TEST(Figure13Times, AreTheFourWavePhasesAtTheShip) {
+  const SceneDef scene = Reference();
+  const SystemView view(scene);
+  const Stage stage = FindStage(scene, "I");
+  const std::array<double, 4> t = Figure13Times(view, stage);
+  // All four within the stage, a quarter encounter period (3.58 s / 4) apart.
+  EXPECT_GE(t[0], stage.t_start_s);
+  EXPECT_LE(t[3], stage.t_end_s);
+  const std::vector<Sample> s = SimulateAt(scene, {t.begin(), t.end()});
+  // The simulation's own wave at the ship, at the nearest step (|Δt| <= dt/2 = 0.005 s, so
+  // |Δη| <= ζa ω_e dt/2 = 0.25 · 1.757 · 0.005 = 2.2 mm): trough, rising zero, crest, falling zero.
+  const double a = 0.25, tol = 0.0023;
+  EXPECT_NEAR(s[0].wave_at_ship_m, -a, tol);
+  EXPECT_NEAR(s[1].wave_at_ship_m, 0.0, tol);
+  EXPECT_NEAR(s[2].wave_at_ship_m, a, tol);
+  EXPECT_NEAR(s[3].wave_at_ship_m, 0.0, tol);
+  // Rising between trough and crest: the wave a little later is higher (and lower after (d)).
+  const std::vector<Sample> later = SimulateAt(scene, {t[1] + 0.1, t[3] + 0.1});
+  EXPECT_GT(later[0].wave_at_ship_m, s[1].wave_at_ship_m);
+  EXPECT_LT(later[1].wave_at_ship_m, s[3].wave_at_ship_m);
+}
+
+TEST(FindStage, NamesAndErrors) {
+  const SceneDef scene = Reference();
+  EXPECT_EQ(FindStage(scene, "III").name, "stage_3");
+  EXPECT_EQ(FindStage(scene, "free").name, "free");
+  EXPECT_THROW(FindStage(scene, "V"), std::invalid_argument);
+}
+
+TEST(ReadRunSamples, ReadsBackARunAndInterpolates) {
+  SceneDef scene = Reference();
+  scene.simulation.duration_s = 2.0;
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "towsim_render_read_run").string();
+  RunOptions opt;
+  opt.out_dir = dir;
+  ASSERT_TRUE(RunScene(scene, opt).completed);
+  const std::vector<Sample> rows = ReadRunSamples(dir + "/timeseries.csv");
+  const std::vector<Sample> direct = SimulateAt(scene, {0.0, 1.0, 2.0});
+  ASSERT_EQ(rows.size(), 21u);  // 0 to 2 s every 0.1 s
+  // The CSV keeps 9 significant digits: 1e-8 relative.
+  EXPECT_NEAR(rows[10].vehicle_z_m, direct[1].vehicle_z_m, 1e-8 * 16);
+  EXPECT_NEAR(rows[20].ship_heave_m, direct[2].ship_heave_m, 1e-8);
+  // Halfway between two rows: their mean.
+  const Sample mid = InterpolateSample(rows, 1.05);
+  EXPECT_DOUBLE_EQ(mid.vehicle_z_m, 0.5 * (rows[10].vehicle_z_m + rows[11].vehicle_z_m));
+  EXPECT_DOUBLE_EQ(mid.t_s, 1.05);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BuildVisualScene, PlacesTheModelsAtTheirPoses) {
+  const SceneDef scene = Reference();
+  const SystemView view(scene);
+  const SystemModels models = MakeSystemModels(scene);
+  Sample s;
+  s.t_s = 10.0;
+  s.ship_pitch_deg = 2.0;
+  s.vehicle_x_m = -21.0;
+  s.vehicle_z_m = -15.0;
+  s.vehicle_pitch_deg = -3.0;
+  s.weight_pos_m = 0.3;
+  const SystemPose p = view.PoseOf(s);
+  const VisualScene v =
+      BuildVisualScene(view, models, p, MakeCamera(view, p, CameraKind::kSide, 16.0 / 9.0), 320,
+                       180, StateOverlay(s));
+  ASSERT_EQ(v.meshes.size(), 5u);
+  // Ship at x = U t = 25.72 m; its bow (body x = +4.5) rises with the 2° nose-up pitch.
+  const Eigen::Vector3d bow = v.meshes[0].pose_W * Eigen::Vector3d(4.5, 0, 0);
+  EXPECT_NEAR(bow.x(), 25.72 + 4.5 * std::cos(2.0 * 3.14159265358979323846 / 180.0), 1e-9);
+  EXPECT_GT(bow.z(), p.ship_W.y());
+  // The weight at L = 0.3 m aft along the pitched vehicle axis, on its track 0.1 m below O_2.
+  const Eigen::Vector3d w = v.meshes[3].pose_W.translation();
+  const double th = -3.0 * 3.14159265358979323846 / 180.0;
+  EXPECT_NEAR(w.x(), p.vehicle_W.x() - 0.3 * std::cos(th) + 0.1 * std::sin(th), 1e-12);
+  EXPECT_NEAR(w.z(), -15.0 - 0.3 * std::sin(th) - 0.1 * std::cos(th), 1e-12);
+  // The water profile is the wave at t.
+  for (const Eigen::Vector2d& q : v.water.profile) {
+    EXPECT_DOUBLE_EQ(q.y(), view.waves().Elevation(q.x(), 10.0));
+  }
+  ASSERT_EQ(v.texts.size(), 4u);
+  EXPECT_EQ(v.texts[0].text, "t = 10.00 s");
+}
+
+}  // namespace
+}  // namespace towsim::render
