@@ -25,6 +25,8 @@ find_package(CLI11 REQUIRED)
 # PUBLIC definition of towsim::engine, so everything that includes our Bullet-facing headers
 # agrees on btScalar. (CMake's FindBullet gives the float build without the definition.)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# NLopt's C++ interface: the derivative-free optimisers of `towsim tune`.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 add_subdirectory(hydro)
 add_subdirectory(engine)

@@ -12,6 +12,7 @@
 
 #include "cli/analysis_commands.h"
 #include "cli/render_command.h"
+#include "cli/tune_command.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
 #include "hydro/catenary.h"
@@ -165,6 +166,20 @@ int main(int argc, char** argv) {
   plot->add_option("run", run_dir, "run folder (from towsim run)")->required();
   plot->add_option("--gnuplot", gnuplot, "the gnuplot program");
 
+  towsim::cli::TuneOptions tune_opt;
+  CLI::App* tune = app.add_subcommand(
+      "tune", "find PID gains for the scene's schedule (derivative-free optimiser, NLopt)");
+  tune->add_option("scene", tune_opt.scene_path, "scene file (YAML)")->required();
+  tune->add_option("--out,-o", tune_opt.out_dir, "output folder (created if missing)")->required();
+  tune->add_option("--set", tune_opt.sets, "override a scene key: key.path=value (repeatable)");
+  tune->add_option("--budget", tune_opt.budget, "simulations at most (default 60)")
+      ->check(CLI::Range(2, 100000));
+  tune->add_option("--objective", tune_opt.objective,
+                   "iae (integral |e| dt), itae (integral t|e| dt) or max-dev (largest stage "
+                   "deviation, %)");
+  tune->add_option("--algorithm", tune_opt.algorithm, "bobyqa (default), neldermead or sbplx");
+  tune->add_flag("--quiet,-q", tune_opt.quiet, "no progress output");
+
   towsim::cli::AddRenderCommand(app);  // runs from its callback, exits with its code
 
   try {
@@ -192,6 +207,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*report) return towsim::cli::ReportCommand(run_dir, check);
+    if (*tune) return towsim::cli::TuneCommand(tune_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);
     if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);
   } catch (const towsim::SceneError& e) {

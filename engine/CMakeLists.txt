@@ -9,6 +9,8 @@ add_library(towsim_engine
   runner.cc
   timeseries.cc
   reproduction.cc
+  metrics.cc
+  tuning.cc
 )
 add_library(towsim::engine ALIAS towsim_engine)
 target_include_directories(towsim_engine PUBLIC
@@ -18,4 +20,4 @@ target_include_directories(towsim_engine PUBLIC
 # every translation unit that sees them.
 target_link_libraries(towsim_engine
   PUBLIC towsim::hydro PkgConfig::BULLET
-  PRIVATE yaml-cpp towsim_warnings)
+  PRIVATE yaml-cpp PkgConfig::NLOPT towsim_warnings)

@@ -17,6 +17,7 @@ packages=(
   libassimp-dev          # models/: mesh loading
   libstb-dev             # render/: PNG writing (stb_image_write)
   ffmpeg                 # `towsim render --video`
+  libnlopt-cxx-dev       # `towsim tune`: derivative-free optimisers
 )
 
 missing=()

@@ -17,6 +17,7 @@ add_executable(towsim_engine_tests
   engine/stats_test.cc
   engine/bullet_test.cc
   engine/run_test.cc
+  engine/metrics_test.cc
 )
 target_link_libraries(towsim_engine_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
 target_compile_definitions(towsim_engine_tests PRIVATE
@@ -31,6 +32,13 @@ target_compile_definitions(towsim_reproduction_tests PRIVATE
   TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_reproduction_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS reproduction)
+
+# PID tuning on the reference schedule (issue 10): tens of full runs, label `tuning`.
+add_executable(towsim_tuning_tests engine/tuning_test.cc)
+target_link_libraries(towsim_tuning_tests PRIVATE towsim::engine GTest::gtest_main
+                      towsim_warnings)
+target_compile_definitions(towsim_tuning_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(towsim_tuning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tuning)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
