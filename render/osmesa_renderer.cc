@@ -131,6 +131,7 @@ struct OsMesaRenderer::Impl {
   std::vector<Vertex> scratch;
 
   void MakeCurrent() {
+    if (OSMesaGetCurrentContext() == context) return;  // rebinding costs a framebuffer set-up
     if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, width, height)) {
       throw std::runtime_error("OSMesa renderer: OSMesaMakeCurrent failed");
     }
