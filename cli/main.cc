@@ -12,6 +12,7 @@
 
 #include "cli/analysis_commands.h"
 #include "cli/render_command.h"
+#include "cli/sweep_command.h"
 #include "cli/tune_command.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
@@ -180,6 +181,20 @@ int main(int argc, char** argv) {
   tune->add_option("--algorithm", tune_opt.algorithm, "bobyqa (default), neldermead or sbplx");
   tune->add_flag("--quiet,-q", tune_opt.quiet, "no progress output");
 
+  towsim::cli::SweepOptions sweep_opt;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run a scene over a grid or list of cases in parallel, or emit a Slurm array");
+  sweep->add_option("scene", sweep_opt.scene_path, "scene file (YAML)");
+  sweep->add_option("--out,-o", sweep_opt.out_dir, "sweep folder (created; resumed if it exists)");
+  sweep->add_option("--grid", sweep_opt.grids, "key.path=v1,v2,... (repeatable: full grid)");
+  sweep->add_option("--cases", sweep_opt.cases_csv, "CSV: a header of keys, one case per row");
+  sweep->add_option("--set", sweep_opt.sets, "override a scene key for every case (repeatable)");
+  sweep->add_option("--jobs,-j", sweep_opt.jobs, "parallel processes (default: hardware threads)")
+      ->check(CLI::Range(1, 4096));
+  sweep->add_option("--emit", sweep_opt.emit, "slurm: write a job-array script instead of running");
+  sweep->add_option("--collect", sweep_opt.collect_dir, "gather a sweep folder into cases.csv");
+  sweep->add_flag("--quiet,-q", sweep_opt.quiet, "no progress output");
+
   towsim::cli::AddRenderCommand(app);  // runs from its callback, exits with its code
 
   try {
@@ -208,6 +223,7 @@ int main(int argc, char** argv) {
     }
     if (*report) return towsim::cli::ReportCommand(run_dir, check);
     if (*tune) return towsim::cli::TuneCommand(tune_opt);
+    if (*sweep) return towsim::cli::SweepCommand(sweep_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);
     if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);
   } catch (const towsim::SceneError& e) {

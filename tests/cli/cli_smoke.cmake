@@ -80,3 +80,84 @@ expect_run(2 ${TOWSIM} report ${WORK}/run)
 if(NOT LAST_ERR MATCHES "the run covers 5.0 s; the paper's windows need 0-400 s")
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
+
+# Sweeps (issue 10) on a 20 s scene with one target at 5 s.
+set(SHORT --set simulation.duration=20 --set "controller.schedule=[{t: 5, z: -15.8}]")
+expect_run(0 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep --grid controller.kp=-0.03,-0.06
+           --grid "vehicle.attach=[0.2,0.4],[0.25,0.4]" ${SHORT} --jobs 2 --quiet)
+file(STRINGS ${WORK}/sweep/cases.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 5)
+  message(FATAL_ERROR "cases.csv: expected a header and 4 cases, got ${n} lines")
+endif()
+list(GET rows 0 header)
+list(GET rows 2 second)
+if(NOT header MATCHES "^case,status,controller.kp,vehicle.attach,iae_ms,itae_ms2,max_dev_pct,stage_1_max_dev_pct,stage_1_settling_s")
+  message(FATAL_ERROR "cases.csv header: ${header}")
+endif()
+# Grids nest in the order given: the second case keeps kp and takes the second attach point.
+if(NOT second MATCHES "^case_0001,ok,-0.03,\"\\[0.25,0.4\\]\",")
+  message(FATAL_ERROR "cases.csv second row: ${second}")
+endif()
+# Run again: everything is done, nothing runs, the same cases.csv comes out.
+file(READ ${WORK}/sweep/cases.csv first_csv)
+expect_run(0 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep --grid controller.kp=-0.03,-0.06
+           --grid "vehicle.attach=[0.2,0.4],[0.25,0.4]" ${SHORT} --jobs 2)
+if(NOT LAST_ERR MATCHES "4 of 4 cases already done, running 0")
+  message(FATAL_ERROR "resume: ${LAST_ERR}")
+endif()
+file(READ ${WORK}/sweep/cases.csv again_csv)
+if(NOT first_csv STREQUAL again_csv)
+  message(FATAL_ERROR "cases.csv changed on an idle resume")
+endif()
+# A different sweep into the same folder is refused before anything runs.
+expect_run(2 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep --grid controller.kp=-0.01 ${SHORT})
+if(NOT LAST_ERR MATCHES "holds a different sweep")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+# A case that fails (a ship too heavy to float) is reported; the other goes on; exit 3.
+expect_run(3 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep_fail --grid ship.mass=3867.97,1e6
+           ${SHORT} --quiet)
+file(STRINGS ${WORK}/sweep_fail/cases.csv rows)
+list(GET rows 1 ok_row)
+list(GET rows 2 failed_row)
+if(NOT ok_row MATCHES "^case_0000,ok," OR NOT failed_row MATCHES "^case_0001,failed \\(exit 2\\),.*float")
+  message(FATAL_ERROR "cases.csv of a failing sweep:\n${ok_row}\n${failed_row}")
+endif()
+# Bad input is refused before any case runs: the key is named.
+expect_run(2 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep_bad --grid waves.heigth=0.5,1)
+if(NOT LAST_ERR MATCHES "waves.heigth: unknown key; did you mean 'height'" OR EXISTS ${WORK}/sweep_bad)
+  message(FATAL_ERROR "unexpected: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep_bad)
+
+# Slurm: the emitted array script runs one task as sbatch would (SLURM_ARRAY_TASK_ID set);
+# --collect then reports that case done and the other not run (exit 3).
+expect_run(0 ${TOWSIM} sweep ${SCENE} --out ${WORK}/slurm --grid controller.kd=-8.5,-4 ${SHORT}
+           --emit slurm --quiet)
+file(READ ${WORK}/slurm/sweep.sbatch sbatch)
+if(NOT sbatch MATCHES "#SBATCH --array=0-1\n")
+  message(FATAL_ERROR "sweep.sbatch: ${sbatch}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env SLURM_ARRAY_TASK_ID=0 bash ${WORK}/slurm/sweep.sbatch
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sweep.sbatch task 0 failed: ${rc}")
+endif()
+expect_run(3 ${TOWSIM} sweep --collect ${WORK}/slurm --quiet)
+file(STRINGS ${WORK}/slurm/cases.csv rows)
+list(GET rows 1 r0)
+list(GET rows 2 r1)
+if(NOT r0 MATCHES "^case_0000,ok,-8.5," OR NOT r1 MATCHES "^case_0001,not run,-4,")
+  message(FATAL_ERROR "collect:\n${r0}\n${r1}")
+endif()
+
+# Tuning (issue 10), two simulations of the short scene: the files appear.
+expect_run(0 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune --budget 2 ${SHORT} --quiet)
+foreach(f tuned.yaml tune_history.csv tune_report.md)
+  if(NOT EXISTS ${WORK}/tune/${f})
+    message(FATAL_ERROR "tune did not write ${f}")
+  endif()
+endforeach()
+expect_run(0 ${TOWSIM} validate ${WORK}/tune/tuned.yaml)
+expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune --objective ise)
