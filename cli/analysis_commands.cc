@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/exit_codes.h"
 #include "engine/reproduction.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
@@ -26,9 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitOutput = 4;
-constexpr int kExitTool = 5;
 constexpr double kPi = 3.14159265358979323846;
 
 // The run's scene and time series, with errors that name the file.

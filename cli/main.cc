@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "cli/analysis_commands.h"
+#include "cli/exit_codes.h"
 #include "cli/render_command.h"
 #include "cli/sweep_command.h"
 #include "cli/tune_command.h"
@@ -20,10 +21,7 @@
 
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitNumerical = 3;
-constexpr int kExitOutput = 4;
-constexpr int kExitInterrupted = 130;
+using namespace towsim::cli;  // exit codes
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop.store(true); }

@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cli/exit_codes.h"
 #include "engine/metrics.h"
 #include "engine/scene_io.h"
 #include "engine/timeseries.h"
@@ -29,10 +30,6 @@ namespace towsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailedCase = 3;
-constexpr int kExitOutput = 4;
-constexpr int kExitInterrupted = 130;
 constexpr size_t kMaxCases = 100000;
 
 std::atomic<bool> g_sweep_stop{false};
@@ -496,7 +493,7 @@ int SweepCommand(const SweepOptions& o) {
       if (!o.scene_path.empty() || !o.grids.empty() || !o.cases_csv.empty()) {
         throw BadInput("--collect DIR takes no scene, --grid or --cases");
       }
-      return Collect(fs::absolute(o.collect_dir), o.quiet) == 0 ? 0 : kExitFailedCase;
+      return Collect(fs::absolute(o.collect_dir), o.quiet) == 0 ? 0 : kExitNumerical;
     }
     if (o.scene_path.empty() || o.out_dir.empty()) {
       throw BadInput("sweep needs SCENE and --out DIR (or --collect DIR)");
@@ -553,7 +550,7 @@ int SweepCommand(const SweepOptions& o) {
       std::cerr << "towsim sweep: interrupted; run the same command again to resume\n";
       return kExitInterrupted;
     }
-    return not_ok == 0 ? 0 : kExitFailedCase;
+    return not_ok == 0 ? 0 : kExitNumerical;
   } catch (const BadInput& e) {
     std::cerr << "towsim sweep: " << e.what() << "\n";
     return kExitBadInput;

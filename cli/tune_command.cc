@@ -7,6 +7,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli/exit_codes.h"
 #include "engine/scene_io.h"
 #include "engine/tuning.h"
 
@@ -14,8 +15,6 @@ namespace towsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kExitBadInput = 2;
-constexpr int kExitOutput = 4;
 
 std::string Num(double v) {
   if (std::isnan(v)) return "nan";
