@@ -11,6 +11,14 @@ endif()
 option(TOWSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TOWSIM_BUILD_BENCHMARKS "Build tests/bench (Google Benchmark; not run by ctest)" ON)
 option(TOWSIM_WERROR "Treat warnings as errors" OFF)
+option(TOWSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TOWSIM_SANITIZE)
+  # Every target of ours; the system libraries (Bullet, Mesa) stay uninstrumented. UBSan
+  # findings abort, so a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings are PRIVATE to our targets: this interface target is linked privately.
 add_library(towsim_warnings INTERFACE)
