@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/exit_codes.h"
 #include "engine/scene_io.h"
 #include "render/image.h"
 #include "render/osmesa_renderer.h"
@@ -25,11 +26,6 @@ extern char** environ;
 
 namespace towsim::cli {
 namespace {
-
-constexpr int kExitBadInput = 2;
-constexpr int kExitNumerical = 3;
-constexpr int kExitOutput = 4;
-constexpr int kExitTool = 5;
 
 struct RenderOptions {
   std::string scene_path;
@@ -148,7 +144,10 @@ Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
 
   if (!o.snapshots.empty()) {
     // Figure 13: four phases of one encounter cycle late in the stage.
-    const std::string at = o.at.empty() ? "I" : o.at;
+    // Default: stage I, or free towing when the scene schedules no target.
+    const std::string at = !o.at.empty()                         ? o.at
+                           : p.scene.controller.schedule.empty() ? "free"
+                                                                 : "I";
     try {
       const Stage stage = render::FindStage(p.scene, at);
       const std::array<double, 4> t = render::Figure13Times(**view_out, stage);
@@ -200,7 +199,7 @@ class VideoPipe {
     std::vector<std::string> args = {
         "ffmpeg",  "-hide_banner", "-loglevel", "error", "-y", "-f",       "rawvideo", "-pix_fmt",
         "rgb24",   "-s",           size,        "-r",    rate, "-i",       "-",        "-c:v",
-        "libx264", "-preset",      "veryfast",  "-crf",  "23", "-pix_fmt", "yuv420p",  path};
+        "libx264", "-preset",      "ultrafast", "-crf",  "23", "-pix_fmt", "yuv420p",  path};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -348,7 +347,9 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--set", o->sets, "override a scene key: key.path=value (repeatable)");
   cmd->add_option("--out,-o", o->out_dir, "output folder (created if missing)")->required();
   cmd->add_option("--snapshots", o->snapshots, "a set of still images: figure13");
-  cmd->add_option("--at", o->at, "stage of the snapshots: free, I, II, III (default I)");
+  cmd->add_option(
+      "--at", o->at,
+      "stage of the snapshots: free, I, II, III (default I, or free without a schedule)");
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT (default 1280x720)");
   cmd->add_flag("--frames", o->frames, "an image sequence frame_00000.png, ... (or --video)");
   cmd->add_option("--fps", o->fps, "frames per simulated second (default 25)");

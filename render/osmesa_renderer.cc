@@ -7,6 +7,7 @@
 // osmesa.h pulls in the legacy GL/gl.h; glcorearb.h adds the core-profile entry points.
 #include <GL/glcorearb.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -21,25 +22,46 @@ uniform mat4 view_projection;
 uniform mat4 model;
 out vec3 v_normal;
 out vec4 v_color;
+out vec3 v_world;
 void main() {
-  gl_Position = view_projection * model * vec4(position, 1.0);
+  vec4 world = model * vec4(position, 1.0);
+  gl_Position = view_projection * world;
   v_normal = mat3(model) * normal;
   v_color = color;
+  v_world = world.xyz;
 }
 )";
 
 constexpr const char* kFragmentShader = R"(#version 450 core
 in vec3 v_normal;
 in vec4 v_color;
+in vec3 v_world;
 uniform vec4 tint;
 uniform vec3 light_dir;
 uniform int lit;
+// Underwater tint (render/visual_scene.h UnderwaterTint): the surface profile packed four
+// samples per vec4.
+uniform int water_on;
+uniform vec4 eta4[128];
+uniform int eta_n;
+uniform float eta_x0, eta_dx, surface_z, bottom_z;
+uniform vec4 shallow, deep;
 out vec4 frag;
+float Eta(int i) { return eta4[i >> 2][i & 3]; }
 void main() {
   vec4 c = v_color * tint;
   if (lit != 0) {
     float d = abs(dot(normalize(v_normal), light_dir));  // two-sided: plates, open tubes
     c.rgb *= 0.45 + 0.55 * d;
+  }
+  if (water_on != 0) {
+    float u = clamp((v_world.x - eta_x0) / eta_dx, 0.0, float(eta_n - 1));
+    int i = min(int(u), eta_n - 2);
+    float eta = mix(Eta(i), Eta(i + 1), u - float(i));
+    if (v_world.z < eta) {
+      vec4 w = mix(shallow, deep, clamp((v_world.z - surface_z) / (bottom_z - surface_z), 0.0, 1.0));
+      c.rgb = mix(c.rgb, w.rgb, w.a);
+    }
   }
   frag = c;
 }
@@ -126,6 +148,27 @@ struct OsMesaRenderer::Impl {
   std::vector<std::uint8_t> rgba;  // OSMesa's colour buffer (framebuffer 0), rows from the top
   GLuint program = 0;
   GLint u_view_projection = -1, u_model = -1, u_tint = -1, u_light = -1, u_lit = -1;
+  GLint u_water_on = -1, u_eta4 = -1, u_eta_n = -1, u_eta_x0 = -1, u_eta_dx = -1;
+  GLint u_surface_z = -1, u_bottom_z = -1, u_shallow = -1, u_deep = -1;
+  std::vector<float> eta_packed;
+  bool water_on = false;  // the tint applies to the items drawn next that are marked tinted
+
+  // Sets the underwater tint's uniforms (or switches it off).
+  void SetWater(const UnderwaterTint* t) {
+    water_on = t != nullptr && t->enabled && t->eta.size() >= 2;
+    if (!water_on) return;
+    const std::size_t n = std::min<std::size_t>(t->eta.size(), UnderwaterTint::kMaxSamples);
+    eta_packed.assign(UnderwaterTint::kMaxSamples, 0.0f);
+    std::copy(t->eta.begin(), t->eta.begin() + static_cast<std::ptrdiff_t>(n), eta_packed.begin());
+    glUniform4fv(u_eta4, UnderwaterTint::kMaxSamples / 4, eta_packed.data());
+    glUniform1i(u_eta_n, static_cast<GLint>(n));
+    glUniform1f(u_eta_x0, t->x0);
+    glUniform1f(u_eta_dx, t->dx);
+    glUniform1f(u_surface_z, t->surface_z);
+    glUniform1f(u_bottom_z, t->bottom_z);
+    glUniform4fv(u_shallow, 1, t->shallow_color.data());
+    glUniform4fv(u_deep, 1, t->deep_color.data());
+  }
   std::unordered_map<const TriangleMesh*, GpuMesh> persistent;
   GpuMesh stream;  // per-frame geometry
   std::vector<Vertex> scratch;
@@ -163,6 +206,7 @@ struct OsMesaRenderer::Impl {
     glUniformMatrix4fv(u_model, 1, GL_FALSE, item.model.data());
     glUniform4fv(u_tint, 1, item.color.data());
     glUniform1i(u_lit, item.lit ? 1 : 0);
+    glUniform1i(u_water_on, water_on && item.tinted ? 1 : 0);
     glDrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
   }
 };
@@ -212,6 +256,15 @@ OsMesaRenderer::OsMesaRenderer(int width_px, int height_px) : impl_(std::make_un
   m.u_tint = glGetUniformLocation(m.program, "tint");
   m.u_light = glGetUniformLocation(m.program, "light_dir");
   m.u_lit = glGetUniformLocation(m.program, "lit");
+  m.u_water_on = glGetUniformLocation(m.program, "water_on");
+  m.u_eta4 = glGetUniformLocation(m.program, "eta4");
+  m.u_eta_n = glGetUniformLocation(m.program, "eta_n");
+  m.u_eta_x0 = glGetUniformLocation(m.program, "eta_x0");
+  m.u_eta_dx = glGetUniformLocation(m.program, "eta_dx");
+  m.u_surface_z = glGetUniformLocation(m.program, "surface_z");
+  m.u_bottom_z = glGetUniformLocation(m.program, "bottom_z");
+  m.u_shallow = glGetUniformLocation(m.program, "shallow");
+  m.u_deep = glGetUniformLocation(m.program, "deep");
   CreateBuffers(&m.stream);
 }
 
@@ -259,9 +312,16 @@ void OsMesaRenderer::Render(const DrawList& list, Image* out) {
   pixels(1, 1) = -2.0f / static_cast<float>(m.height);
   pixels(1, 3) = 1.0f;
 
-  // Sky: a screen-filling gradient, zenith at the top.
-  glDisable(GL_DEPTH_TEST);
+  // The 3-D scene's opaque part, with depth writes; what is under water is tinted.
+  m.SetWater(&list.underwater);
+  glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  for (const DrawItem& item : list.opaque) m.Draw(item, list.view_projection);
+
+  // Sky: a screen-sized gradient (zenith at the top) at the far plane, drawn after the opaque
+  // geometry so the depth test spares the pixels already covered (most of them, by water).
   {
     auto sky = std::make_shared<TriangleMesh>();
     const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
@@ -273,21 +333,25 @@ void OsMesaRenderer::Render(const DrawList& list, Image* out) {
     item.mesh = sky;
     item.lit = false;
     item.persistent = false;
-    m.Draw(item, pixels);
+    Eigen::Matrix4f far_plane = pixels;
+    far_plane(2, 2) = 0.0f;
+    far_plane(2, 3) = 1.0f;  // NDC z = 1: depth 1.0, the cleared value
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    m.SetWater(nullptr);
+    m.Draw(item, far_plane);
+    m.SetWater(&list.underwater);
+    glDepthFunc(GL_LESS);
   }
 
-  // The 3-D scene: opaque with depth writes, then translucent over it.
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  for (const DrawItem& item : list.opaque) m.Draw(item, list.view_projection);
+  // Translucent geometry over it, depth-tested but not written.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
   for (const DrawItem& item : list.translucent) m.Draw(item, list.view_projection);
 
   // Overlay text on top.
   glDisable(GL_DEPTH_TEST);
+  m.SetWater(nullptr);
   if (!list.overlay.indices.empty()) {
     DrawItem item;
     item.mesh = std::shared_ptr<const TriangleMesh>(&list.overlay, [](const TriangleMesh*) {});

@@ -26,18 +26,16 @@ void AddQuad(TriangleMesh& m, const std::array<Eigen::Vector3f, 4>& p, const std
   for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
 }
 
-Rgba Opaque(const Rgba& c) { return Rgba(c.x(), c.y(), c.z(), 1.0f); }
-
-// Wall colour at height z: shallow at z >= 0 blending to deep at the floor.
-Rgba WallColor(const WaterVolume& w, double z, bool opaque) {
+// Backdrop colour at height z: shallow at z >= 0 blending to deep at the floor, opaque.
+Rgba WallColor(const WaterVolume& w, double z) {
   const float f = static_cast<float>(std::clamp(z / w.bottom_z_m, 0.0, 1.0));
   const Rgba c = (1.0f - f) * w.shallow_color + f * w.deep_color;
-  return opaque ? Opaque(c) : c;
+  return Rgba(c.x(), c.y(), c.z(), 1.0f);
 }
 
 // A vertical wall along x at y = y_wall, from the floor to the wave profile.
 std::shared_ptr<TriangleMesh> LongWall(const WaterVolume& w, double y_wall, double side,
-                                       const Eigen::Vector3d& origin, bool opaque) {
+                                       const Eigen::Vector3d& origin) {
   auto m = std::make_shared<TriangleMesh>();
   m->name = "water wall";
   const Eigen::Vector3f n(0.0f, static_cast<float>(side), 0.0f);
@@ -46,15 +44,15 @@ std::shared_ptr<TriangleMesh> LongWall(const WaterVolume& w, double y_wall, doub
     const std::array<Eigen::Vector3f, 4> p = {
         Local({a.x(), y_wall, w.bottom_z_m}, origin), Local({b.x(), y_wall, w.bottom_z_m}, origin),
         Local({b.x(), y_wall, b.y()}, origin), Local({a.x(), y_wall, a.y()}, origin)};
-    const Rgba lo = WallColor(w, w.bottom_z_m, opaque);
-    AddQuad(*m, p, {lo, lo, WallColor(w, b.y(), opaque), WallColor(w, a.y(), opaque)}, n);
+    const Rgba lo = WallColor(w, w.bottom_z_m);
+    AddQuad(*m, p, {lo, lo, WallColor(w, b.y()), WallColor(w, a.y())}, n);
   }
   return m;
 }
 
 // A vertical wall across y at the box's end x = profile end.
 std::shared_ptr<TriangleMesh> EndWall(const WaterVolume& w, bool at_max_x,
-                                      const Eigen::Vector3d& origin, bool opaque) {
+                                      const Eigen::Vector3d& origin) {
   auto m = std::make_shared<TriangleMesh>();
   m->name = "water wall";
   const Eigen::Vector2d e = at_max_x ? w.profile.back() : w.profile.front();
@@ -62,7 +60,7 @@ std::shared_ptr<TriangleMesh> EndWall(const WaterVolume& w, bool at_max_x,
   std::array<Eigen::Vector3f, 4> p = {
       Local({e.x(), -s * hw, w.bottom_z_m}, origin), Local({e.x(), s * hw, w.bottom_z_m}, origin),
       Local({e.x(), s * hw, e.y()}, origin), Local({e.x(), -s * hw, e.y()}, origin)};
-  const Rgba lo = WallColor(w, w.bottom_z_m, opaque), hi = WallColor(w, e.y(), opaque);
+  const Rgba lo = WallColor(w, w.bottom_z_m), hi = WallColor(w, e.y());
   AddQuad(*m, p, {lo, lo, hi, hi}, Eigen::Vector3f(static_cast<float>(s), 0.0f, 0.0f));
   return m;
 }
@@ -72,7 +70,7 @@ std::shared_ptr<TriangleMesh> Floor(const WaterVolume& w, const Eigen::Vector3d&
   m->name = "water floor";
   const double x0 = w.profile.front().x(), x1 = w.profile.back().x(), hw = w.half_width_m;
   const double z = w.bottom_z_m;
-  const Rgba c = WallColor(w, z, true);
+  const Rgba c = WallColor(w, z);
   AddQuad(*m,
           {Local({x0, -hw, z}, origin), Local({x0, hw, z}, origin), Local({x1, hw, z}, origin),
            Local({x1, -hw, z}, origin)},
@@ -225,30 +223,42 @@ DrawList BuildDrawList(const VisualScene& scene) {
   const Eigen::Vector3d& o = d.origin_W;
   const Eigen::Vector3d& eye = scene.camera.eye_W;
 
-  // Water walls: those facing away from the eye are opaque backdrop, the others translucent.
+  // Water walls facing away from the eye are the opaque backdrop; the tint replaces the others.
   const WaterVolume& w = scene.water;
-  std::vector<DrawItem> near_walls;
-  auto wall = [&](std::shared_ptr<TriangleMesh> opaque, std::shared_ptr<TriangleMesh> clear,
-                  bool faces_eye) {
-    DrawItem item;
-    item.lit = false;
-    item.persistent = false;
-    item.mesh = faces_eye ? std::move(clear) : std::move(opaque);
-    (faces_eye ? near_walls : d.opaque).push_back(std::move(item));
-  };
   if (w.profile.size() >= 2) {
     const double hw = w.half_width_m;
+    auto backdrop = [&](std::shared_ptr<TriangleMesh> mesh, bool faces_eye) {
+      if (faces_eye) return;
+      DrawItem item;
+      item.lit = false;
+      item.persistent = false;
+      item.tinted = false;  // already the water's colour
+      item.mesh = std::move(mesh);
+      d.opaque.push_back(std::move(item));
+    };
     for (double side : {-1.0, 1.0}) {
-      wall(LongWall(w, side * hw, side, o, true), LongWall(w, side * hw, side, o, false),
-           side * (eye.y() - side * hw) > 0.0);
+      backdrop(LongWall(w, side * hw, side, o), side * (eye.y() - side * hw) > 0.0);
     }
-    wall(EndWall(w, false, o, true), EndWall(w, false, o, false), eye.x() < w.profile.front().x());
-    wall(EndWall(w, true, o, true), EndWall(w, true, o, false), eye.x() > w.profile.back().x());
-    DrawItem floor;
-    floor.mesh = Floor(w, o);
-    floor.lit = false;
-    floor.persistent = false;
-    d.opaque.push_back(std::move(floor));
+    backdrop(EndWall(w, false, o), eye.x() < w.profile.front().x());
+    backdrop(EndWall(w, true, o), eye.x() > w.profile.back().x());
+    backdrop(Floor(w, o), false);
+
+    // The tint's profile: the surface resampled at even spacing.
+    UnderwaterTint& t = d.underwater;
+    t.enabled = true;
+    const double x0 = w.profile.front().x(), x1 = w.profile.back().x();
+    const int n = UnderwaterTint::kMaxSamples;
+    t.x0 = static_cast<float>(x0 - o.x());
+    t.dx = static_cast<float>((x1 - x0) / (n - 1));
+    t.eta.resize(n);
+    for (int i = 0; i < n; ++i) {
+      t.eta[static_cast<std::size_t>(i)] =
+          static_cast<float>(ProfileElevation(w, x0 + (x1 - x0) * i / (n - 1)) - o.z());
+    }
+    t.surface_z = static_cast<float>(-o.z());
+    t.bottom_z = static_cast<float>(w.bottom_z_m - o.z());
+    t.shallow_color = w.shallow_color;
+    t.deep_color = w.deep_color;
   }
 
   // Meshes (opaque first, translucent after), then the cables.
@@ -274,8 +284,8 @@ DrawList BuildDrawList(const VisualScene& scene) {
     surface.mesh = Surface(w, o);
     surface.color = w.surface_color;
     surface.persistent = false;
+    surface.tinted = false;
     d.translucent.push_back(std::move(surface));
-    for (DrawItem& item : near_walls) d.translucent.push_back(std::move(item));
   }
 
   d.overlay.name = "overlay";

@@ -34,7 +34,8 @@ struct MeshInstance {
   Rgba color = Rgba(1, 1, 1, 1);                             ///< multiplies the vertex colours
 };
 
-/// The sea, drawn as a box of water around the towed system. Waves are long-crested, so the
+/// The sea, drawn as a box of water around the towed system; what is inside is tinted as if seen
+/// through its near walls. Waves are long-crested, so the
 /// surface is one elevation profile along x extruded over y ∈ [−half_width, half_width].
 struct WaterVolume {
   std::vector<Eigen::Vector2d> profile;  ///< (x, η) [m], x strictly increasing, >= 2 samples
@@ -107,6 +108,22 @@ struct DrawItem {
   Rgba color = Rgba(1, 1, 1, 1);
   bool lit = true;         ///< diffuse lighting from light_dir, else the colour as is
   bool persistent = true;  ///< the mesh outlives this frame (a backend may keep it on the GPU)
+  bool tinted = true;      ///< under the underwater tint (the sea's own walls and surface: no)
+};
+
+/// How water tints what lies below the surface (backends apply it per fragment): at world
+/// height z below the local surface η(x), the colour is mixed with the water colour at z — the
+/// sea box's wall colour there — by that colour's alpha. Positions relative to the origin.
+struct UnderwaterTint {
+  static constexpr int kMaxSamples = 512;  ///< profile samples a backend must accept
+  bool enabled = false;
+  float x0 = 0.0f;         ///< x of eta[0]
+  float dx = 1.0f;         ///< spacing of the samples (> 0)
+  std::vector<float> eta;  ///< surface z at x0 + i dx, 2 to kMaxSamples values
+  float surface_z = 0.0f;  ///< the calm surface z = 0
+  float bottom_z = -40.0f;
+  Rgba shallow_color = Rgba(0, 0, 0, 0);  ///< at the calm surface
+  Rgba deep_color = Rgba(0, 0, 0, 0);     ///< at the bottom (linear in z between)
 };
 
 /// The visual scene as triangles, in drawing order: what backends consume.
@@ -119,11 +136,13 @@ struct DrawList {
   Sky sky;
   std::vector<DrawItem> opaque;       ///< depth-tested and written
   std::vector<DrawItem> translucent;  ///< after opaque, far to near, depth-tested, not written
+  UnderwaterTint underwater;          ///< applied to the 3-D items marked tinted
   TriangleMesh overlay;               ///< 2-D, positions in pixels from the top-left, z = 0
 };
 
-/// Tessellates the scene: the water's far walls and floor (opaque), meshes, the cable tubes,
-/// then translucent meshes, the wave surface and the near walls, and the overlay text.
+/// Tessellates the scene: the water's walls facing away from the eye and its floor (opaque,
+/// the backdrop), meshes, the cable tubes, then translucent meshes and the wave surface, and the
+/// overlay text. The walls facing the eye are not drawn: the underwater tint stands for them.
 DrawList BuildDrawList(const VisualScene& scene);
 
 /// The surface profile's elevation at x (linear between samples, clamped at the ends).

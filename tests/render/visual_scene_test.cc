@@ -59,24 +59,33 @@ TEST(ProfileElevation, InterpolatesAndClamps) {
   EXPECT_DOUBLE_EQ(ProfileElevation(w, 9.0), -1.0);
 }
 
-TEST(BuildDrawList, WallsFacingTheEyeAreTranslucent) {
+TEST(BuildDrawList, WallsFacingTheEyeAreLeftToTheTint) {
   const VisualScene s = SideScene();  // eye at y = −40, outside the box's −8 m side
   const DrawList d = BuildDrawList(s);
-  // Opaque: far long wall, both end walls (the eye is between them in x), floor. Translucent:
-  // the surface and the near long wall.
+  // Opaque backdrop: the far long wall, both end walls (the eye is between them in x), the
+  // floor. Translucent: the surface. The near long wall is not drawn; the tint stands for it.
   ASSERT_EQ(d.opaque.size(), 4u);
-  ASSERT_EQ(d.translucent.size(), 2u);
+  ASSERT_EQ(d.translucent.size(), 1u);
   EXPECT_EQ(d.translucent[0].mesh->name, "water surface");
-  const TriangleMesh& near = *d.translucent[1].mesh;
-  for (const Eigen::Vector3f& p : near.positions) {
-    EXPECT_FLOAT_EQ(p.y() + static_cast<float>(d.origin_W.y()),
-                    static_cast<float>(-s.water.half_width_m));
-  }
-  // The near wall's top edge follows the profile; its colours are translucent.
-  for (const Rgba& c : near.colors) EXPECT_LT(c.w(), 1.0f);
   for (const DrawItem& item : d.opaque) {
+    bool all_near = true;  // every vertex on the near side y = −8 m: the near long wall
+    for (const Eigen::Vector3f& p : item.mesh->positions) {
+      all_near = all_near && p.y() + static_cast<float>(d.origin_W.y()) < -7.999f;
+    }
+    EXPECT_FALSE(all_near);
+    EXPECT_FALSE(item.tinted);  // the backdrop is the water's colour already
     for (const Rgba& c : item.mesh->colors) EXPECT_EQ(c.w(), 1.0f);
   }
+  // The tint's even samples are the surface profile (float: 1e-5 m).
+  const UnderwaterTint& t = d.underwater;
+  ASSERT_TRUE(t.enabled);
+  ASSERT_EQ(t.eta.size(), static_cast<std::size_t>(UnderwaterTint::kMaxSamples));
+  for (std::size_t i = 0; i < t.eta.size(); i += 37) {
+    const double x = t.x0 + static_cast<double>(t.dx) * static_cast<double>(i) + d.origin_W.x();
+    EXPECT_NEAR(t.eta[i] + d.origin_W.z(), ProfileElevation(s.water, x), 1e-5);
+  }
+  EXPECT_NEAR(t.x0 + d.origin_W.x(), -10.0, 1e-5);
+  EXPECT_NEAR(t.x0 + t.dx * (t.eta.size() - 1) + d.origin_W.x(), 30.0, 1e-4);
 }
 
 TEST(BuildDrawList, CableTubeAroundThePolyline) {
