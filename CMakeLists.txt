@@ -12,6 +12,7 @@ option(TOWSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TOWSIM_BUILD_BENCHMARKS "Build tests/bench (Google Benchmark; not run by ctest)" ON)
 option(TOWSIM_WERROR "Treat warnings as errors" OFF)
 option(TOWSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOWSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
 if(TOWSIM_SANITIZE)
   # Every target of ours; the system libraries (Bullet, Mesa) stay uninstrumented. UBSan
   # findings abort, so a test that triggers one fails.

@@ -94,7 +94,16 @@ class Reader {
 
   void Number(const char* key, double& x, const char* unit, const char*, Check check) {
     const YAML::Node n = Get(key);
-    if (!n.IsDefined() || n.IsNull()) return;
+    if (!n.IsDefined() || n.IsNull()) {
+      // An absent key keeps its default, which must itself pass the check: a list item's
+      // defaults (a new wing has no area or span) do not, so such keys are required.
+      const bool positive = check == Check::kPositive || check == Check::kPositiveOrInf;
+      if ((positive && !(x > 0)) || (check == Check::kNonNegative && x < 0)) {
+        Fail(node_, Path(key),
+             std::string("missing; must be given (") + (positive ? "> 0" : ">= 0") + ")");
+      }
+      return;
+    }
     const std::string p = Path(key);
     const double v = ReadDouble(n, p);
     if (std::isnan(v)) Fail(n, p, "must be a number, got NaN");

@@ -18,6 +18,7 @@ packages=(
   libstb-dev             # render/: PNG writing (stb_image_write)
   ffmpeg                 # `towsim render --video`
   libnlopt-cxx-dev       # `towsim tune`: derivative-free optimisers
+  clang libclang-rt-dev  # scripts/fuzz.sh: libFuzzer
 )
 
 missing=()

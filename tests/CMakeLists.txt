@@ -40,6 +40,8 @@ target_link_libraries(towsim_tuning_tests PRIVATE towsim::engine GTest::gtest_ma
 target_compile_definitions(towsim_tuning_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_tuning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tuning)
 
+add_subdirectory(fuzz)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)

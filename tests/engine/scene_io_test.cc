@@ -51,6 +51,11 @@ TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
             "t.yaml:2:13: controller.schedule: times must increase");
   EXPECT_EQ(ErrorOf("simulation: {dt: 0.01, output_interval: 0.015}\n"),
             "t.yaml:1:41: simulation.output_interval: must be a whole multiple of simulation.dt");
+  // A list item's key whose default would be invalid (a wing without a span) is required.
+  // Found by the fuzzer (tests/fuzz/regressions/surface_missing_span.yaml): such a scene
+  // loaded, but the scene it wrote out did not.
+  EXPECT_EQ(ErrorOf("vehicle:\n  hull:\n    surfaces:\n      - {area: 1.0}\n"),
+            "t.yaml:4:9: vehicle.hull.surfaces[0].span: missing; must be given (> 0)");
   EXPECT_NE(ErrorOf("waves: [1, 2\n").find("t.yaml:"), std::string::npos);
   EXPECT_NE(ErrorOf("waves: [1, 2\n").find("invalid YAML"), std::string::npos);
 }

@@ -1,0 +1,2 @@
+waves:
+  height: .nan

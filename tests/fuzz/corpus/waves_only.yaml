@@ -1,0 +1,3 @@
+waves:
+  height: 1.0
+  length: 50
