@@ -13,6 +13,9 @@
 namespace towsim {
 namespace {
 
+constexpr double kMaxSteps = 1e9;  // simulation.duration / simulation.dt
+constexpr double kMaxRows = 1e7;   // simulation.duration / simulation.output_interval
+
 using scene_keys::Check;
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
@@ -430,7 +433,19 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   if (std::abs(cratio - std::round(cratio)) > 1e-9 * cratio || cratio < 1.0 - 1e-9) {
     fail("controller.period", "must be a whole multiple of simulation.dt");
   }
-  if (sim.duration_s / sim.dt_s > 1e9) fail("simulation.duration", "more than 1e9 steps");
+  // Sizes that would exhaust time or memory are refused before anything runs. The runner keeps
+  // every output row in memory for summary.json (16 doubles each): 1e7 rows are 1.3 GB.
+  if (sim.duration_s / sim.dt_s > kMaxSteps) {
+    fail("simulation.duration",
+         "duration / dt = " + std::to_string(static_cast<long long>(sim.duration_s / sim.dt_s)) +
+             " steps exceeds the limit of 1e9");
+  }
+  if (sim.duration_s / sim.output_interval_s > kMaxRows) {
+    fail("simulation.output_interval",
+         "duration / output_interval = " +
+             std::to_string(static_cast<long long>(sim.duration_s / sim.output_interval_s)) +
+             " rows exceeds the limit of 1e7");
+  }
   if (scene.waves.enabled && scene.waves.height_m > 0 && scene.waves.length_m <= 0 &&
       scene.waves.period_s <= 0) {
     fail("waves.length", "give waves.length or waves.period (> 0)");

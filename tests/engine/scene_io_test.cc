@@ -56,6 +56,13 @@ TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
   // loaded, but the scene it wrote out did not.
   EXPECT_EQ(ErrorOf("vehicle:\n  hull:\n    surfaces:\n      - {area: 1.0}\n"),
             "t.yaml:4:9: vehicle.hull.surfaces[0].span: missing; must be given (> 0)");
+  // Runs too long for time or memory are refused up front, with the limit named.
+  EXPECT_EQ(ErrorOf("simulation: {duration: 2e7, dt: 0.01}\n"),
+            "t.yaml:1:24: simulation.duration: duration / dt = 2000000000 steps exceeds the "
+            "limit of 1e9");
+  EXPECT_EQ(ErrorOf("simulation: {duration: 2e6, dt: 0.01, output_interval: 0.1}\n"),
+            "t.yaml:1:56: simulation.output_interval: duration / output_interval = 20000000 "
+            "rows exceeds the limit of 1e7");
   EXPECT_NE(ErrorOf("waves: [1, 2\n").find("t.yaml:"), std::string::npos);
   EXPECT_NE(ErrorOf("waves: [1, 2\n").find("invalid YAML"), std::string::npos);
 }
