@@ -171,9 +171,9 @@ Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
     }
   } else {
     const double t0 = o.from_s.value_or(t_first), t1 = o.to_s.value_or(t_last);
-    if (t0 < t_first || t1 > t_last + 1e-9 || !(t1 > t0)) {
+    if (t0 < t_first || t1 > t_last + 1e-9 || !(t1 >= t0)) {
       throw BadInput("--from/--to: need " + std::to_string(t_first) +
-                     " <= from < to <= " + std::to_string(t_last) + " s, got " +
+                     " <= from <= to <= " + std::to_string(t_last) + " s, got " +
                      std::to_string(t0) + " to " + std::to_string(t1));
     }
     p.times = render::FrameTimes(t0, t1, o.fps);

@@ -111,7 +111,7 @@ Camera MakeCamera(const SystemView& view, const SystemPose& pose, CameraKind kin
       break;
     case CameraKind::kFollow:
       c.target_W = OnPlane(pose.vehicle_W);
-      c.eye_W = c.target_W + Eigen::Vector3d(-3.0, -13.0, 2.5);
+      c.eye_W = c.target_W + Eigen::Vector3d(0.0, -13.0, 2.5);
       break;
     case CameraKind::kOrbit: {
       const double a = 2.0 * hydro::kPi * pose.sample.t_s / 60.0;
@@ -150,13 +150,15 @@ VisualScene BuildVisualScene(const SystemView& view, const SystemModels& models,
   cable.radius_m = std::max(0.05, view.scene().cable.diameter_m / 2.0);
   v.lines.push_back(std::move(cable));
 
-  // Water: a box around the target, narrower in x when the eye is beside it (orbit) so that
-  // the eye stays outside.
+  // Water: a box around the target. Seen straight from starboard (side, follow) a long one, 16 m
+  // wide; from any other direction (orbit) a square one small enough that the eye stays outside.
   WaterVolume& w = v.water;
   const double tx = camera.target_W.x();
   double half_x = 60.0;
-  if (std::abs(camera.eye_W.y()) < w.half_width_m + 1.0) {
-    half_x = std::max(std::abs(camera.eye_W.x() - tx) - 1.0, 5.0);
+  if (std::abs(camera.eye_W.x() - tx) > 1e-9) {
+    const Eigen::Vector2d d(camera.eye_W.x() - tx, camera.eye_W.y() - camera.target_W.y());
+    half_x = 0.65 * d.norm();  // the corner at 0.92 × the eye's distance
+    w.half_width_m = half_x;
   }
   const double t = pose.sample.t_s, step = 0.25;
   const int n = static_cast<int>(std::ceil(2.0 * half_x / step));

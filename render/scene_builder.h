@@ -66,7 +66,8 @@ class SystemView {
 enum class CameraKind { kSide, kFollow, kOrbit };
 
 /// Camera for a pose: side (fixed framing of SystemBoxRelativeToShip, moving with the ship,
-/// from starboard, slightly above the water), follow (close to the vehicle), or orbit (around
+/// from starboard, slightly above the water), follow (13 m to starboard of the vehicle), or
+/// orbit (around
 /// the system, one turn per 60 s of simulated time).
 Camera MakeCamera(const SystemView& view, const SystemPose& pose, CameraKind kind, double aspect);
 
