@@ -77,6 +77,7 @@ struct Plan {
   std::vector<std::string> names;   // output file per time (PNG), empty for a video
   std::vector<std::string> titles;  // first overlay line per time
   std::string models_dir;
+  std::unique_ptr<render::SystemView> view;  // what the scene implies for drawing
 };
 
 render::CameraKind ParseCamera(const std::string& s) {
@@ -86,8 +87,7 @@ render::CameraKind ParseCamera(const std::string& s) {
 }
 
 // Checks the options and works out what to render. Throws BadInput.
-Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
-              std::unique_ptr<render::SystemView>* view_holder) {
+Plan MakePlan(const RenderOptions& o) {
   if (o.snapshots.empty() == !o.frames) {
     throw BadInput("give one of --snapshots figure13 or --frames");
   }
@@ -134,11 +134,10 @@ Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
     p.scene = LoadSceneFile(o.scene_path, overrides);
   }
   try {
-    *view_holder = std::make_unique<render::SystemView>(p.scene);
+    p.view = std::make_unique<render::SystemView>(p.scene);
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   }
-  *view_out = view_holder->get();
   const double t_last = p.run_rows.empty() ? p.scene.simulation.duration_s : p.run_rows.back().t_s;
   const double t_first = p.run_rows.empty() ? 0.0 : p.run_rows.front().t_s;
 
@@ -150,7 +149,7 @@ Plan MakePlan(const RenderOptions& o, render::SystemView** view_out,
                                                                  : "I";
     try {
       const Stage stage = render::FindStage(p.scene, at);
-      const std::array<double, 4> t = render::Figure13Times(**view_out, stage);
+      const std::array<double, 4> t = render::Figure13Times(*p.view, stage);
       p.times.assign(t.begin(), t.end());
       static const char* kPhase[] = {"a_trough", "b_trough_to_crest", "c_crest",
                                      "d_crest_to_trough"};
@@ -250,30 +249,25 @@ class VideoPipe {
   int fd_ = -1;
 };
 
+// Prints the one-line message and returns the exit code.
+int Fail(int code, const std::exception& e) {
+  std::cerr << "towsim render: " << e.what() << "\n";
+  return code;
+}
+
 int Run(const RenderOptions& o) {
-  // 1. Options, scene and times: all checked before any work.
-  render::SystemView* view = nullptr;
-  std::unique_ptr<render::SystemView> view_holder;
+  // 1. Options, scene, times and models: all checked before any work.
   Plan plan;
-  try {
-    plan = MakePlan(o, &view, &view_holder);
-  } catch (const BadInput& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ToolError& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitTool;
-  } catch (const SceneError& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitBadInput;
-  }
   render::SystemModels models;
   try {
+    plan = MakePlan(o);
     models = render::LoadSystemModels(plan.models_dir);
-  } catch (const std::runtime_error& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitBadInput;
+  } catch (const ToolError& e) {
+    return Fail(kExitTool, e);
+  } catch (const std::runtime_error& e) {  // BadInput, SceneError, a missing or corrupt mesh
+    return Fail(kExitBadInput, e);
   }
+  const render::SystemView* view = plan.view.get();
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) {
@@ -290,8 +284,7 @@ int Run(const RenderOptions& o) {
     try {
       samples = render::SimulateAt(plan.scene, plan.times);
     } catch (const std::runtime_error& e) {
-      std::cerr << "towsim render: " << e.what() << "\n";
-      return kExitNumerical;
+      return Fail(kExitNumerical, e);
     }
   }
 
@@ -323,11 +316,9 @@ int Run(const RenderOptions& o) {
     }
     if (video) video->Finish();
   } catch (const ToolError& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitTool;
+    return Fail(kExitTool, e);
   } catch (const std::runtime_error& e) {
-    std::cerr << "towsim render: " << e.what() << "\n";
-    return kExitOutput;
+    return Fail(kExitOutput, e);
   }
   if (!o.quiet) {
     std::cerr << "towsim render: wrote " << samples.size()
