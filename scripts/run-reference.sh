@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages), builds and runs the reference scenario of the paper's Section 5.
 # Results go to out/paper_head_waves/: timeseries.csv, summary.json, scene.yaml, the comparison
-# with the paper (reproduction.md) and the plots (plots/*.png).
+# with the paper (reproduction.md), the plots (plots/*.png) and the four Figure-13 snapshots
+# (figure13/*.png).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
@@ -10,4 +11,6 @@ cmake --build build -j2 --target towsim
 ./build/cli/towsim run scenes/paper_head_waves.yaml --out out/paper_head_waves
 ./build/cli/towsim report out/paper_head_waves
 ./build/cli/towsim plot out/paper_head_waves
+./build/cli/towsim render --from-run out/paper_head_waves --out out/paper_head_waves/figure13 \
+  --snapshots figure13 --quiet
 echo "summary: out/paper_head_waves/summary.json; report: out/paper_head_waves/reproduction.md"
