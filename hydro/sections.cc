@@ -99,9 +99,21 @@ double HeaveAddedMassPerLength(const Section& s, double h, double rho) {
 
 double HeaveRadiationDampingPerLength(double B, double T, double omega, double rho, double g) {
   if (B <= 0.0 || T <= 0.0 || omega <= 0.0) return 0.0;
-  const double k = omega * omega / g;
-  const double ratio = 2.0 * std::sin(std::min(0.5 * k * B, 0.5 * kPi)) * std::exp(-k * T);
-  return rho * g * g * ratio * ratio / (omega * omega * omega);
+  return HeaveRadiationDamping(B, omega, rho, g).PerLength(T);
+}
+
+HeaveRadiationDamping::HeaveRadiationDamping(double B, double omega, double rho, double g)
+    : beam_(B), omega_(omega), rho_(rho), g_(g), valid_(!(B <= 0.0 || omega <= 0.0)) {
+  if (!valid_) return;
+  k_ = omega * omega / g;
+  beam_sin_ = 2.0 * std::sin(std::min(0.5 * k_ * B, 0.5 * kPi));
+}
+
+double HeaveRadiationDamping::PerLength(double T) const {
+  if (!valid_ || T <= 0.0) return 0.0;
+  // b33 = ρ g² Ā² / ω³ with Ā = 2 sin(k B/2) e^{−k T}.
+  const double ratio = beam_sin_ * std::exp(-k_ * T);
+  return rho_ * g_ * g_ * ratio * ratio / (omega_ * omega_ * omega_);
 }
 
 }  // namespace towsim::hydro

@@ -58,4 +58,25 @@ double HeaveAddedMassPerLength(const Section& s, double waterline_zeta_m, double
 double HeaveRadiationDampingPerLength(double waterline_beam_m, double draft_m, double omega_radps,
                                       double density_kgpm3, double gravity_mps2);
 
+/// HeaveRadiationDampingPerLength for many sections of one waterline beam B at one frequency
+/// (the strips of a box hull): the beam's factor 2 sin(k B/2) is computed once, and
+/// PerLength(T) equals HeaveRadiationDampingPerLength(B, T, ω, ρ, g) bit for bit.
+class HeaveRadiationDamping {
+ public:
+  HeaveRadiationDamping(double waterline_beam_m, double omega_radps, double density_kgpm3,
+                        double gravity_mps2);
+  double waterline_beam_m() const { return beam_; }
+  /// Damping [N s/m per m] at draft T; 0 for T <= 0, B <= 0 or ω <= 0.
+  double PerLength(double draft_m) const;
+
+ private:
+  double beam_ = 0.0;
+  double omega_ = 0.0;
+  double rho_ = 0.0;
+  double g_ = 0.0;
+  bool valid_ = false;     // B > 0 and ω > 0
+  double k_ = 0.0;         // ω²/g
+  double beam_sin_ = 0.0;  // 2 sin(min(k B/2, π/2))
+};
+
 }  // namespace towsim::hydro

@@ -91,29 +91,40 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
   const double rho = w.density_kgpm3();
   const double g = w.gravity_mps2();
   const double th = st.pitch_rad;
-  const Eigen::Vector2d n_W = BodyToWorld(th, {0.0, 1.0});  // z_B in the world
-  const Eigen::Vector2d x_W = BodyToWorld(th, {1.0, 0.0});  // x_B in the world
+  // BodyToWorld with the pitch's cosine and sine taken once (same expression, same bits).
+  const double cos_th = std::cos(th), sin_th = std::sin(th);
+  const auto to_world = [cos_th, sin_th](double x_B, double z_B) -> Eigen::Vector2d {
+    return {cos_th * x_B - sin_th * z_B, sin_th * x_B + cos_th * z_B};
+  };
+  const Eigen::Vector2d n_W = to_world(0.0, 1.0);  // z_B in the world
+  const Eigen::Vector2d x_W = to_world(1.0, 0.0);  // x_B in the world
+  // Radiation damping of the hull's widest waterline (every surface-piercing strip of a box).
+  const bool radiating = def_.radiation_damping && def_.radiation_frequency_radps > 0.0;
+  const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
+                                          def_.radiation_frequency_radps, rho, g);
   double volume = 0.0;
   for (const Strip& s : strips_) {
-    // Where the strip is and how deep its section sits below the local incident surface.
-    const Eigen::Vector2d r_W = BodyToWorld(th, {s.x_B, s.center_z_B});
+    // Where the strip is and how deep its section sits below the local incident surface. The
+    // wave's phase on the strip's vertical is computed once for all its queries.
+    const Eigen::Vector2d r_W = to_world(s.x_B, s.center_z_B);
     const Eigen::Vector2d p = st.position_W + r_W;
-    const double eta = w.Elevation(p.x(), t);
-    const ImmersedSection im = Immerse(s.section, eta - p.y());
+    const RegularWave::Column column = w.ColumnAt(p.x(), t);
+    const ImmersedSection im = Immerse(s.section, column.eta_m - p.y());
     if (im.area_m2 <= 0.0) continue;
     volume += im.area_m2 * s.length_m;
     const Eigen::Vector2d c(p.x(), p.y() + im.centroid_zeta_m);  // immersed centroid, world
     const Eigen::Vector2d r_c = c - st.position_W;
+    const RegularWave::Point at_c = w.PointAt(column, c.y());
 
     // Hydrostatic + Froude–Krylov: −∫∫∇p dA over the immersed area. Vertical part exact for
     // rectangles (B·(p_bottom − p_top)); otherwise, and for the horizontal part, the gradient at
     // the centroid times the area (exact for hydrostatics, O((k d)³) for the wave part).
-    const Vec2 grad = w.PressureGradient(c.x(), c.y(), t);
+    const Vec2 grad = w.PressureGradient(at_c);
     Eigen::Vector2d f_p(-grad.x() * im.area_m2, -grad.y() * im.area_m2);
     if (s.section.shape == SectionShape::kRectangle) {
-      const double p_bot = w.TotalPressure(p.x(), p.y() + im.bottom_zeta_m, t);
+      const double p_bot = w.TotalPressure(w.PointAt(column, p.y() + im.bottom_zeta_m));
       const double p_top =
-          im.fully_submerged ? w.TotalPressure(p.x(), p.y() + im.top_zeta_m, t) : 0.0;
+          im.fully_submerged ? w.TotalPressure(w.PointAt(column, p.y() + im.top_zeta_m)) : 0.0;
       f_p.y() = s.section.beam_m * (p_bot - p_top);
     }
     f_p *= s.length_m;
@@ -122,7 +133,7 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
 
     // Velocity of the strip relative to the water, normal component in the body frame.
     const Eigen::Vector2d v_p = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
-    const Vec2 u_f = w.Velocity(c.x(), c.y(), t);
+    const Vec2 u_f = w.Velocity(at_c);
     const double w_rel = (v_p - u_f).dot(n_W);
     double f_n = 0.0;
     // Cross-flow drag on the wetted breadth.
@@ -133,12 +144,15 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
       // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.
       if (def_.diffraction_inertia) {
         const double a33 = rho * s.submerged_added_mass_per_density_m2;
-        f_n += a33 * w.Acceleration(c.x(), c.y(), t).dot(n_W);
+        f_n += a33 * w.Acceleration(at_c).dot(n_W);
       }
-    } else if (def_.radiation_damping && def_.radiation_frequency_radps > 0.0) {
+    } else if (radiating) {
       // Radiation damping on the velocity relative to the incident flow.
-      const double b33 = HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m,
-                                                        def_.radiation_frequency_radps, rho, g);
+      const double b33 =
+          im.waterline_beam_m == b33_at_beam.waterline_beam_m()
+              ? b33_at_beam.PerLength(im.draft_m)
+              : HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m,
+                                               def_.radiation_frequency_radps, rho, g);
       f_n -= b33 * w_rel;
     }
     const Eigen::Vector2d f_d = f_n * s.length_m * n_W;
@@ -150,7 +164,7 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
   // Axial resistance on the immersed fraction of the hull, at the hull centre.
   const double hull_volume = Volume();
   if (def_.axial_drag_coefficient > 0.0 && volume > 0.0 && hull_volume > 0.0) {
-    const Eigen::Vector2d r_W = BodyToWorld(th, def_.hull_center_B);
+    const Eigen::Vector2d r_W = to_world(def_.hull_center_B.x(), def_.hull_center_B.y());
     const Eigen::Vector2d c = st.position_W + r_W;
     const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
     const double u_rel = (v_c - w.Velocity(c.x(), c.y(), t)).dot(x_W);
@@ -163,12 +177,12 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
 
   // Lifting surfaces whose aerodynamic centre is under water.
   for (const LiftingSurfaceDef& ls : def_.surfaces) {
-    const Eigen::Vector2d r_W = BodyToWorld(th, ls.center_B);
+    const Eigen::Vector2d r_W = to_world(ls.center_B.x(), ls.center_B.y());
     const Eigen::Vector2d c = st.position_W + r_W;
-    if (c.y() > w.Elevation(c.x(), t)) continue;
+    const RegularWave::Point at_c = w.PointAt(w.ColumnAt(c.x(), t), c.y());
+    if (!at_c.wet) continue;
     const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
-    const LiftingSurfaceForce lf =
-        ComputeLiftingSurfaceForce(ls, th, v_c, w.Velocity(c.x(), c.y(), t), rho);
+    const LiftingSurfaceForce lf = ComputeLiftingSurfaceForce(ls, th, v_c, w.Velocity(at_c), rho);
     out.dynamic_force_W += lf.force_W;
     out.surfaces_lift_N += lf.lift_N;
     out.total.moment_Nm += NoseUpMoment(r_W, lf.force_W);

@@ -68,6 +68,7 @@ RegularWave RegularWave::Create(const RegularWaveSettings& s) {
   }
   w.amplitude_ = 0.5 * s.height_m;
   w.phase_ = s.phase_rad;
+  w.deep_ = IsDeep(w.depth_, w.k_);
   return w;
 }
 
@@ -80,64 +81,33 @@ double RegularWave::Elevation(double x, double t) const {
   return amplitude_ * std::cos(k_ * x + omega_ * t + phase_);
 }
 
-bool RegularWave::DecayAt(double z, double eta, Decay* d) const {
-  if (z > eta) return false;
+RegularWave::Decay RegularWave::FiniteDepthDecay(double z, double eta) const {
   // Wheeler stretching maps [−h, η] onto [−h, 0].
-  if (IsDeep(depth_, k_)) {
-    const double e = std::exp(k_ * (z - eta));
-    *d = {e, e, e, e};
-    return true;
-  }
   const double h = depth_;
   const double zs = (z - eta) * h / (h + eta);
   const double c = std::cosh(k_ * (zs + h)), s = std::sinh(k_ * (zs + h));
   const double sh = std::sinh(k_ * h), ch = std::cosh(k_ * h);
-  *d = {c / sh, s / sh, c / ch, s / ch};
-  return true;
+  return {c / sh, s / sh, c / ch, s / ch};
 }
 
 Vec2 RegularWave::Velocity(double x, double z, double t) const {
-  if (amplitude_ == 0.0) return Vec2::Zero();
-  const double th = k_ * x + omega_ * t + phase_;
-  Decay d;
-  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
-  // Potential φ = (gζa/ω)·pc·sin θ for a wave travelling toward −x.
-  return {-amplitude_ * omega_ * d.ch * std::cos(th), -amplitude_ * omega_ * d.sh * std::sin(th)};
+  return Velocity(PointAt(ColumnAt(x, t), z));
 }
 
 Vec2 RegularWave::Acceleration(double x, double z, double t) const {
-  if (amplitude_ == 0.0) return Vec2::Zero();
-  const double th = k_ * x + omega_ * t + phase_;
-  Decay d;
-  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
-  const double w2 = omega_ * omega_;
-  return {amplitude_ * w2 * d.ch * std::sin(th), -amplitude_ * w2 * d.sh * std::cos(th)};
+  return Acceleration(PointAt(ColumnAt(x, t), z));
 }
 
 double RegularWave::DynamicPressure(double x, double z, double t) const {
-  if (amplitude_ == 0.0) return 0.0;
-  const double th = k_ * x + omega_ * t + phase_;
-  Decay d;
-  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return 0.0;
-  return rho_ * g_ * amplitude_ * d.pc * std::cos(th);
+  return DynamicPressure(PointAt(ColumnAt(x, t), z));
 }
 
 double RegularWave::TotalPressure(double x, double z, double t) const {
-  if (z > Elevation(x, t)) return 0.0;
-  return -rho_ * g_ * z + DynamicPressure(x, z, t);
+  return TotalPressure(PointAt(ColumnAt(x, t), z));
 }
 
 Vec2 RegularWave::PressureGradient(double x, double z, double t) const {
-  if (amplitude_ == 0.0) {
-    return z > 0.0 ? Vec2::Zero() : Vec2(0.0, -rho_ * g_);
-  }
-  const double th = k_ * x + omega_ * t + phase_;
-  Decay d;
-  if (!DecayAt(z, amplitude_ * std::cos(th), &d)) return Vec2::Zero();
-  // Linear theory: ∇p = −ρ g ẑ − ρ ∂u/∂t (Euler's equation without the convective term), with
-  // the pressure decay written consistently in the p-factors (cosh/cosh, sinh/cosh).
-  const double a = rho_ * g_ * amplitude_ * k_;
-  return {-a * d.pc * std::sin(th), -rho_ * g_ + a * d.ps * std::cos(th)};
+  return PressureGradient(PointAt(ColumnAt(x, t), z));
 }
 
 }  // namespace towsim::hydro

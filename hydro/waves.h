@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -69,16 +70,43 @@ class RegularWave {
   /// Gradient of the total pressure (∂p/∂x, ∂p/∂z) [Pa/m] below the surface; (0, 0) above it.
   Vec2 PressureGradient(double x_m, double z_m, double t_s) const;
 
+  /// The wave on the vertical line x at time t: the phase's cosine and sine and the elevation,
+  /// computed once for several queries on that line (the strip kernels ask for five or six).
+  struct Column {
+    double cos_theta = 1.0;  ///< cos(k x + ω t + φ)
+    double sin_theta = 0.0;  ///< sin(k x + ω t + φ)
+    double eta_m = 0.0;      ///< Elevation(x, t)
+  };
+  /// Depth-decay factors at the Wheeler-stretched height of one point (deep water: all e^{kz'}).
+  struct Decay {
+    double ch = 0.0;  ///< cosh k(z'+h)/sinh kh
+    double sh = 0.0;  ///< sinh k(z'+h)/sinh kh
+    double pc = 0.0;  ///< cosh k(z'+h)/cosh kh
+    double ps = 0.0;  ///< sinh k(z'+h)/cosh kh
+  };
+  /// One point (x, z) at time t: its column, whether it is in the water (z <= η) and its decay
+  /// factors (one exponential, or four hyperbolic functions in finite depth).
+  struct Point {
+    Column column;
+    double z_m = 0.0;
+    bool wet = false;  ///< !(z > η)
+    Decay decay;
+  };
+  Column ColumnAt(double x_m, double t_s) const;
+  Point PointAt(const Column& column, double z_m) const;
+  /// The single-point queries above, on a Point: the same values bit for bit (one cos/sin pair
+  /// and one exponential shared between them). The caller supplies the column of the same x, t.
+  /// Inline: the strip kernels call them a few times per strip and step.
+  Vec2 Velocity(const Point& p) const;
+  Vec2 Acceleration(const Point& p) const;
+  double DynamicPressure(const Point& p) const;
+  double TotalPressure(const Point& p) const;
+  Vec2 PressureGradient(const Point& p) const;
+
  private:
   RegularWave() = default;
-  // Depth-decay factors cosh/sinh terms at the stretched height; returns false above the surface.
-  struct Decay {
-    double ch = 0.0;  // cosh k(z'+h)/sinh kh   (deep: e^{kz'})
-    double sh = 0.0;  // sinh k(z'+h)/sinh kh   (deep: e^{kz'})
-    double pc = 0.0;  // cosh k(z'+h)/cosh kh   (deep: e^{kz'})
-    double ps = 0.0;  // sinh k(z'+h)/cosh kh   (deep: e^{kz'})
-  };
-  bool DecayAt(double z_m, double eta_m, Decay* d) const;
+  // Finite-depth decay factors with Wheeler stretching (the deep-water case is inline).
+  Decay FiniteDepthDecay(double z_m, double eta_m) const;
 
   double amplitude_ = 0.0;
   double k_ = 0.0;
@@ -87,6 +115,65 @@ class RegularWave {
   double depth_ = std::numeric_limits<double>::infinity();
   double rho_ = 1025.0;
   double g_ = 9.80665;
+  bool deep_ = true;  // infinite depth or k h > 20: decay e^{k z'}
 };
+
+inline RegularWave::Column RegularWave::ColumnAt(double x, double t) const {
+  Column c;
+  if (amplitude_ == 0.0) return c;
+  const double th = k_ * x + omega_ * t + phase_;
+  c.cos_theta = std::cos(th);
+  c.sin_theta = std::sin(th);
+  c.eta_m = amplitude_ * c.cos_theta;
+  return c;
+}
+
+inline RegularWave::Point RegularWave::PointAt(const Column& column, double z) const {
+  Point p;
+  p.column = column;
+  p.z_m = z;
+  p.wet = !(z > column.eta_m);
+  if (amplitude_ == 0.0 || !p.wet) return p;
+  if (deep_) {
+    const double e = std::exp(k_ * (z - column.eta_m));
+    p.decay = {e, e, e, e};
+  } else {
+    p.decay = FiniteDepthDecay(z, column.eta_m);
+  }
+  return p;
+}
+
+inline Vec2 RegularWave::Velocity(const Point& p) const {
+  if (amplitude_ == 0.0 || !p.wet) return Vec2::Zero();
+  // Potential φ = (gζa/ω)·pc·sin θ for a wave travelling toward −x.
+  return {-amplitude_ * omega_ * p.decay.ch * p.column.cos_theta,
+          -amplitude_ * omega_ * p.decay.sh * p.column.sin_theta};
+}
+
+inline Vec2 RegularWave::Acceleration(const Point& p) const {
+  if (amplitude_ == 0.0 || !p.wet) return Vec2::Zero();
+  const double w2 = omega_ * omega_;
+  return {amplitude_ * w2 * p.decay.ch * p.column.sin_theta,
+          -amplitude_ * w2 * p.decay.sh * p.column.cos_theta};
+}
+
+inline double RegularWave::DynamicPressure(const Point& p) const {
+  if (amplitude_ == 0.0 || !p.wet) return 0.0;
+  return rho_ * g_ * amplitude_ * p.decay.pc * p.column.cos_theta;
+}
+
+inline double RegularWave::TotalPressure(const Point& p) const {
+  if (!p.wet) return 0.0;
+  return -rho_ * g_ * p.z_m + DynamicPressure(p);
+}
+
+inline Vec2 RegularWave::PressureGradient(const Point& p) const {
+  if (amplitude_ == 0.0) return p.wet ? Vec2(0.0, -rho_ * g_) : Vec2::Zero();
+  if (!p.wet) return Vec2::Zero();
+  // Linear theory: ∇p = −ρ g ẑ − ρ ∂u/∂t (Euler's equation without the convective term), with
+  // the pressure decay written consistently in the p-factors (cosh/cosh, sinh/cosh).
+  const double a = rho_ * g_ * amplitude_ * k_;
+  return {-a * p.decay.pc * p.column.sin_theta, -rho_ * g_ + a * p.decay.ps * p.column.cos_theta};
+}
 
 }  // namespace towsim::hydro
