@@ -49,7 +49,7 @@ struct Simulation::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  PlanarJointSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btSphereShape marker{0.05};
   std::unique_ptr<btRigidBody> ship, vehicle, weight;

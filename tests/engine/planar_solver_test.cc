@@ -1,0 +1,135 @@
+// PlanarJointSolver against Bullet's own sequential-impulse solver: two copies of a planar
+// vehicle-and-shifting-weight world, one per solver, stepped side by side, must stay equal.
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "engine/bullet_adapters.h"
+
+namespace towsim {
+namespace {
+
+// A vehicle pitching and heaving under varying forces, and a weight driven along a slider whose
+// axis points aft, with hard stops and a motor: the constraint rows of towsim's reference world.
+template <typename Solver>
+class SliderWorld {
+ public:
+  explicit SliderWorld(const btVector3& vehicle_linear_factor) {
+    world_.setGravity(btVector3(0, 0, 0));
+    world_.getSolverInfo().m_numIterations = 50;
+    vehicle_ = MakeBody(180.0, 45.0, btVector3(0, 0, -16.0), vehicle_linear_factor);
+    weight_ = MakeBody(15.0, 0.15, btVector3(0, 0, -16.1), btVector3(1, 0, 1));
+    // The axis aft: a half turn about z, as Simulation builds it (its rotation has components
+    // of 1e-16 out of the plane, so no row is exactly planar).
+    const btQuaternion aft(btVector3(0, 0, 1), 3.14159265358979323846);
+    slider_ = std::make_unique<btSliderConstraint>(*vehicle_, *weight_,
+                                                   btTransform(aft, btVector3(0, 0, -0.1)),
+                                                   btTransform(aft, btVector3(0, 0, 0)), true);
+    slider_->setLowerAngLimit(0.0);
+    slider_->setUpperAngLimit(0.0);
+    slider_->setLowerLinLimit(-0.4);
+    slider_->setUpperLinLimit(0.4);
+    slider_->setPoweredLinMotor(true);
+    slider_->setMaxLinMotorForce(200.0);
+    world_.addRigidBody(vehicle_.get(), 0, 0);
+    world_.addRigidBody(weight_.get(), 0, 0);
+    world_.addConstraint(slider_.get(), true);
+  }
+  ~SliderWorld() {
+    world_.removeConstraint(slider_.get());
+    world_.removeRigidBody(weight_.get());
+    world_.removeRigidBody(vehicle_.get());
+  }
+
+  void Step(int i) {
+    const double t = 0.01 * i;
+    // Forces of the size the adapters apply; the command reverses so the weight hits both stops.
+    vehicle_->applyCentralForce(btVector3(300.0 * std::sin(t), 0, 150.0 * std::cos(1.7 * t)));
+    vehicle_->applyTorque(btVector3(0, 40.0 * std::sin(0.9 * t), 0));
+    weight_->applyCentralForce(btVector3(0, 0, -15.0 * 9.80665));
+    slider_->setTargetLinMotorVelocity(std::sin(0.5 * t) > 0 ? 0.1 : -0.1);
+    world_.stepSimulation(0.01, 0, 0.01);
+  }
+
+  const btRigidBody& vehicle() const { return *vehicle_; }
+  const btRigidBody& weight() const { return *weight_; }
+  const Solver& solver() const { return solver_; }
+
+ private:
+  std::unique_ptr<btRigidBody> MakeBody(double mass, double inertia, const btVector3& p,
+                                        const btVector3& linear_factor) {
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, &marker_,
+                                                  btVector3(inertia, inertia, inertia));
+    info.m_startWorldTransform.setOrigin(p);
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setLinearFactor(linear_factor);
+    body->setAngularFactor(btVector3(0, 1, 0));
+    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setLinearVelocity(btVector3(2.5, 0, 0));
+    return body;
+  }
+
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_{&config_};
+  btDbvtBroadphase broadphase_;
+  Solver solver_;
+  btDiscreteDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  btSphereShape marker_{0.05};  // bodies need a shape to be in the world; they never collide
+  std::unique_ptr<btRigidBody> vehicle_, weight_;
+  std::unique_ptr<btSliderConstraint> slider_;
+};
+
+// Equal as doubles (== also takes −0 for +0: the planar loop may leave a locked component's
+// zero with the other sign, which no arithmetic on it can tell apart).
+void ExpectSameState(const btRigidBody& a, const btRigidBody& b, int step) {
+  const btTransform& ta = a.getCenterOfMassTransform();
+  const btTransform& tb = b.getCenterOfMassTransform();
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(ta.getOrigin()[i], tb.getOrigin()[i]) << "position " << i << " at step " << step;
+    ASSERT_EQ(a.getLinearVelocity()[i], b.getLinearVelocity()[i])
+        << "velocity " << i << " at step " << step;
+    ASSERT_EQ(a.getAngularVelocity()[i], b.getAngularVelocity()[i])
+        << "angular velocity " << i << " at step " << step;
+    for (int j = 0; j < 3; ++j) {
+      ASSERT_EQ(ta.getBasis()[i][j], tb.getBasis()[i][j]) << "basis at step " << step;
+    }
+  }
+}
+
+TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolver) {
+  SliderWorld<btSequentialImpulseConstraintSolver> bullet(btVector3(1, 0, 1));
+  SliderWorld<PlanarJointSolver> planar(btVector3(1, 0, 1));
+  double travel_min = 0.0, travel_max = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    bullet.Step(i);
+    planar.Step(i);
+    ASSERT_TRUE(planar.solver().planar_path()) << "fell back to Bullet's loop at step " << i;
+    ExpectSameState(bullet.vehicle(), planar.vehicle(), i);
+    ExpectSameState(bullet.weight(), planar.weight(), i);
+    const double travel =
+        (planar.weight().getCenterOfMassPosition() - planar.vehicle().getCenterOfMassPosition())
+            .x();
+    travel_min = std::min(travel_min, travel);
+    travel_max = std::max(travel_max, travel);
+  }
+  // The run exercised the motor and both stops (the limit rows), not only a resting slider.
+  EXPECT_LT(travel_min, -0.35);
+  EXPECT_GT(travel_max, 0.35);
+}
+
+TEST(PlanarJointSolver, UsesBulletsLoopWhenABodyIsNotHeldInThePlane) {
+  // Vehicle free in y: the locked components the planar loop drops would not be zero.
+  SliderWorld<btSequentialImpulseConstraintSolver> bullet(btVector3(1, 1, 1));
+  SliderWorld<PlanarJointSolver> planar(btVector3(1, 1, 1));
+  for (int i = 0; i < 300; ++i) {
+    bullet.Step(i);
+    planar.Step(i);
+    ASSERT_FALSE(planar.solver().planar_path());
+    ExpectSameState(bullet.vehicle(), planar.vehicle(), i);
+  }
+}
+
+}  // namespace
+}  // namespace towsim
