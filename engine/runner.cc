@@ -1,7 +1,9 @@
 #include "engine/runner.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -13,12 +15,22 @@
 namespace towsim {
 namespace {
 
-// Fixed formatting so the same run gives the same bytes.
+// Fixed formatting so the same run gives the same bytes: printf's "%.9g", which std::to_chars
+// with chars_format::general and precision 9 reproduces character for character (it is
+// specified as printf's conversion) several times faster, and without allocating. `out` needs
+// kNumChars free characters.
+constexpr int kNumChars = 32;  // "-1.23456789e-308" is the longest: 16
+char* AppendNum(char* out, double v) {
+  if (std::isnan(v)) {
+    std::memcpy(out, "nan", 3);
+    return out + 3;
+  }
+  return std::to_chars(out, out + kNumChars, v, std::chars_format::general, 9).ptr;
+}
+
 std::string Num(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  char buf[kNumChars];
+  return std::string(buf, AppendNum(buf, v));
 }
 
 std::string JsonNum(double v) { return std::isfinite(v) ? Num(v) : "null"; }
@@ -215,14 +227,19 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
   const long steps = std::lround(scene.simulation.duration_s / dt);
   const long every = std::max(1L, std::lround(scene.simulation.output_interval_s / dt));
   samples.reserve(static_cast<size_t>(steps / every + 2));
+  static_assert(sizeof(Sample) % sizeof(double) == 0, "Sample holds doubles only");
+  const std::vector<double Sample::*>& fields = TimeseriesFields();
   const auto write_row = [&](const Sample& s) {
-    std::string row;
-    for (double Sample::*field : TimeseriesFields()) {
-      // Appended in two steps: g++ 12 warns (-Wrestrict, a false positive) on "," + string.
-      if (!row.empty()) row += ',';
-      row += Num(s.*field);
+    // One whole row into a buffer on the stack, then one write: no allocation per row. Every
+    // column is a double member of Sample, so there are at most sizeof(Sample)/sizeof(double).
+    char row[sizeof(Sample) / sizeof(double) * (kNumChars + 1) + 1];
+    char* end = row;
+    for (double Sample::*field : fields) {
+      if (end != row) *end++ = ',';
+      end = AppendNum(end, s.*field);
     }
-    std::fprintf(csv.get(), "%s\n", row.c_str());
+    *end++ = '\n';
+    std::fwrite(row, 1, static_cast<size_t>(end - row), csv.get());
     samples.push_back(s);
   };
   write_row(sim.CurrentSample());
