@@ -41,6 +41,13 @@ target_link_libraries(towsim_tuning_tests PRIVATE towsim::engine GTest::gtest_ma
 target_compile_definitions(towsim_tuning_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_tuning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tuning)
 
+# No heap allocation in the step loop (issue 9). Its own executable: it replaces the global
+# operator new/delete, which must not reach the other tests.
+add_executable(towsim_alloc_tests perf/alloc_test.cc)
+target_link_libraries(towsim_alloc_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
+target_compile_definitions(towsim_alloc_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(towsim_alloc_tests DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(fuzz)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}

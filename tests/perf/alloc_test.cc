@@ -1,0 +1,129 @@
+// No heap allocation in the step loop (issue 9): this executable replaces the global operator
+// new/delete and Bullet's allocation hooks with counting versions, builds the reference world,
+// and counts what Simulation::Step() and CurrentSample() allocate once it is warm. Its own
+// executable, so that the replacement touches no other test.
+#include <LinearMath/btAlignedAllocator.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "engine/scene_io.h"
+#include "engine/simulation.h"
+
+namespace {
+
+std::atomic<long> g_new_calls{0};     // operator new, every form
+std::atomic<long> g_bullet_calls{0};  // btAlignedAlloc and friends
+
+void* CountedNew(std::size_t n) {
+  ++g_new_calls;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+
+void* CountedAlignedNew(std::size_t n, std::align_val_t a) {
+  ++g_new_calls;
+  const std::size_t align = static_cast<std::size_t>(a);
+  // aligned_alloc wants a size that is a multiple of the alignment.
+  if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align + (n == 0 ? align : 0))) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+
+void* BulletAlloc(std::size_t n) {
+  ++g_bullet_calls;
+  return std::malloc(n);
+}
+void BulletFree(void* p) { std::free(p); }
+
+// Counts allocations from construction to the call of count().
+class AllocationCounter {
+ public:
+  AllocationCounter() : new_at_start_(g_new_calls), bullet_at_start_(g_bullet_calls) {}
+  long news() const { return g_new_calls - new_at_start_; }
+  long bullet() const { return g_bullet_calls - bullet_at_start_; }
+
+ private:
+  long new_at_start_;
+  long bullet_at_start_;
+};
+
+// Bullet's allocations go through these from the start of the program (before any Bullet
+// object exists, so every block is freed by the function that allocated it).
+const bool kBulletHooked = [] {
+  btAlignedAllocSetCustom(&BulletAlloc, &BulletFree);
+  return true;
+}();
+
+}  // namespace
+
+void* operator new(std::size_t n) { return CountedNew(n); }
+void* operator new[](std::size_t n) { return CountedNew(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return CountedNew(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void* operator new(std::size_t n, std::align_val_t a) { return CountedAlignedNew(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return CountedAlignedNew(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace towsim {
+namespace {
+
+// The counters see what they are meant to see; otherwise the test below could not fail.
+TEST(CountingAllocator, SeesOperatorNewAndBulletsAllocator) {
+  ASSERT_TRUE(kBulletHooked);
+  const AllocationCounter count;
+  auto* v = new std::vector<double>(100);
+  void* b = btAlignedAlloc(64, 16);
+  btAlignedFree(b);
+  delete v;
+  EXPECT_EQ(count.news(), 2);  // the vector object and its buffer
+  EXPECT_EQ(count.bullet(), 1);
+}
+
+// The whole reference run, 400 s: after the first second every step and every sample is made
+// without a single allocation — through the start of control at 100 s (the slider's limit row
+// appears), the stage changes at 200 and 300 s, the weight at its stops.
+TEST(NoAllocation, StepAndCurrentSampleOfTheReferenceRun) {
+  const SceneDef scene =
+      LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  Simulation sim(scene);
+  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
+  double sum = 0.0;  // keeps the samples from being optimised away
+  for (long i = 0; i < warm_up; ++i) {
+    ASSERT_TRUE(sim.Step().ok);
+    sum += sim.CurrentSample().vehicle_z_m;
+  }
+  const AllocationCounter count;
+  long failed = 0;
+  for (long i = warm_up; i < steps; ++i) {
+    if (!sim.Step().ok) ++failed;
+    sum += sim.CurrentSample().vehicle_z_m;
+  }
+  const long news = count.news(), bullet = count.bullet();
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(news, 0) << "operator new calls in " << steps - warm_up << " steps";
+  EXPECT_EQ(bullet, 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
+  EXPECT_NEAR(sim.time_s(), scene.simulation.duration_s, 1e-9);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+}  // namespace
+}  // namespace towsim
