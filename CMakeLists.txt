@@ -30,10 +30,24 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-# Bullet in double precision. pkg-config carries -DBT_USE_DOUBLE_PRECISION, which becomes a
-# PUBLIC definition of towsim::engine, so everything that includes our Bullet-facing headers
-# agrees on btScalar. (CMake's FindBullet gives the float build without the definition.)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# Bullet's precision. Double (Debian's bullet-float64) by default; single (Debian's default
+# `bullet`) for hosts built on it. pkg-config's flags (-DBT_USE_DOUBLE_PRECISION for double)
+# become PUBLIC usage requirements of towsim::engine, with TOWSIM_BULLET_DOUBLE, which
+# engine/bullet_precision.h checks against btScalar: a host compiled with the other precision
+# fails to build. (CMake's FindBullet gives the float build without any definition.)
+set(TOWSIM_BULLET_PRECISION double CACHE STRING "Bullet precision: double or single")
+set_property(CACHE TOWSIM_BULLET_PRECISION PROPERTY STRINGS double single)
+if(TOWSIM_BULLET_PRECISION STREQUAL "double")
+  set(TOWSIM_BULLET_PC bullet-float64)
+  set(TOWSIM_BULLET_DOUBLE 1)
+elseif(TOWSIM_BULLET_PRECISION STREQUAL "single")
+  set(TOWSIM_BULLET_PC bullet)
+  set(TOWSIM_BULLET_DOUBLE 0)
+else()
+  message(FATAL_ERROR "TOWSIM_BULLET_PRECISION must be double or single, got "
+                      "'${TOWSIM_BULLET_PRECISION}'")
+endif()
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET ${TOWSIM_BULLET_PC})
 # NLopt's C++ interface: the derivative-free optimisers of `towsim tune`.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
@@ -46,3 +60,25 @@ if(TOWSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation: headers under include/towsim/, the libraries, a CMake package
+# (find_package(towsim) gives towsim::hydro and towsim::engine) and a pkg-config file.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(TOWSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/towsim)
+install(DIRECTORY hydro engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/towsim
+        FILES_MATCHING PATTERN "*.h")
+install(TARGETS towsim_hydro towsim_engine towsim_warnings EXPORT towsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/towsim)
+install(EXPORT towsimTargets NAMESPACE towsim:: DESTINATION ${TOWSIM_CMAKE_DIR})
+configure_package_config_file(cmake/towsimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/towsimConfig.cmake INSTALL_DESTINATION ${TOWSIM_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/towsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/towsimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/towsimConfigVersion.cmake
+        DESTINATION ${TOWSIM_CMAKE_DIR})
+configure_file(cmake/towsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/towsim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/towsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -21,3 +21,6 @@ target_include_directories(towsim_engine PUBLIC
 target_link_libraries(towsim_engine
   PUBLIC towsim::hydro PkgConfig::BULLET
   PRIVATE yaml-cpp PkgConfig::NLOPT towsim_warnings)
+# The Bullet precision towsim was built with travels to every user (engine/bullet_precision.h).
+target_compile_definitions(towsim_engine PUBLIC TOWSIM_BULLET_DOUBLE=${TOWSIM_BULLET_DOUBLE})
+set_target_properties(towsim_engine PROPERTIES EXPORT_NAME engine)

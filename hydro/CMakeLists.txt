@@ -11,3 +11,4 @@ target_include_directories(towsim_hydro PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/towsim>)
 target_link_libraries(towsim_hydro PUBLIC Eigen3::Eigen PRIVATE towsim_warnings)
+set_target_properties(towsim_hydro PROPERTIES EXPORT_NAME hydro)
