@@ -95,7 +95,8 @@ int main() {
   SimClock clock;
   ImpulseBuffer impulses;
   ClockAction clock_action(&clock);
-  GravityAction box_gravity(box, box_mass, g, &impulses), fish_gravity(fish, fish_mass, g, &impulses);
+  GravityAction box_gravity(box, box_mass, g, &impulses),
+      fish_gravity(fish, fish_mass, g, &impulses);
   HydroBodyAction box_hydro(box, &box_model, &waves, &clock, box_split, &impulses);
   HydroBodyAction fish_hydro(fish, &fish_model, &calm, &clock, fish_split, &impulses);
   CatenaryCableAction tow(tug, {0, 0}, fish, {0.5, 0.0}, cable, &impulses);
@@ -111,7 +112,8 @@ int main() {
   for (int i = 1; i <= 6000; ++i) {
     btTransform tr = tug->getWorldTransform();
     tr.setOrigin(tr.getOrigin() + tug_velocity * dt);
-    tug->getMotionState() ? tug->getMotionState()->setWorldTransform(tr) : tug->setWorldTransform(tr);
+    tug->getMotionState() ? tug->getMotionState()->setWorldTransform(tr)
+                          : tug->setWorldTransform(tr);
     tug->setLinearVelocity(tug_velocity);
     world.stepSimulation(dt, 0, dt);
     if (tow.failed()) return std::printf("cable: %s\n", tow.failure().c_str()), 1;
