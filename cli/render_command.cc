@@ -268,12 +268,15 @@ int Run(const RenderOptions& o) {
     return Fail(kExitBadInput, e);
   }
   const render::SystemView* view = plan.view.get();
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::cerr << "towsim render: " << o.out_dir << ": cannot create the folder: " << ec.message()
-              << "\n";
-    return kExitOutput;
+  for (const std::filesystem::path& dir :
+       {std::filesystem::path(o.out_dir), std::filesystem::path(o.video).parent_path()}) {
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      std::cerr << "towsim render: " << dir.string()
+                << ": cannot create the folder: " << ec.message() << "\n";
+      return kExitOutput;
+    }
   }
 
   // 2. The states at the frame times: the run's rows, or the scene run here.
