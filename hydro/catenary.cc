@@ -19,6 +19,12 @@ constexpr double kPsiNoise = 1e-13;          // relative rounding level of the m
 constexpr double kMaxLogStep = 20.0;         // H may shrink by at most e^20 per Newton step
 constexpr double kWeightlessRatio = 1e-200;  // w L / EA below this: weightless string
 constexpr double kVerticalFraction = 1e-3;   // |span_x| <= this * tolerance: vertical closed form
+// Damped Newton also iterates until its next step would change the end forces by at most this
+// fraction of the larger end tension: near taut, a position residual within kRelTol can still
+// mean a force error of EA/L times it, ~1e-5 of a small tension (e.g. the buoyant reference
+// cable at chord = L). Newton's step estimates the remaining error, so forces are then right to
+// ~1e-7. When the step cannot be taken (rounding), the position test decides.
+constexpr double kForceRelTol = 1e-7;
 
 // asinh(y) / y - 1 for y >= 0; a series near 0 avoids cancellation.
 double AsinhcM1(double y) {
@@ -239,7 +245,15 @@ int DampedNewton(const Problem& pb, double tol, int max_steps, int max_bad_steps
   } else {
     Evaluate(pb, h, v, &cur);
   }
-  *converged = FiniteEval(cur) && cur.res <= tol;
+  // Converged: position residual within tol and the Newton force step within kForceRelTol.
+  auto done = [&pb, tol](const Eval& e, double eh, double ev) {
+    if (!(e.res <= tol)) return false;
+    const double dh = (-e.fx * e.j22 + e.fz * e.j12) / e.det;
+    const double dv = (-e.fz * e.j11 + e.fx * e.j12) / e.det;
+    const double t_max = std::max(std::hypot(eh, ev), std::hypot(eh, ev + pb.w * pb.length));
+    return std::hypot(dh, dv) <= kForceRelTol * t_max;
+  };
+  *converged = FiniteEval(cur) && done(cur, h, v);
   Eval best = cur;
   double best_h = h, best_v = v;
   int iterations = 0;
@@ -285,8 +299,10 @@ int DampedNewton(const Problem& pb, double tol, int max_steps, int max_bad_steps
       best_h = h;
       best_v = v;
     }
-    *converged = cur.res <= tol;
+    *converged = done(cur, h, v);
   }
+  // The force step could not be taken further (rounding): the position tolerance decides.
+  if (!*converged && FiniteEval(cur) && cur.res <= tol) *converged = true;
   if (*converged) {
     best = cur;
     best_h = h;
@@ -409,7 +425,7 @@ double VerticalV(const Problem& pb) {
 bool ParamsValid(const CatenaryParams& p) {
   return std::isfinite(p.unstretched_length_m) && p.unstretched_length_m > 0.0 &&
          std::isfinite(p.axial_stiffness_N) && p.axial_stiffness_N > 0.0 &&
-         std::isfinite(p.weight_per_length_N_per_m) && p.weight_per_length_N_per_m >= 0.0;
+         std::isfinite(p.weight_per_length_N_per_m);
 }
 
 // Writes forces and tensions (physical units) for scaled H, V into sol.
@@ -435,7 +451,7 @@ const char* ToString(CatenaryStatus s) noexcept {
     case CatenaryStatus::kMaxIterations:
       return "catenary solver did not converge (iteration cap or stalled line search)";
     case CatenaryStatus::kInvalidInput:
-      return "invalid catenary input (non-finite span, L <= 0, EA <= 0 or w < 0)";
+      return "invalid catenary input (non-finite span or weight, L <= 0 or EA <= 0)";
   }
   return "unknown catenary status";
 }
@@ -449,8 +465,8 @@ std::string ValidateCatenaryParams(const CatenaryParams& p) {
     return "axial_stiffness_N must be finite and > 0 (got " + std::to_string(p.axial_stiffness_N) +
            ")";
   }
-  if (!std::isfinite(p.weight_per_length_N_per_m) || !(p.weight_per_length_N_per_m >= 0.0)) {
-    return "weight_per_length_N_per_m must be finite and >= 0 (got " +
+  if (!std::isfinite(p.weight_per_length_N_per_m)) {
+    return "weight_per_length_N_per_m must be finite (got " +
            std::to_string(p.weight_per_length_N_per_m) + ")";
   }
   return std::string();
@@ -464,13 +480,16 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
     sol.residual_m = std::numeric_limits<double>::infinity();
     return sol;
   }
-  // Mirror to span_x >= 0 and scale forces by EA.
+  // Mirror to span_x >= 0 and scale forces by EA. A buoyant cable (w < 0) is the mirror image in
+  // z of the cable of weight |w| whose top end is at -span_z: solve that one, vertical forces
+  // and z flip back (z_sign), so every regime below sees w >= 0.
   const double ea = p.axial_stiffness_N;
+  const double z_sign = p.weight_per_length_N_per_m < 0.0 ? -1.0 : 1.0;
   Problem pb;
   pb.length = p.unstretched_length_m;
-  pb.w = p.weight_per_length_N_per_m / ea;
+  pb.w = std::fabs(p.weight_per_length_N_per_m) / ea;
   pb.x_span = std::fabs(span_x_m);
-  pb.z_span = span_z_m;
+  pb.z_span = z_sign * span_z_m;
   pb.chord = std::hypot(pb.x_span, pb.z_span);
   const double sign_x = span_x_m < 0.0 ? -1.0 : 1.0;
   // Position scale: L, chord, 1 m, and the self-weight stretch w L^2 / EA (which only matters for
@@ -499,8 +518,8 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
     // and, when cold, the inextensible catenary.
     Guess guess;
     if (warm != nullptr && warm->valid) {
-      ConsiderGuess(pb, warm->horizontal_tension_N / ea, warm->vertical_force_bottom_N / ea,
-                    &guess);
+      ConsiderGuess(pb, warm->horizontal_tension_N / ea,
+                    z_sign * warm->vertical_force_bottom_N / ea, &guess);
     }
     const bool cold = !guess.found;
     double gh = 0.0, gv = 0.0;
@@ -516,7 +535,7 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
     sol.iterations = Solve(pb, tol, guess.found ? &guess.eval : nullptr, &h, &v, &res, &converged);
     sol.residual_m = res;
   }
-  FillForces(p, sign_x, h, v, &sol);
+  FillForces(p, sign_x, h, z_sign * v, &sol);
   sol.status = converged ? CatenaryStatus::kOk : CatenaryStatus::kMaxIterations;
   if (converged && warm != nullptr) {
     warm->horizontal_tension_N = sol.horizontal_tension_N;
@@ -536,15 +555,17 @@ void CatenaryShape(const CatenaryParams& p, const CatenarySolution& sol, double 
   }
   const double ea = p.axial_stiffness_N;
   const double len = p.unstretched_length_m;
-  const double w = p.weight_per_length_N_per_m / ea;
+  // Buoyant (w < 0): the shape of weight |w| with V mirrored, then z mirrored back.
+  const double z_sign = p.weight_per_length_N_per_m < 0.0 ? -1.0 : 1.0;
+  const double w = std::fabs(p.weight_per_length_N_per_m) / ea;
   const double h = std::max(0.0, sol.horizontal_tension_N / ea);
-  const double v = sol.vertical_force_bottom_N / ea;
+  const double v = z_sign * sol.vertical_force_bottom_N / ea;
   const double sign_x = span_x_m < 0.0 ? -1.0 : 1.0;
   // Parametric equations at s_i = L i / (n - 1), mirrored to the sign of span_x.
   for (int i = 0; i < n; ++i) {
     const double s = i == n - 1 ? len : len * static_cast<double>(i) / static_cast<double>(n - 1);
     const Eigen::Vector2d pt = PositionAt(h, v, w, s);
-    out_points[i] = Eigen::Vector2d(sign_x * pt.x(), pt.y());
+    out_points[i] = Eigen::Vector2d(sign_x * pt.x(), z_sign * pt.y());
   }
 }
 

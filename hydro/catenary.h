@@ -16,12 +16,13 @@ namespace towsim::hydro {
 struct CatenaryParams {
   double unstretched_length_m = 0.0;       ///< L_r, > 0
   double axial_stiffness_N = 0.0;          ///< EA = k * L_r, > 0
-  double weight_per_length_N_per_m = 0.0;  ///< w (submerged weight per unstretched length), >= 0
+  double weight_per_length_N_per_m = 0.0;  ///< w (weight per unstretched length, in water or
+                                           ///< dry); < 0: buoyant, the cable floats upward
 };
 
 /// Outcome of SolveCatenary.
 enum class CatenaryStatus {
-  kOk,             ///< end position residual <= 1e-10 * max(L, chord, 1 m, w L^2 / EA)
+  kOk,             ///< end position residual <= 1e-10 * max(L, chord, 1 m, |w| L^2 / EA)
   kMaxIterations,  ///< no convergence (iteration cap or stalled line search); best iterate returned
   kInvalidInput,   ///< params or span not finite / out of range; all forces zero
 };
@@ -54,8 +55,8 @@ struct CatenarySolution {
 /// Returns a human-readable message for a status (static string, never null).
 const char* ToString(CatenaryStatus s) noexcept;
 
-/// Validates params (finite, L > 0, EA > 0, w >= 0). Returns an empty string if ok, else a message
-/// naming the bad field. May allocate; not for the step loop.
+/// Validates params (finite, L > 0, EA > 0; w of either sign). Returns an empty string if ok, else
+/// a message naming the bad field. May allocate; not for the step loop.
 std::string ValidateCatenaryParams(const CatenaryParams& p);
 
 /// Solves for the equilibrium of the cable whose bottom end is at the origin and top end at
@@ -71,15 +72,17 @@ std::string ValidateCatenaryParams(const CatenaryParams& p);
 /// progress (near-vertical cables whose tension nearly vanishes somewhere), a nested solve
 /// continues (V balancing z for each H, bracketed Newton on ln x in ln H). At most 100 steps.
 ///
-/// Convergence: |end position residual| <= 1e-10 * max(L, chord, 1 m, w L^2 / EA).
+/// Convergence: |end position residual| <= 1e-10 * max(L, chord, 1 m, |w| L^2 / EA) and, unless
+/// rounding prevents it, damped Newton's next step below 1e-7 of the larger end tension.
 /// Every finite geometry has a unique solution and is handled: slack, taut, stretched beyond L,
 /// vertical (|span_x| <= 1e-13 * the same scale is solved in closed form with H = 0, and the
 /// returned residual then includes |span_x|), level, inverted (span_z < 0), coincident ends
-/// (w > 0: the cable hangs as a loop from both ends). A weightless cable (w <= 1e-200 * EA / L,
-/// including w == 0) is a straight elastic string: tension EA (chord / L - 1) along the chord when
-/// chord > L, and zero tension (forces exactly zero, shape not determined) when chord <= L.
-/// Note: for the elastic cable T_top - T_bottom = w (span_z - (V L + w L^2 / 2) / EA), i.e. w
-/// span_z only up to w times the elastic vertical stretch.
+/// (w > 0: the cable hangs as a loop from both ends), buoyant (w < 0: solved as the mirror image
+/// in z of the cable of weight |w|, so it floats up as a heavy one hangs). A weightless cable
+/// (|w| <= 1e-200 * EA / L, including w == 0) is a straight elastic string: tension EA (chord / L -
+/// 1) along the chord when chord > L, and zero tension (forces exactly zero, shape not determined)
+/// when chord <= L. Note: for the elastic cable T_top - T_bottom = w (span_z - (V L + w L^2 / 2) /
+/// EA), i.e. w span_z only up to w times the elastic vertical stretch.
 CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double span_z_m,
                                CatenaryWarmStart* warm) noexcept;
 

@@ -565,7 +565,6 @@ TEST(CatenaryTest, InvalidInput) {
       {Params(inf, 1e5, 1.0), "unstretched_length_m"},
       {Params(10.0, 0.0, 1.0), "axial_stiffness_N"},
       {Params(10.0, nan, 1.0), "axial_stiffness_N"},
-      {Params(10.0, 1e5, -1.0), "weight_per_length_N_per_m"},
       {Params(10.0, 1e5, nan), "weight_per_length_N_per_m"},
   };
   for (const Bad& b : bad) {
