@@ -5,6 +5,7 @@ add_library(towsim_hydro
   strip_body.cc
   lifting_surface.cc
   catenary.cc
+  lumped_cable.cc
 )
 add_library(towsim::hydro ALIAS towsim_hydro)
 target_include_directories(towsim_hydro PUBLIC

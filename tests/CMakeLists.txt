@@ -8,6 +8,7 @@ add_executable(towsim_hydro_tests
   hydro/strip_body_test.cc
   hydro/catenary_test.cc
   hydro/catenary_shooting_test.cc
+  hydro/lumped_cable_test.cc
 )
 target_link_libraries(towsim_hydro_tests PRIVATE towsim::hydro GTest::gtest_main towsim_warnings)
 gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
