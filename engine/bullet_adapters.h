@@ -14,6 +14,7 @@
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 #include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
 #include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <string>
@@ -80,6 +81,26 @@ class PlanarJointSolver : public btSequentialImpulseConstraintSolver {
   bool planar_path_ = false;
   std::vector<PlanarBody> planar_bodies_;  // cleared, not freed: no allocation once warm
   std::vector<PlanarRow> planar_rows_;
+};
+
+/// A btDiscreteDynamicsWorld for bodies that never collide (towsim adds every body with
+/// collision group and mask 0: its forces all come from the adapters). While that holds — and no
+/// body has continuous collision detection or a motion state — a step skips the work whose
+/// results nothing reads: the broadphase update and pair search, the predictive contacts (only
+/// the hit fractions are reset, as Bullet does) and the predicted interpolation transforms
+/// (only read by those two; integrateTransforms sets them to the new pose). Damping is applied
+/// as in Bullet. The bodies' motion is therefore Bullet's bit for bit. A world that can collide
+/// steps as Bullet's.
+class ContactFreeWorld : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  /// True if no collision object can collide and none needs CCD or a motion state.
+  bool contact_free() const;
+  void performDiscreteCollisionDetection() override;
+
+ protected:
+  void predictUnconstraintMotion(btScalar dt) override;
+  void createPredictiveContacts(btScalar dt) override;
 };
 
 /// Simulated time shared by the adapters of one world.

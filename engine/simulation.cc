@@ -50,7 +50,7 @@ struct Simulation::Impl {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   PlanarJointSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  ContactFreeWorld world{&dispatcher, &broadphase, &solver, &config};
   btSphereShape marker{0.05};
   std::unique_ptr<btRigidBody> ship, vehicle, weight;
   std::unique_ptr<btSliderConstraint> slider;

@@ -1,5 +1,5 @@
-// PlanarJointSolver against Bullet's own sequential-impulse solver: two copies of a planar
-// vehicle-and-shifting-weight world, one per solver, stepped side by side, must stay equal.
+// PlanarJointSolver and ContactFreeWorld against Bullet's own solver and world: two copies of
+// a planar vehicle-and-shifting-weight world, stepped side by side, must stay equal.
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ namespace {
 
 // A vehicle pitching and heaving under varying forces, and a weight driven along a slider whose
 // axis points aft, with hard stops and a motor: the constraint rows of towsim's reference world.
-template <typename Solver>
+template <typename Solver, typename World>
 class SliderWorld {
  public:
   explicit SliderWorld(const btVector3& vehicle_linear_factor) {
@@ -56,6 +56,7 @@ class SliderWorld {
   const btRigidBody& vehicle() const { return *vehicle_; }
   const btRigidBody& weight() const { return *weight_; }
   const Solver& solver() const { return solver_; }
+  const World& world() const { return world_; }
 
  private:
   std::unique_ptr<btRigidBody> MakeBody(double mass, double inertia, const btVector3& p,
@@ -75,7 +76,7 @@ class SliderWorld {
   btCollisionDispatcher dispatcher_{&config_};
   btDbvtBroadphase broadphase_;
   Solver solver_;
-  btDiscreteDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  World world_{&dispatcher_, &broadphase_, &solver_, &config_};
   btSphereShape marker_{0.05};  // bodies need a shape to be in the world; they never collide
   std::unique_ptr<btRigidBody> vehicle_, weight_;
   std::unique_ptr<btSliderConstraint> slider_;
@@ -98,9 +99,13 @@ void ExpectSameState(const btRigidBody& a, const btRigidBody& b, int step) {
   }
 }
 
-TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolver) {
-  SliderWorld<btSequentialImpulseConstraintSolver> bullet(btVector3(1, 0, 1));
-  SliderWorld<PlanarJointSolver> planar(btVector3(1, 0, 1));
+using BulletWorld = SliderWorld<btSequentialImpulseConstraintSolver, btDiscreteDynamicsWorld>;
+using TowsimWorld = SliderWorld<PlanarJointSolver, ContactFreeWorld>;
+
+TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolverAndWorld) {
+  BulletWorld bullet(btVector3(1, 0, 1));
+  TowsimWorld planar(btVector3(1, 0, 1));
+  ASSERT_TRUE(planar.world().contact_free());
   double travel_min = 0.0, travel_max = 0.0;
   for (int i = 0; i < 3000; ++i) {
     bullet.Step(i);
@@ -121,14 +126,31 @@ TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolver) {
 
 TEST(PlanarJointSolver, UsesBulletsLoopWhenABodyIsNotHeldInThePlane) {
   // Vehicle free in y: the locked components the planar loop drops would not be zero.
-  SliderWorld<btSequentialImpulseConstraintSolver> bullet(btVector3(1, 1, 1));
-  SliderWorld<PlanarJointSolver> planar(btVector3(1, 1, 1));
+  BulletWorld bullet(btVector3(1, 1, 1));
+  TowsimWorld planar(btVector3(1, 1, 1));
   for (int i = 0; i < 300; ++i) {
     bullet.Step(i);
     planar.Step(i);
     ASSERT_FALSE(planar.solver().planar_path());
     ExpectSameState(bullet.vehicle(), planar.vehicle(), i);
   }
+}
+
+TEST(ContactFreeWorld, StepsLikeBulletOnceABodyCanCollide) {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  ContactFreeWorld world(&dispatcher, &broadphase, &solver, &config);
+  btSphereShape sphere(0.5);
+  btRigidBody quiet(1.0, nullptr, &sphere, btVector3(1, 1, 1));
+  btRigidBody colliding(1.0, nullptr, &sphere, btVector3(1, 1, 1));
+  world.addRigidBody(&quiet, 0, 0);
+  EXPECT_TRUE(world.contact_free());
+  world.addRigidBody(&colliding);  // Bullet's default group and mask
+  EXPECT_FALSE(world.contact_free());
+  world.removeRigidBody(&colliding);
+  world.removeRigidBody(&quiet);
 }
 
 }  // namespace
