@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/exit_codes.h"
+#include "engine/rao.h"
 #include "engine/reproduction.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
@@ -259,6 +260,142 @@ int PlotCommand(const std::string& run_dir, const std::string& gnuplot) {
   }
   std::cerr << "towsim plot: wrote " << out.string() << "/fig*.png\n";
   return 0;
+}
+
+namespace {
+
+// "a:b:step" (inclusive of b, to rounding) or "p1,p2,...".
+std::vector<double> ParsePeriods(const std::string& text) {
+  std::vector<double> out;
+  const auto num = [&](const std::string& s) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || !(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument("--periods: '" + s + "' is not a period > 0 [s]");
+    }
+    return v;
+  };
+  if (text.find(':') != std::string::npos) {
+    const size_t a = text.find(':'), b = text.find(':', a + 1);
+    if (b == std::string::npos) throw std::invalid_argument("--periods: expected first:last:step");
+    const double lo = num(text.substr(0, a)), hi = num(text.substr(a + 1, b - a - 1)),
+                 step = num(text.substr(b + 1));
+    if (hi < lo) throw std::invalid_argument("--periods: last is below first");
+    const long n = std::lround(std::floor((hi - lo) / step + 1e-9)) + 1;
+    if (n > 1000) throw std::invalid_argument("--periods: more than 1000 periods");
+    for (long i = 0; i < n; ++i) out.push_back(lo + static_cast<double>(i) * step);
+  } else {
+    size_t a = 0;
+    while (a <= text.size()) {
+      size_t b = text.find(',', a);
+      if (b == std::string::npos) b = text.size();
+      out.push_back(num(text.substr(a, b - a)));
+      a = b + 1;
+    }
+  }
+  return out;
+}
+
+std::string Cell(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return std::isnan(v) ? "nan" : b;
+}
+
+}  // namespace
+
+int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
+               const std::string& body, const std::string& periods, const std::string& out_dir,
+               const std::string& gnuplot) {
+  SceneDef scene;
+  std::vector<double> ps;
+  RaoSettings settings;
+  settings.body = body;
+  try {
+    std::vector<Override> overrides;
+    for (const std::string& s : sets) overrides.push_back(ParseOverride(s));
+    scene = LoadSceneFile(scene_path, overrides);
+    ps = ParsePeriods(periods);
+    if (body != "ship" && body != "vehicle") {
+      throw std::invalid_argument("--body: '" + body + "' is not ship or vehicle");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "towsim rao: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const fs::path out = fs::absolute(out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::cerr << "towsim rao: " << out.string() << ": cannot create output folder\n";
+    return kExitOutput;
+  }
+  std::vector<RaoPoint> raos;
+  try {
+    raos = ComputeRaos(scene, ps, settings);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "towsim rao: " << scene_path << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::string csv =
+      "period_s,wavelength_m,encounter_period_s,heave_amplitude_m,pitch_amplitude_deg,heave_rao,"
+      "pitch_rao,heave_rao_closed_form,pitch_rao_closed_form,ok,message\n";
+  std::string table =
+      "| T [s] | lambda [m] | T_e [s] | heave RAO [m/m] | box closed form | pitch RAO [-] | box "
+      "closed form |\n|---|---|---|---|---|---|---|\n";
+  bool all_ok = true;
+  for (const RaoPoint& p : raos) {
+    all_ok = all_ok && p.ok;
+    for (double v :
+         {p.period_s, p.length_m, p.encounter_period_s, p.heave_amplitude_m, p.pitch_amplitude_deg,
+          p.heave_rao, p.pitch_rao, p.heave_rao_closed_form, p.pitch_rao_closed_form}) {
+      csv += Cell(v);
+      csv += ',';
+    }
+    csv += (p.ok ? "1," : "0,") + p.message + "\n";
+    char row[256];
+    std::snprintf(row, sizeof row, "| %.2f | %.1f | %.2f | %.3f | %.3f | %.3f | %.3f |\n",
+                  p.period_s, p.length_m, p.encounter_period_s, p.heave_rao,
+                  p.heave_rao_closed_form, p.pitch_rao, p.pitch_rao_closed_form);
+    table += row;
+  }
+  const fs::path csv_path = out / "rao.csv", script = out / "rao.gp";
+  std::string gp =
+      "# Written by `towsim rao`; rerun with `gnuplot rao.gp`.\n"
+      "set terminal pngcairo size 1200,480 font \"Sans,11\" noenhanced\n"
+      "set datafile separator \",\"\nset datafile missing \"nan\"\nset grid\n"
+      "set output " +
+      Quoted(out / "rao.png") + "\nset multiplot layout 1,2 title \"" + body + " RAOs, " +
+      scene.name + "\"\nset xlabel \"wave period [s]\"\n";
+  gp += "set ylabel \"heave / wave amplitude [m/m]\"\nplot " + Quoted(csv_path) +
+        " skip 1 using 1:6 with linespoints pt 7 title \"time domain\"";
+  if (body == "ship")
+    gp += ", \"\" skip 1 using 1:8 with lines dt 2 lw 2 title \"box, linear closed form\"";
+  gp += "\nset ylabel \"pitch / wave slope [-]\"\nplot " + Quoted(csv_path) +
+        " skip 1 using 1:7 with linespoints pt 7 title \"time domain\"";
+  if (body == "ship")
+    gp += ", \"\" skip 1 using 1:9 with lines dt 2 lw 2 title \"box, linear closed form\"";
+  gp += "\nunset multiplot\n";
+  try {
+    WriteText(csv_path, csv);
+    WriteText(script, gp);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim rao: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  std::cout << table;
+  if (Spawn(gnuplot, script.string()) != 0) {
+    std::cerr << "towsim rao: wrote " << csv_path.string() << "; no plot: cannot run '" << gnuplot
+              << "' (Debian: apt-get install gnuplot-nox)\n";
+    return kExitTool;
+  }
+  std::cerr << "towsim rao: wrote " << csv_path.string() << " and rao.png\n";
+  return all_ok ? 0 : kExitNumerical;
 }
 
 }  // namespace towsim::cli

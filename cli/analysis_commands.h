@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace towsim::cli {
 
@@ -13,5 +14,11 @@ int ReportCommand(const std::string& run_dir, bool check);
 /// Writes the plots of the run in `run_dir` to `run_dir`/plots/ (PNG, through gnuplot), with
 /// the gnuplot script and data kept beside them. Returns a process exit code.
 int PlotCommand(const std::string& run_dir, const std::string& gnuplot);
+
+/// `towsim rao`: heave and pitch RAOs of a body from time-domain runs, one per wave period
+/// (`periods` "a:b:step" or "p1,p2,..."), to out_dir/rao.csv and rao.png (gnuplot).
+int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
+               const std::string& body, const std::string& periods, const std::string& out_dir,
+               const std::string& gnuplot);
 
 }  // namespace towsim::cli

@@ -165,6 +165,16 @@ int main(int argc, char** argv) {
   plot->add_option("run", run_dir, "run folder (from towsim run)")->required();
   plot->add_option("--gnuplot", gnuplot, "the gnuplot program");
 
+  std::string rao_body = "ship", rao_periods = "2:12:0.5";
+  CLI::App* rao = app.add_subcommand(
+      "rao", "heave and pitch RAOs from time-domain runs in regular waves (CSV and a plot)");
+  rao->add_option("scene", scene_path, "scene file (YAML)")->required();
+  rao->add_option("--out,-o", out_dir, "output folder (created if missing)")->required();
+  rao->add_option("--body", rao_body, "ship (default) or vehicle");
+  rao->add_option("--periods", rao_periods, "wave periods [s]: first:last:step or p1,p2,...");
+  rao->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  rao->add_option("--gnuplot", gnuplot, "the gnuplot program");
+
   towsim::cli::TuneOptions tune_opt;
   CLI::App* tune = app.add_subcommand(
       "tune", "find PID gains for the scene's schedule (derivative-free optimiser, NLopt)");
@@ -221,6 +231,9 @@ int main(int argc, char** argv) {
     }
     if (*report) return towsim::cli::ReportCommand(run_dir, check);
     if (*tune) return towsim::cli::TuneCommand(tune_opt);
+    if (*rao) {
+      return towsim::cli::RaoCommand(scene_path, sets, rao_body, rao_periods, out_dir, gnuplot);
+    }
     if (*sweep) return towsim::cli::SweepCommand(sweep_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);
     if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);

@@ -11,6 +11,7 @@ add_library(towsim_engine
   reproduction.cc
   metrics.cc
   tuning.cc
+  rao.cc
 )
 add_library(towsim::engine ALIAS towsim_engine)
 target_include_directories(towsim_engine PUBLIC

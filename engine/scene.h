@@ -76,14 +76,23 @@ struct VehicleDef {
 /// Cable weight model.
 enum class CableWeight { kDry, kSubmerged };
 
-/// The towing cable (quasi-static elastic catenary, hydro/catenary.h).
+/// Cable model: the paper's quasi-static elastic catenary (hydro/catenary.h) or the dynamic
+/// lumped-mass cable with drag and added mass (hydro/lumped_cable.h).
+enum class CableModel { kCatenary, kLumped };
+
+/// The towing cable.
 struct CableDef {
   double length_m = 26.5;  ///< unstretched length L_r
   double mass_per_length_kgpm = 0.02;
   double diameter_m = 0.005;
-  double added_mass_coefficient = 0.2;  ///< recorded (Table 1); the quasi-static cable ignores it
+  double added_mass_coefficient = 0.2;  ///< normal C_a (Table 1); used by the lumped model only
   double stiffness_Npm = 10000.0;       ///< k; EA = k · L_r
   CableWeight weight = CableWeight::kDry;  ///< dry: m0 g (the paper); submerged: m0 g − ρ g π d²/4
+  CableModel model = CableModel::kCatenary;
+  int segments = 20;                           ///< lumped: number of segments
+  double normal_drag_coefficient = 1.2;        ///< lumped: Morison C_D of the normal flow, on d
+  double tangential_drag_coefficient = 0.008;  ///< lumped: C_D of the axial flow, on π d
+  double internal_damping_Ns = 50.0;  ///< lumped: Kelvin–Voigt C, axial force EA ε + C dε/dt
 };
 
 /// One depth target from time t on.

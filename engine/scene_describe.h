@@ -134,11 +134,25 @@ void Describe(V& v, CableDef& d) {
   v.Number("mass_per_length", d.mass_per_length_kgpm, "kg/m", "m0", Check::kNonNegative);
   v.Number("diameter", d.diameter_m, "m", "outer diameter", Check::kNonNegative);
   v.Number("added_mass_coefficient", d.added_mass_coefficient, "-",
-           "Table 1 value; unused by the quasi-static catenary", Check::kNonNegative);
+           "normal added-mass coefficient C_a (Table 1); lumped model only", Check::kNonNegative);
   v.Number("stiffness", d.stiffness_Npm, "N/m", "k; the axial stiffness is EA = k L_r",
            Check::kPositive);
   v.Choice("weight", d.weight, "weight per length: dry (m0 g, the paper) or submerged",
            {std::pair{"dry", CableWeight::kDry}, std::pair{"submerged", CableWeight::kSubmerged}});
+  v.Choice(
+      "model", d.model,
+      "catenary (quasi-static, no drag: the paper) or lumped (dynamic lumped-mass, with drag "
+      "and added mass)",
+      {std::pair{"catenary", CableModel::kCatenary}, std::pair{"lumped", CableModel::kLumped}});
+  v.Integer("segments", d.segments, "lumped: number of segments", 1, 1000);
+  v.Number("normal_drag_coefficient", d.normal_drag_coefficient, "-",
+           "lumped: Morison C_D of the flow normal to the cable, on the diameter",
+           Check::kNonNegative);
+  v.Number("tangential_drag_coefficient", d.tangential_drag_coefficient, "-",
+           "lumped: C_D of the flow along the cable, on the perimeter pi d", Check::kNonNegative);
+  v.Number("internal_damping", d.internal_damping_Ns, "N s",
+           "lumped: Kelvin-Voigt axial damping C (axial force EA e + C de/dt)",
+           Check::kNonNegative);
 }
 
 template <class V>

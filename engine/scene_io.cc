@@ -465,6 +465,9 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   if (scene.controller.soft_limit_m > v.weight.travel_limit_m) {
     fail("controller.soft_limit", "must not exceed vehicle.weight.travel_limit");
   }
+  if (scene.cable.model == CableModel::kLumped && !(scene.cable.mass_per_length_kgpm > 0.0)) {
+    fail("cable.mass_per_length", "must be > 0 for the lumped cable (cable.model: lumped)");
+  }
   if (v.initial_chord_ratio > 1.05) {
     fail("vehicle.initial_chord_ratio", "must be <= 1.05 (the cable would start overstretched)");
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/bullet_adapters.h"
+#include "engine/lumped_cable_action.h"
 #include "hydro/catenary.h"
 #include "hydro/waves.h"
 
@@ -58,7 +59,8 @@ struct Simulation::Impl {
   std::unique_ptr<ClockAction> clock_action;
   std::unique_ptr<GravityAction> ship_gravity, vehicle_gravity, weight_gravity;
   std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
-  std::unique_ptr<CatenaryCableAction> cable;
+  std::unique_ptr<CatenaryCableAction> cable;  // cable.model: catenary
+  std::unique_ptr<LumpedCableAction> lumped;   // cable.model: lumped
   std::unique_ptr<WeightDriveAction> drive;
   ImpulseBuffer impulses;
   Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();
@@ -66,7 +68,8 @@ struct Simulation::Impl {
   ~Impl() {
     for (btActionInterface* a : std::initializer_list<btActionInterface*>{
              clock_action.get(), ship_gravity.get(), vehicle_gravity.get(), weight_gravity.get(),
-             ship_hydro.get(), vehicle_hydro.get(), cable.get(), drive.get(), &impulses}) {
+             ship_hydro.get(), vehicle_hydro.get(), cable.get(), lumped.get(), drive.get(),
+             &impulses}) {
       if (a) world.removeAction(a);
     }
     if (slider) world.removeConstraint(slider.get());
@@ -210,8 +213,6 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   cp.weight_per_length_N_per_m =
       scene.cable.mass_per_length_kgpm * g -
       (scene.cable.weight == CableWeight::kSubmerged ? rho * g * hydro::kPi * d * d / 4.0 : 0.0);
-  Require(cp.weight_per_length_N_per_m >= 0.0,
-          "cable.weight: the submerged cable is buoyant; the catenary needs weight >= 0");
   m.clock_action = std::make_unique<ClockAction>(&m.clock);
   m.ship_gravity =
       std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g, &m.impulses);
@@ -222,14 +223,24 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
                                                    &m.clock, ship_split, &m.impulses);
   m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),
                                                       &m.waves, &m.clock, veh_split, &m.impulses);
-  m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B,
-                                                  m.vehicle.get(), vd.attach_B, cp, &m.impulses);
+  btActionInterface* cable_action = nullptr;
+  if (scene.cable.model == CableModel::kLumped) {
+    m.lumped =
+        std::make_unique<LumpedCableAction>(m.ship.get(), scene.ship.towpoint_B, m.vehicle.get(),
+                                            vd.attach_B, LumpedCableParamsOf(scene.cable, rho, g),
+                                            &m.waves, &m.clock, scene.simulation.dt_s, &m.impulses);
+    cable_action = m.lumped.get();
+  } else {
+    m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B,
+                                                    m.vehicle.get(), vd.attach_B, cp, &m.impulses);
+    cable_action = m.cable.get();
+  }
   m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
                                                 m.weight_neutral_B, scene.controller, vd.weight,
                                                 &m.clock, scene.simulation.dt_s);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
-           m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get(),
+           m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action,
            m.drive.get(), &m.impulses}) {
     m.world.addAction(a);
   }
@@ -237,7 +248,7 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   const double dt = scene.simulation.dt_s;
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
-           m.ship_hydro.get(), m.vehicle_hydro.get(), m.cable.get(), &m.impulses}) {
+           m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action, &m.impulses}) {
     a->updateAction(&m.world, dt);
   }
 }
@@ -252,9 +263,14 @@ StepStatus Simulation::Step() {
   // Keep the clock exact (no accumulation of round-off over 40 000 steps).
   m.clock.t_s = static_cast<double>(m.step) * dt;
   StepStatus st;
-  if (m.cable->failed()) {
+  if (m.cable && m.cable->failed()) {
     st.ok = false;
     st.message = m.cable->failure() + "; try a smaller simulation.dt";
+    return st;
+  }
+  if (m.lumped && m.lumped->failed()) {
+    st.ok = false;
+    st.message = m.lumped->failure() + "; try a smaller simulation.dt";
     return st;
   }
   for (const auto& [name, body] :
@@ -294,8 +310,10 @@ Sample Simulation::CurrentSample() const {
   const Eigen::Vector2d f = m.vehicle_hydro->last_forces().dynamic_force_W;
   s.vehicle_lift_N = f.y();
   s.vehicle_drag_N = -f.x();
-  s.tension_towpoint_N = m.cable->last_solution().tension_top_N;
-  s.tension_vehicle_N = m.cable->last_solution().tension_bottom_N;
+  s.tension_towpoint_N =
+      m.cable ? m.cable->last_solution().tension_top_N : m.lumped->tension_top_N();
+  s.tension_vehicle_N =
+      m.cable ? m.cable->last_solution().tension_bottom_N : m.lumped->tension_bottom_N();
   s.target_z_m = m.drive->target_z_m();
   s.weight_command_mps = m.drive->command_mps();
   return s;

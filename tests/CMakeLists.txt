@@ -50,6 +50,14 @@ target_link_libraries(towsim_alloc_tests PRIVATE towsim::engine GTest::gtest_mai
 target_compile_definitions(towsim_alloc_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_alloc_tests DISCOVERY_TIMEOUT 60)
 
+# Seakeeping (issue 4): RAOs from time-domain runs against closed forms, label `seakeeping`.
+add_executable(towsim_seakeeping_tests engine/rao_test.cc)
+target_link_libraries(towsim_seakeeping_tests PRIVATE towsim::engine GTest::gtest_main
+                      towsim_warnings)
+target_compile_definitions(towsim_seakeeping_tests PRIVATE
+  TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(towsim_seakeeping_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS seakeeping)
+
 add_subdirectory(fuzz)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}

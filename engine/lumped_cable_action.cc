@@ -1,0 +1,121 @@
+#include "engine/lumped_cable_action.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "hydro/catenary.h"
+#include "hydro/frames.h"
+
+namespace towsim {
+namespace {
+
+// More segment updates than this per world step would make a run crawl: refused up front.
+constexpr double kMaxSegmentUpdatesPerStep = 1e7;
+
+Eigen::Vector2d Planar(const btVector3& v) { return {v.x(), v.z()}; }
+
+hydro::LumpedCable CreateCable(const hydro::LumpedCableParams& p) {
+  const std::string bad = hydro::LumpedCable::Validate(p);
+  if (!bad.empty()) throw std::invalid_argument("cable: " + bad);
+  return hydro::LumpedCable::Create(p);
+}
+
+// World velocity of a body's point p_W.
+Eigen::Vector2d PointVelocity(const btRigidBody& body, const btVector3& p_W) {
+  return Planar(body.getVelocityInLocalPoint(p_W - body.getCenterOfMassPosition()));
+}
+
+}  // namespace
+
+hydro::LumpedCableParams LumpedCableParamsOf(const CableDef& c, double rho, double g) {
+  hydro::LumpedCableParams p;
+  p.unstretched_length_m = c.length_m;
+  p.segments = c.segments;
+  p.axial_stiffness_N = c.stiffness_Npm * c.length_m;
+  p.mass_per_length_kgpm = c.mass_per_length_kgpm;
+  const double area = hydro::kPi * c.diameter_m * c.diameter_m / 4.0;
+  p.weight_per_length_N_per_m =
+      c.mass_per_length_kgpm * g - (c.weight == CableWeight::kSubmerged ? rho * g * area : 0.0);
+  p.diameter_m = c.diameter_m;
+  p.water_density_kgpm3 = rho;
+  p.normal_drag_coefficient = c.normal_drag_coefficient;
+  p.tangential_drag_coefficient = c.tangential_drag_coefficient;
+  p.added_mass_coefficient = c.added_mass_coefficient;
+  p.internal_damping_Ns = c.internal_damping_Ns;
+  return p;
+}
+
+Eigen::Vector2d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector2d& p_W,
+                                                         double t_s) const {
+  return waves->Velocity(p_W.x(), p_W.y(), t_s);
+}
+
+LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
+                                     btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
+                                     const hydro::LumpedCableParams& params,
+                                     const hydro::RegularWave* waves, const SimClock* clock,
+                                     double dt_s, ImpulseBuffer* buffer)
+    : top_(top_body),
+      top_B_(top_B),
+      bottom_(bottom_body),
+      bottom_B_(bottom_B),
+      cable_(CreateCable(params)),
+      clock_(clock),
+      buffer_(buffer) {
+  water_.waves = waves;
+  const int n = cable_.segments();
+  // Sub-steps per world step, refused if absurd (segments up, or an extreme stiffness).
+  const double substeps = std::ceil(dt_s / cable_.axial_substep_s());
+  if (substeps * n > kMaxSegmentUpdatesPerStep) {
+    throw std::invalid_argument("cable.segments: " + std::to_string(n) + " segments need " +
+                                std::to_string(static_cast<long long>(substeps)) +
+                                " sub-steps per simulation.dt (axial wave speed " +
+                                std::to_string(cable_.axial_wave_speed_mps()) +
+                                " m/s); use fewer segments");
+  }
+  // Start on the elastic catenary through the two attachment points.
+  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
+  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  const Eigen::Vector2d span = Planar(p_top) - Planar(p_bot);
+  hydro::CatenaryParams cp;
+  cp.unstretched_length_m = params.unstretched_length_m;
+  cp.axial_stiffness_N = params.axial_stiffness_N;
+  cp.weight_per_length_N_per_m = params.weight_per_length_N_per_m;
+  const hydro::CatenarySolution sol = hydro::SolveCatenary(cp, span.x(), span.y(), nullptr);
+  std::vector<Eigen::Vector2d> points(n + 1);
+  const bool shaped = sol.status == hydro::CatenaryStatus::kOk && sol.tension_top_N > 0.0;
+  if (shaped) hydro::CatenaryShape(cp, sol, span.x(), n + 1, points.data());
+  for (int i = 0; i <= n; ++i) {
+    // Straight chord if the catenary has no defined shape (a slack weightless cable).
+    const Eigen::Vector2d local = shaped ? points[i] : span * (static_cast<double>(i) / n);
+    points[i] = Planar(p_bot) + local;
+  }
+  points[0] = Planar(p_bot);
+  points[n] = Planar(p_top);
+  state_ = cable_.MakeState(points.data(), PointVelocity(*bottom_, p_bot),
+                            PointVelocity(*top_, p_top), clock_->t_s, &water_);
+}
+
+void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
+  if (failed_) return;
+  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
+  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  // Advance only when the clock has (the set-up call at t = 0 only applies the forces).
+  if (clock_->t_s > state_.t_s + 0.5 * dt) {
+    const hydro::LumpedCableStatus status =
+        cable_.Advance(dt, Planar(p_bot), PointVelocity(*bottom_, p_bot), Planar(p_top),
+                       PointVelocity(*top_, p_top), &water_, &state_);
+    state_.t_s = clock_->t_s;
+    if (status != hydro::LumpedCableStatus::kOk) {
+      failed_ = true;
+      failure_ = std::string("lumped cable: ") + hydro::ToString(status) +
+                 " at t = " + std::to_string(clock_->t_s) + " s";
+      return;
+    }
+  }
+  buffer_->AddForceAt(top_, state_.force_on_top_N, p_top, dt);
+  buffer_->AddForceAt(bottom_, state_.force_on_bottom_N, p_bot, dt);
+}
+
+}  // namespace towsim

@@ -1,0 +1,73 @@
+// The dynamic lumped-mass cable (hydro/lumped_cable.h) as a Bullet adapter: the same two
+// attachment points as the catenary adapter, the cable's own nodes sub-stepped inside each world
+// step, the end forces applied to the two bodies through the ImpulseBuffer. The water moves
+// with the scene's regular wave (orbital velocity at each node).
+//
+// Step-order contract (as for every adapter in engine/bullet_adapters.h): Bullet calls
+// updateAction after it has integrated the bodies; the cable then advances from the previous
+// step's time to the clock's time with its ends moving linearly to the bodies' new attachment
+// points, and its end forces act over the next step. Called when the clock has not advanced (the
+// Simulation's set-up call at t = 0), it applies the forces of its current shape without moving.
+#pragma once
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <string>
+
+#include "engine/bullet_adapters.h"
+#include "hydro/lumped_cable.h"
+#include "hydro/waves.h"
+
+namespace towsim {
+
+/// The scene's cable as lumped-cable parameters: EA = k L, weight dry (m0 g) or submerged
+/// (m0 g − ρ g π d²/4), drag, added mass and damping from the cable section, water density.
+hydro::LumpedCableParams LumpedCableParamsOf(const CableDef& cable, double water_density_kgpm3,
+                                             double gravity_mps2);
+
+/// A lumped-mass cable between a point on a top body (the towing point) and a point on a bottom
+/// body (the vehicle's attachment). Starts on the elastic catenary through the two points
+/// (moving with them), so a scene starts as it would with the quasi-static cable.
+class LumpedCableAction : public btActionInterface {
+ public:
+  /// `waves` and `clock` must outlive the action. Throws std::invalid_argument (naming the scene
+  /// key) if the parameters are invalid or the sub-stepping would need more than 1e7 segment
+  /// updates per world step of dt_s.
+  LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
+                    btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
+                    const hydro::LumpedCableParams& params, const hydro::RegularWave* waves,
+                    const SimClock* clock, double dt_s, ImpulseBuffer* buffer);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// |force on the top attachment| and |force on the bottom attachment| [N] of the last update.
+  double tension_top_N() const { return state_.force_on_top_N.norm(); }
+  double tension_bottom_N() const { return state_.force_on_bottom_N.norm(); }
+  /// The nodes, velocities and tensions (world x–z; node 0 at the bottom body).
+  const hydro::LumpedCableState& state() const { return state_; }
+  /// True once the cable state became non-finite; the message says why.
+  bool failed() const { return failed_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  // The wave's orbital velocity as the cable's water field.
+  struct WaveWater : hydro::WaterVelocityField {
+    const hydro::RegularWave* waves = nullptr;
+    Eigen::Vector2d VelocityAt(const Eigen::Vector2d& p_W, double t_s) const override;
+  };
+
+  btRigidBody* top_;
+  Eigen::Vector2d top_B_;
+  btRigidBody* bottom_;
+  Eigen::Vector2d bottom_B_;
+  hydro::LumpedCable cable_;
+  WaveWater water_;
+  const SimClock* clock_;
+  ImpulseBuffer* buffer_;
+  hydro::LumpedCableState state_;
+  bool failed_ = false;
+  std::string failure_;
+};
+
+}  // namespace towsim

@@ -1,0 +1,53 @@
+// Response amplitude operators from time-domain runs (issue 4): the scene is run in regular
+// waves of each period at its own speed and heading, and the steady-state heave and pitch
+// amplitudes of a body are measured. For a box hull the linear closed form is given beside it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/scene.h"
+
+namespace towsim {
+
+struct RaoSettings {
+  std::string body = "ship";   ///< "ship" or "vehicle"
+  double settle_cycles = 20;   ///< encounter periods run before measuring
+  double measure_cycles = 10;  ///< encounter periods measured
+};
+
+struct RaoPoint {
+  double period_s = 0.0, length_m = 0.0, encounter_period_s = 0.0;
+  double heave_amplitude_m = 0.0, pitch_amplitude_deg = 0.0;
+  double heave_rao = 0.0;  ///< heave amplitude / wave amplitude [m/m]
+  double pitch_rao = 0.0;  ///< pitch amplitude / wave slope k ζa [-]
+  /// Linear, uncoupled closed form for a box hull (NaN otherwise), see BoxRao.
+  double heave_rao_closed_form = 0.0, pitch_rao_closed_form = 0.0;
+  bool ok = true;
+  std::string message;
+};
+
+/// The linear uncoupled heave and pitch RAOs of a box barge (length L, beam B, draft T, its
+/// CG `kg_m` above the keel, pitch gyradius r) in head seas at speed U, in the strip theory of
+/// relative motion that the time-domain model uses (its damping acts on the velocity relative
+/// to the water, so the water's own motion excites through b33 too):
+///   F3 = (ρ g B + i ω b33) L ζa e^{−kT} sin σ / σ,
+///   F5 = (ρ g B + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k²,  σ = kL/2
+///   (Froude–Krylov and the damping part of diffraction, Smith-corrected), C33 = ρ g B L,
+///   C55 = ρ g V GM_L, GM_L = L²/(12 T) + T/2 − KG; responses
+///   |F / (C − (M + A) ω_e² + i ω_e B)| at ω_e = ω + kU,
+/// with A33, A55 and the heave damping b33(ω_e) per length (B55 = B33 L²/12) as given.
+struct BoxRaoInput {
+  double length_m, beam_m, draft_m, kg_m, mass_kg, gyradius_m;
+  double a33_kg, a55_kgm2, b33_per_length_Nspm2;
+  double density_kgpm3, gravity_mps2;
+};
+void BoxRao(const BoxRaoInput& in, double k_radpm, double omega_radps, double omega_e_radps,
+            double* heave_rao, double* pitch_rao);
+
+/// RAO points of `scene`'s `body` at each wave period. Throws std::invalid_argument for an
+/// unknown body or a period <= 0.
+std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<double>& periods_s,
+                                  const RaoSettings& settings);
+
+}  // namespace towsim
