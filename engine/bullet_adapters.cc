@@ -1,7 +1,10 @@
 #include "engine/bullet_adapters.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -40,6 +43,20 @@ void Apply(const Side& s, Body& b, double impulse) {
   b.dw_y += s.w_y * impulse;
 }
 
+// True if the last sweep left every body's corrections exactly (bit for bit) as it found them.
+template <typename Body>
+bool SweepLeftCorrections(const std::vector<Body>& bodies) {
+  for (const Body& p : bodies) {
+    const std::array<double, 3> now = {p.dv_x, p.dv_z, p.dw_y};
+    for (int i = 0; i < 3; ++i) {
+      if (std::bit_cast<std::uint64_t>(now[i]) != std::bit_cast<std::uint64_t>(p.sweep_start[i])) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 PlanarJointSolver::PlanarJointSolver() {
@@ -60,7 +77,7 @@ int PlanarJointSolver::PlanarIndex(int id) {
   }
   const btVector3 dv = sb.internalGetDeltaLinearVelocity();
   const btVector3 dw = sb.internalGetDeltaAngularVelocity();
-  planar_bodies_.push_back({&sb, dv.x(), dv.z(), dw.y()});
+  planar_bodies_.push_back({&sb, dv.x(), dv.z(), dw.y(), {}});
   return static_cast<int>(planar_bodies_.size()) - 1;
 }
 
@@ -120,8 +137,20 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
   const int max_iterations = std::max(m_maxOverrideNumSolverIterations, info.m_numIterations);
   PlanarBody* pb = planar_bodies_.data();
   const PlanarBody at_rest;  // what a row sees of a fixed body
+  // A sweep that leaves every velocity correction bit for bit where it found it is repeated
+  // exactly by every later sweep, as long as each row takes the same branch: a row's update
+  // depends on the corrections, and on its own impulse only through cfm (0 here) and the
+  // limits. A row held at a limit (its last update 0) stays there; a free row adds the same
+  // delta to its impulse in every sweep. So the repeated sweeps reduce to those additions,
+  // until a free row would reach a limit; then full sweeps resume.
+  bool repeatable = true;
+  for (const PlanarRow& r : planar_rows_) {
+    repeatable = repeatable && r.cfm == 0.0 && r.iterations >= max_iterations;
+  }
   int iteration = 0;
   for (; iteration < max_iterations; ++iteration) {
+    for (PlanarBody& p : planar_bodies_) p.sweep_start = {p.dv_x, p.dv_z, p.dw_y};
+    bool same_branches = true;  // every row free, or held at a limit it was already at
     double residual_max = 0.0;
     for (PlanarRow& r : planar_rows_) {
       if (iteration >= r.iterations) continue;
@@ -132,6 +161,7 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
       delta -= dot_a * r.jac_inv;
       delta -= dot_b * r.jac_inv;
       const double sum = r.applied + delta;
+      r.held = true;
       if (sum < r.lower) {
         delta = r.lower - r.applied;
         r.applied = r.lower;
@@ -140,7 +170,10 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
         r.applied = r.upper;
       } else {
         r.applied = sum;
+        r.held = false;
       }
+      same_branches = same_branches && (!r.held || delta == 0.0);
+      r.last_delta = delta;
       if (r.a.body >= 0) Apply(r.a, pb[r.a.body], delta);
       if (r.b.body >= 0) Apply(r.b, pb[r.b.body], delta);
       const double residual = delta * r.residual_scale;
@@ -151,6 +184,23 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
         iteration >= max_iterations - 1) {
       break;
     }
+    if (!repeatable || !same_branches || !SweepLeftCorrections(planar_bodies_)) continue;
+    // The repeated sweeps: the same residual (above the threshold, or we would have stopped).
+    int next = iteration + 1;
+    for (; next < max_iterations; ++next) {
+      bool reaches_limit = false;
+      for (const PlanarRow& r : planar_rows_) {
+        const double sum = r.applied + r.last_delta;
+        reaches_limit = reaches_limit || (!r.held && (sum < r.lower || sum > r.upper));
+      }
+      if (reaches_limit) break;
+      for (PlanarRow& r : planar_rows_) {
+        if (!r.held) r.applied = r.applied + r.last_delta;
+      }
+    }
+    repeated_sweeps_ += next - iteration - 1;
+    iteration = next - 1;  // the last sweep done; a full sweep follows if any remain
+    if (next >= max_iterations) break;
   }
   // Back into Bullet's solver bodies and rows, for solveGroupCacheFriendlyFinish.
   for (const PlanarBody& p : planar_bodies_) {

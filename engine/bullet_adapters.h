@@ -17,6 +17,7 @@
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ class PlanarJointSolver : public btSequentialImpulseConstraintSolver {
   PlanarJointSolver();
   /// False when the last solve ran Bullet's own iterations.
   bool planar_path() const { return planar_path_; }
+  /// Sweeps so far that repeated the one before exactly and were reduced to impulse additions.
+  long repeated_sweeps() const { return repeated_sweeps_; }
 
  protected:
   btScalar solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int num_bodies,
@@ -55,6 +58,7 @@ class PlanarJointSolver : public btSequentialImpulseConstraintSolver {
   struct PlanarBody {
     btSolverBody* body = nullptr;
     double dv_x = 0.0, dv_z = 0.0, dw_y = 0.0;
+    std::array<double, 3> sweep_start{};  // the corrections when the current sweep began
   };
   // One side of a constraint row: its body (an index into planar_bodies_, or kFixed) and the
   // in-plane components of what the row sees of the body and what a unit impulse does to it.
@@ -68,6 +72,8 @@ class PlanarJointSolver : public btSequentialImpulseConstraintSolver {
     RowSide a, b;
     double rhs = 0.0, cfm = 0.0, jac_inv = 0.0, residual_scale = 0.0;
     double lower = 0.0, upper = 0.0, applied = 0.0;
+    double last_delta = 0.0;  // this row's impulse change in the last sweep
+    bool held = false;        // the last sweep clamped it to a limit
     int iterations = 0;
   };
   // Fills planar_bodies_ and planar_rows_; false if this solve is not one the loop covers.
@@ -79,6 +85,7 @@ class PlanarJointSolver : public btSequentialImpulseConstraintSolver {
   int PlanarIndex(int solver_body_id);
 
   bool planar_path_ = false;
+  long repeated_sweeps_ = 0;
   std::vector<PlanarBody> planar_bodies_;  // cleared, not freed: no allocation once warm
   std::vector<PlanarRow> planar_rows_;
 };

@@ -119,9 +119,11 @@ TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolverAndWorld) {
     travel_min = std::min(travel_min, travel);
     travel_max = std::max(travel_max, travel);
   }
-  // The run exercised the motor and both stops (the limit rows), not only a resting slider.
+  // The run exercised the motor and both stops (the limit rows), not only a resting slider,
+  // and the shortcut for sweeps that repeat the previous one exactly.
   EXPECT_LT(travel_min, -0.35);
   EXPECT_GT(travel_max, 0.35);
+  EXPECT_GT(planar.solver().repeated_sweeps(), 3000);
 }
 
 TEST(PlanarJointSolver, UsesBulletsLoopWhenABodyIsNotHeldInThePlane) {
