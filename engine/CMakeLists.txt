@@ -5,6 +5,7 @@ add_library(towsim_engine
   pid.cc
   stats.cc
   bullet_adapters.cc
+  lumped_cable_action.cc
   simulation.cc
   runner.cc
   timeseries.cc

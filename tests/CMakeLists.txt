@@ -21,6 +21,7 @@ add_executable(towsim_engine_tests
   engine/run_test.cc
   engine/metrics_test.cc
   engine/planar_solver_test.cc
+  engine/lumped_cable_action_test.cc
 )
 target_link_libraries(towsim_engine_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
 target_compile_definitions(towsim_engine_tests PRIVATE
