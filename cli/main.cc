@@ -6,13 +6,17 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "cli/analysis_commands.h"
 #include "cli/exit_codes.h"
-#include "cli/render_command.h"
 #include "cli/sweep_command.h"
 #include "cli/tune_command.h"
 #include "engine/runner.h"
@@ -80,7 +84,7 @@ int RunCommand(const std::string& scene_path, const std::string& out,
 }
 
 int CatenaryCommand(double span_x, double span_z, double length, double stiffness,
-                    double mass_per_length, double gravity, bool json) {
+                    double mass_per_length, double gravity, bool json, int shape_points) {
   towsim::hydro::CatenaryParams p;
   p.unstretched_length_m = length;
   p.axial_stiffness_N = stiffness * length;
@@ -95,6 +99,20 @@ int CatenaryCommand(double span_x, double span_z, double length, double stiffnes
   if (s.status != towsim::hydro::CatenaryStatus::kOk) {
     std::cerr << "towsim catenary: " << towsim::hydro::ToString(s.status) << "\n";
     return kExitNumerical;
+  }
+  if (shape_points >= 2) {
+    // The stretched shape at equally spaced unstretched arc lengths s from the bottom end, with
+    // the tension there, T(s) = sqrt(H^2 + (V + w s)^2).
+    std::vector<Eigen::Vector2d> pts(static_cast<size_t>(shape_points));
+    towsim::hydro::CatenaryShape(p, s, span_x, shape_points, pts.data());
+    std::printf("s_m,x_m,z_m,tension_N\n");
+    for (int i = 0; i < shape_points; ++i) {
+      const double arc = length * i / (shape_points - 1);
+      const double v = s.vertical_force_bottom_N + p.weight_per_length_N_per_m * arc;
+      std::printf("%.9g,%.9g,%.9g,%.9g\n", arc, pts[i].x(), pts[i].y(),
+                  std::hypot(s.horizontal_tension_N, v));
+    }
+    return 0;
   }
   if (json) {
     std::printf(
@@ -116,7 +134,20 @@ int CatenaryCommand(double span_x, double span_z, double length, double stiffnes
 
 }  // namespace
 
+// `towsim render ...` runs the sibling program towsim-render with the same arguments, so that
+// OSMesa and LLVM are loaded by rendering only (cli/render_main.cc).
+int ExecRender(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string render = (self.parent_path() / "towsim-render").string();
+  if (!ec) execv(render.c_str(), argv);
+  std::cerr << "towsim: cannot run " << render
+            << " (the render command's program): " << std::strerror(errno) << "\n";
+  return kExitTool;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "render") return ExecRender(argv);
   CLI::App app{
       "towsim: simulator of underwater towed systems (ship, cable, depth-controlled "
       "vehicle) in waves"};
@@ -153,6 +184,11 @@ int main(int argc, char** argv) {
   cat->add_option("--mass-per-length", mpl, "mass per length [kg/m]")->required();
   cat->add_option("--gravity", gravity, "gravity [m/s^2]");
   cat->add_flag("--json", json, "print JSON");
+  int shape_points = 0;
+  cat->add_option("--shape", shape_points,
+                  "print the shape instead: N points as CSV s_m,x_m,z_m,tension_N (bottom end "
+                  "first)")
+      ->check(CLI::Range(2, 1000000));
 
   std::string run_dir, gnuplot = "gnuplot";
   bool check = false;
@@ -203,7 +239,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--collect", sweep_opt.collect_dir, "gather a sweep folder into cases.csv");
   sweep->add_flag("--quiet,-q", sweep_opt.quiet, "no progress output");
 
-  towsim::cli::AddRenderCommand(app);  // runs from its callback, exits with its code
+  // Listed for --help; `towsim render ...` never gets here: main() hands it to towsim-render.
+  app.add_subcommand("render",
+                     "pictures: Figure-13 snapshots, image sequences, video (towsim render --help)")
+      ->allow_extras();
 
   try {
     app.parse(argc, argv);
@@ -236,7 +275,9 @@ int main(int argc, char** argv) {
     }
     if (*sweep) return towsim::cli::SweepCommand(sweep_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);
-    if (*cat) return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json);
+    if (*cat) {
+      return CatenaryCommand(span_x, span_z, length, stiffness, mpl, gravity, json, shape_points);
+    }
   } catch (const towsim::SceneError& e) {
     std::cerr << "towsim: " << e.what() << "\n";
     return kExitBadInput;
