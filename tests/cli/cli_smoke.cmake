@@ -46,6 +46,17 @@ foreach(key force_top_N force_bottom_N tension_top_N tension_bottom_N)
 endforeach()
 expect_run(2 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length -1 --stiffness 10000
            --mass-per-length 0.02)
+# --shape N: the shape as CSV, a header and N points from the bottom end (0,0) to the top end.
+expect_run(0 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length 26.5 --stiffness 10000
+           --mass-per-length 0.02 --shape 5)
+string(REGEX MATCHALL "\n" rows "${LAST_OUT}")
+list(LENGTH rows row_count)
+if(NOT row_count EQUAL 6 OR NOT LAST_OUT MATCHES "^s_m,x_m,z_m,tension_N\n0,0,0,[0-9.]+\n"
+   OR NOT LAST_OUT MATCHES "\n26.5,21,15.5,[0-9.]+\n$")
+  message(FATAL_ERROR "catenary --shape 5: unexpected CSV: ${LAST_OUT}")
+endif()
+expect_run(2 ${TOWSIM} catenary --span-x 21 --span-z 15.5 --length 26.5 --stiffness 10000
+           --mass-per-length 0.02 --shape 1)
 
 # docs/scene-keys.md is `towsim keys` with a title: the two must not drift apart.
 expect_run(0 ${TOWSIM} keys)
