@@ -17,6 +17,8 @@
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include "engine/bullet_precision.h"  // fails to build with the other precision than towsim's
+
 #include <array>
 #include <string>
 #include <vector>

@@ -60,6 +60,7 @@ target_compile_definitions(towsim_seakeeping_tests PRIVATE
 gtest_discover_tests(towsim_seakeeping_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS seakeeping)
 
 add_subdirectory(fuzz)
+add_subdirectory(embed)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke
