@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(towsim_bench bench_main.cc render_bench.cc)
+add_executable(towsim_bench bench_main.cc render_bench.cc cable_bench.cc)
 target_link_libraries(towsim_bench PRIVATE towsim::engine towsim::render benchmark::benchmark
                       towsim_warnings)
 # The simulation benchmarks read scenes/paper_head_waves.yaml.
