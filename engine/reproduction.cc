@@ -25,9 +25,15 @@ const PaperWindow kWindows[] = {{"free", 50, 100, kNoTarget},
 constexpr double kEnd = 400.0;
 // Travel limit of the shifting weight [paper]. Held at the limit, the weight's measured L
 // exceeds it by the slider constraint's residual error under load (Bullet's sequential-impulse
-// solver; 0.6 um in the reference run), so "beyond" means beyond by more than 10 um.
+// solver; 0.6 um in the reference run), so "beyond" means beyond by more than 10 um. With
+// single-precision Bullet the bodies' positions, ~1 km from the origin after 400 s at 5 kn,
+// resolve only 1029 m * 2^-24 = 61 um, and L is their difference: there it is 1 mm.
 constexpr double kTravel = 0.4;
+#if TOWSIM_BULLET_DOUBLE
 constexpr double kTravelSlack = 1e-5;
+#else
+constexpr double kTravelSlack = 1e-3;
+#endif
 
 std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buf[160];

@@ -107,8 +107,12 @@ TEST(Run, SameSceneSameBytes) {
   EXPECT_EQ(csv, Read(b / "timeseries.csv"));
   EXPECT_EQ(Read(a / "summary.json"), Read(b / "summary.json"));
   // Pinned hash of the reference short run. It changes whenever the physics or the output
-  // format changes on purpose: then update it in the same commit and say why.
+  // format changes on purpose: then update it in the same commit and say why. It is the
+  // double-precision build's: single-precision Bullet rounds differently (the runs above must
+  // still agree with each other).
+#if TOWSIM_BULLET_DOUBLE
   EXPECT_EQ(Fnv1a(csv), 0x5eb1c4079ccd17b3ull) << std::hex << "hash is 0x" << Fnv1a(csv);
+#endif
 }
 
 TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
