@@ -125,5 +125,30 @@ TEST(NoAllocation, StepAndCurrentSampleOfTheReferenceRun) {
   EXPECT_TRUE(std::isfinite(sum));
 }
 
+// The same with the dynamic lumped-mass cable (cable.model: lumped): its nodes, sub-steps and
+// wave sampling allocate nothing either, over 150 s through the start of control at 100 s.
+TEST(NoAllocation, StepAndCurrentSampleWithTheLumpedCable) {
+  SceneDef scene = LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  scene.cable.model = CableModel::kLumped;
+  Simulation sim(scene);
+  const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
+  const long steps = std::lround(150.0 / scene.simulation.dt_s);
+  double sum = 0.0;
+  for (long i = 0; i < warm_up; ++i) {
+    ASSERT_TRUE(sim.Step().ok);
+    sum += sim.CurrentSample().tension_towpoint_N;
+  }
+  const AllocationCounter count;
+  long failed = 0;
+  for (long i = warm_up; i < steps; ++i) {
+    if (!sim.Step().ok) ++failed;
+    sum += sim.CurrentSample().tension_towpoint_N;
+  }
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(count.news(), 0) << "operator new calls in " << steps - warm_up << " steps";
+  EXPECT_EQ(count.bullet(), 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
 }  // namespace
 }  // namespace towsim
