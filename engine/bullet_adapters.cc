@@ -264,33 +264,61 @@ void ContactFreeWorld::createPredictiveContacts(btScalar dt) {
   }
 }
 
-hydro::PlanarState ReadPlanarState(const btRigidBody& body) {
+HostFrame HostFrame::YUp() {
+  return HostFrame(btMatrix3x3(1, 0, 0,    // towsim x = host x
+                               0, 0, -1,   // towsim y = −host z
+                               0, 1, 0));  // towsim z = host y
+}
+
+HostFrame::HostFrame(const btMatrix3x3& host_to_towsim) : r_(host_to_towsim), identity_(false) {
+  const btMatrix3x3 should_be_identity = r_.transposeTimes(r_);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (std::abs(should_be_identity[i][j] - (i == j ? 1.0 : 0.0)) > 1e-6 ||
+          !(r_.determinant() > 0)) {
+        throw std::invalid_argument("HostFrame: host_to_towsim must be a rotation");
+      }
+    }
+  }
+}
+
+hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& frame) {
   const btTransform& tf = body.getCenterOfMassTransform();
-  const btVector3 x_axis = tf.getBasis().getColumn(0);
+  // The body's forward axis and its state in towsim's world (the body's local x is forward in
+  // every host convention HostFrame covers).
+  const btVector3 x_axis = frame.ToTowsim(tf.getBasis().getColumn(0));
+  const btVector3 origin = frame.ToTowsim(tf.getOrigin());
+  const btVector3 v = frame.ToTowsim(body.getLinearVelocity());
+  const btVector3 w = frame.ToTowsim(body.getAngularVelocity());
   hydro::PlanarState s;
-  s.position_W = {tf.getOrigin().x(), tf.getOrigin().z()};
+  s.position_W = {origin.x(), origin.z()};
   s.pitch_rad = std::atan2(x_axis.z(), x_axis.x());
-  s.velocity_W = {body.getLinearVelocity().x(), body.getLinearVelocity().z()};
+  s.velocity_W = {v.x(), v.z()};
   // Nose up is a negative rotation about +y.
-  s.pitch_rate_radps = -body.getAngularVelocity().y();
+  s.pitch_rate_radps = -w.y();
   return s;
 }
 
-btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B) {
-  return body.getCenterOfMassTransform() * btVector3(p_B.x(), 0.0, p_B.y());
+btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                           const HostFrame& frame) {
+  // (x_B, z_B) is a point of towsim's body frame; the host's body frame has it at ToHost(...).
+  return frame.ToTowsim(body.getCenterOfMassTransform() *
+                        frame.ToHost(btVector3(p_B.x(), 0.0, p_B.y())));
 }
 
 void ImpulseBuffer::AddForceAt(btRigidBody* body, const Eigen::Vector2d& f, const btVector3& p_W,
                                double dt) {
   const btVector3 impulse(f.x() * dt, 0.0, f.y() * dt);
-  entries_.push_back({body, impulse, (p_W - body->getCenterOfMassPosition()).cross(impulse)});
+  const btVector3 lever = p_W - frame_.ToTowsim(body->getCenterOfMassPosition());
+  // Rotations keep cross products: the host's angular impulse is the rotated towsim one.
+  entries_.push_back({body, frame_.ToHost(impulse), frame_.ToHost(lever.cross(impulse))});
 }
 
 void ImpulseBuffer::AddWrench(btRigidBody* body, const Eigen::Vector2d& f, double moment_Nm,
                               double dt) {
   // Nose-up moments are negative rotations about +y.
-  entries_.push_back(
-      {body, btVector3(f.x() * dt, 0.0, f.y() * dt), btVector3(0.0, -moment_Nm * dt, 0.0)});
+  entries_.push_back({body, frame_.ToHost(btVector3(f.x() * dt, 0.0, f.y() * dt)),
+                      frame_.ToHost(btVector3(0.0, -moment_Nm * dt, 0.0))});
 }
 
 void ImpulseBuffer::updateAction(btCollisionWorld*, btScalar) {
@@ -328,7 +356,7 @@ HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* mode
     : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {}
 
 void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
-  const hydro::PlanarState s = ReadPlanarState(*body_);
+  const hydro::PlanarState s = ReadPlanarState(*body_, buffer_->frame());
   last_ = model_->Forces(s, *waves_, clock_->t_s);
   Eigen::Vector2d force = last_.total.force_W;
   double moment = last_.total.moment_Nm;
@@ -358,8 +386,8 @@ CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vec
       buffer_(buffer) {}
 
 void CatenaryCableAction::Evaluate() {
-  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
-  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  const btVector3 p_top = BodyPointInWorld(*top_, top_B_, buffer_->frame());
+  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_, buffer_->frame());
   span_ = {p_top.x() - p_bot.x(), p_top.z() - p_bot.z()};
   last_ = hydro::SolveCatenary(params_, span_.x(), span_.y(), &warm_);
   if (last_.status != hydro::CatenaryStatus::kOk && !failed_) {
@@ -373,14 +401,16 @@ void CatenaryCableAction::Evaluate() {
 void CatenaryCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   Evaluate();
   if (last_.status != hydro::CatenaryStatus::kOk) return;
-  buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_), dt);
-  buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_), dt);
+  const HostFrame& f = buffer_->frame();
+  buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_, f), dt);
+  buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_, f),
+                      dt);
 }
 
 WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle,
                                      btRigidBody* weight, const Eigen::Vector2d& neutral_B,
                                      const ControllerDef& controller, const WeightDef& weight_def,
-                                     const SimClock* clock, double dt_s)
+                                     const SimClock* clock, double dt_s, const HostFrame& frame)
     : slider_(slider),
       vehicle_(vehicle),
       weight_(weight),
@@ -388,6 +418,7 @@ WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* ve
       def_(controller),
       weight_def_(weight_def),
       clock_(clock),
+      frame_(frame),
       pid_(controller.kp, controller.ki, controller.kd, controller.soft_limit_m),
       target_(std::numeric_limits<double>::quiet_NaN()) {
   steps_per_control_ = std::max(1L, std::lround(controller.period_s / dt_s));
@@ -401,7 +432,8 @@ WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* ve
 }
 
 double WeightDriveAction::WeightPosition() const {
-  const btVector3 neutral = BodyPointInWorld(*vehicle_, neutral_B_);
+  // In the host's world: a rotation keeps the dot product.
+  const btVector3 neutral = frame_.ToHost(BodyPointInWorld(*vehicle_, neutral_B_, frame_));
   const btVector3 aft = -vehicle_->getCenterOfMassTransform().getBasis().getColumn(0);
   return (weight_->getCenterOfMassPosition() - neutral).dot(aft);
 }
@@ -419,7 +451,7 @@ void WeightDriveAction::updateAction(btCollisionWorld*, btScalar) {
     slider_->setUpperLinLimit(weight_def_.travel_limit_m);
   }
   target_ = z_target;
-  const double z = vehicle_->getCenterOfMassPosition().z();
+  const double z = frame_.ToTowsim(vehicle_->getCenterOfMassPosition()).z();
   const double v = pid_.Update(z, z_target, WeightPosition());
   command_ = std::clamp(v, -weight_def_.max_speed_mps, weight_def_.max_speed_mps);
   // The servo stops at the travel limit instead of running into the hard stop: no faster than

@@ -17,12 +17,11 @@
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
-#include "engine/bullet_precision.h"  // fails to build with the other precision than towsim's
-
 #include <array>
 #include <string>
 #include <vector>
 
+#include "engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "engine/pid.h"
 #include "hydro/catenary.h"
 #include "hydro/strip_body.h"
@@ -128,16 +127,46 @@ class ClockAction : public btActionInterface {
   SimClock* clock_;
 };
 
-/// Reads a Bullet body's planar state (x–z plane, pitch nose up) at its centre of mass.
-hydro::PlanarState ReadPlanarState(const btRigidBody& body);
+/// The host world's axes as towsim sees them. towsim's world is z up with x the towing
+/// direction (hydro/frames.h); a host whose world (and whose bodies' local frames) are y up says
+/// so once, with HostFrame::YUp(), on the ImpulseBuffer (and the WeightDriveAction) of its
+/// world, and keeps its world as it is. Any other orientation: a rotation from host to towsim.
+class HostFrame {
+ public:
+  /// towsim's own frame (the default): nothing is transformed.
+  static HostFrame ZUp() { return HostFrame(); }
+  /// Host x forward, y up, z to starboard: towsim (x, y, z) = host (x, −z, y).
+  static HostFrame YUp();
+  /// `host_to_towsim` rotates host-world vectors into towsim's world.
+  explicit HostFrame(const btMatrix3x3& host_to_towsim);
+  btVector3 ToTowsim(const btVector3& v_host) const { return identity_ ? v_host : r_ * v_host; }
+  btVector3 ToHost(const btVector3& v_towsim) const {
+    return identity_ ? v_towsim : v_towsim * r_;  // r_ᵀ v: the inverse rotation
+  }
+  bool identity() const { return identity_; }
 
-/// World position of a body-frame point (x_B, z_B) of a body.
-btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B);
+ private:
+  HostFrame() : r_(btMatrix3x3::getIdentity()), identity_(true) {}
+  btMatrix3x3 r_;
+  bool identity_;
+};
+
+/// Reads a Bullet body's planar state (x–z plane, pitch nose up) at its centre of mass, in
+/// towsim's world.
+hydro::PlanarState ReadPlanarState(const btRigidBody& body,
+                                   const HostFrame& frame = HostFrame::ZUp());
+
+/// Position in towsim's world of a body-frame point (x_B, z_B) of a body.
+btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                           const HostFrame& frame = HostFrame::ZUp());
 
 /// Collects the adapters' impulses during Bullet's action phase and applies them when its own
 /// updateAction runs. Add it to the world after every adapter that uses it.
 class ImpulseBuffer : public btActionInterface {
  public:
+  /// The adapters that use this buffer read and push their bodies in `frame`'s host world.
+  explicit ImpulseBuffer(const HostFrame& frame = HostFrame::ZUp()) : frame_(frame) {}
+  const HostFrame& frame() const { return frame_; }
   /// A planar force (world x, z) at world point p over a step dt.
   void AddForceAt(btRigidBody* body, const Eigen::Vector2d& force_W, const btVector3& p_W,
                   double dt);
@@ -152,6 +181,7 @@ class ImpulseBuffer : public btActionInterface {
     btVector3 linear;
     btVector3 angular;
   };
+  HostFrame frame_;
   std::vector<Entry> entries_;
 };
 
@@ -255,7 +285,8 @@ class WeightDriveAction : public btActionInterface {
   /// origin z is controlled.
   WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle, btRigidBody* weight,
                     const Eigen::Vector2d& neutral_B, const ControllerDef& controller,
-                    const WeightDef& weight_def, const SimClock* clock, double dt_s);
+                    const WeightDef& weight_def, const SimClock* clock, double dt_s,
+                    const HostFrame& frame = HostFrame::ZUp());
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -274,6 +305,7 @@ class WeightDriveAction : public btActionInterface {
   ControllerDef def_;
   WeightDef weight_def_;
   const SimClock* clock_;
+  HostFrame frame_;
   DepthPid pid_;
   long steps_per_control_ = 1;
   double control_period_s_ = 0.0;

@@ -20,6 +20,7 @@ add_executable(towsim_engine_tests
   engine/bullet_test.cc
   engine/run_test.cc
   engine/metrics_test.cc
+  engine/host_frame_test.cc
   engine/planar_solver_test.cc
   engine/lumped_cable_action_test.cc
 )
