@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "engine/bullet_adapters.h"
@@ -64,6 +65,7 @@ struct Simulation::Impl {
   std::unique_ptr<WeightDriveAction> drive;
   ImpulseBuffer impulses;
   Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();
+  std::string blowup_advice;  // what a numerical blow-up most likely means, and what to change
 
   ~Impl() {
     for (btActionInterface* a : std::initializer_list<btActionInterface*>{
@@ -169,6 +171,19 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
     veh_split = SplitAddedMass(body_mass, body_inertia, veh_am, true);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("vehicle.hull: ") + e.what());
+  }
+  {
+    // What a numerical blow-up most likely means: the stiffest oscillator is the cable's axial
+    // spring k on the vehicle's Bullet mass (with added mass); it needs ~50 steps a period.
+    const double k = scene.cable.stiffness_Npm, dt = scene.simulation.dt_s;
+    const double period = 2.0 * hydro::kPi * std::sqrt(veh_split.bullet_mass_kg / k);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the cable's axial spring (cable.stiffness = %.6g N/m on the vehicle's %.4g kg "
+                  "with added mass) oscillates with a %.3g s period, which simulation.dt = %.3g s "
+                  "resolves with %.0f steps; try simulation.dt <= %.3g s",
+                  k, veh_split.bullet_mass_kg, period, dt, period / dt, period / 50.0);
+    m.blowup_advice = period / dt < 50.0 ? buf : "try a smaller simulation.dt";
   }
   const Eigen::Vector2d p_s = Eigen::Vector2d(0.0, m.ship_eq_z) + scene.ship.towpoint_B;
   const Eigen::Vector2d attach_W = hydro::BodyToWorld(vd.initial_pitch_rad, vd.attach_B);
@@ -278,11 +293,18 @@ StepStatus Simulation::Step() {
         std::pair{"weight", m.weight.get()}}) {
     const btVector3& p = body->getCenterOfMassPosition();
     const btVector3& v = body->getLinearVelocity();
-    if (!std::isfinite(p.x()) || !std::isfinite(p.z()) || !std::isfinite(v.x()) ||
-        !std::isfinite(v.z()) || std::abs(p.z()) > 1e4) {
+    const bool finite =
+        std::isfinite(p.x()) && std::isfinite(p.z()) && std::isfinite(v.x()) && std::isfinite(v.z());
+    // A blow-up: far from the water (10 km) or faster than anything towed moves (100 m/s).
+    if (!finite || std::abs(p.z()) > 1e4 || v.length() > 100.0) {
       st.ok = false;
-      st.message = std::string(name) + " state became non-finite or left the domain at t = " +
-                   std::to_string(m.clock.t_s) + " s; try a smaller simulation.dt";
+      char what[160];
+      std::snprintf(what, sizeof what, "%s state %s at t = %.2f s", name,
+                    !finite ? "became non-finite"
+                    : std::abs(p.z()) > 1e4 ? "left the domain (|z| > 10 km)"
+                                            : "blew up (speed > 100 m/s)",
+                    m.clock.t_s);
+      st.message = std::string(what) + ": " + m.blowup_advice;
       return st;
     }
   }

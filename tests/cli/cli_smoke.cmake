@@ -183,3 +183,15 @@ if(NOT n EQUAL 3 OR NOT header MATCHES "^period_s,wavelength_m,encounter_period_
 endif()
 expect_run(2 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --periods 5:2:1)
 expect_run(2 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --body tug)
+
+# A time step too large for the cable: the run stops (exit 3), naming the body, the time and
+# the likely cause with the step to use; the rows up to then stay, marked incomplete.
+expect_run(3 ${TOWSIM} run ${SCENE} --out ${WORK}/blowup --quiet --set simulation.dt=0.1
+           --set simulation.output_interval=0.1 --set controller.period=0.1)
+if(NOT LAST_ERR MATCHES "vehicle state .* at t = [0-9.]+ s: the cable's axial spring .* try simulation.dt <= 0.04")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+file(READ ${WORK}/blowup/summary.json summary)
+if(NOT summary MATCHES "\"complete\": false")
+  message(FATAL_ERROR "summary.json of a stopped run: ${summary}")
+endif()
