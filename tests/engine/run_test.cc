@@ -1,6 +1,7 @@
 // End-to-end runs of short scenes: the files, their columns, sensible motion, determinism.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -129,6 +130,37 @@ TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
 TEST(Run, UnwritableOutputIsReported) {
   EXPECT_THROW(RunScene(Short(1.0), {"/proc/towsim_cannot_write_here", {}, {}}),
                std::runtime_error);
+}
+
+}  // namespace
+}  // namespace towsim
+
+namespace towsim {
+namespace {
+
+// Embedding (issue 7): several worlds in one process do not share state. Two simulations
+// stepped alternately give, bit for bit, what each gives alone.
+TEST(Run, InterleavedWorldsAreIndependent) {
+  SceneDef a = Short(6.0), b = Short(6.0);
+  b.waves.height_m = 1.0;  // a different world, so that any shared state would show
+  const auto alone = [](const SceneDef& s) {
+    Simulation sim(s);
+    for (int i = 0; i < 600; ++i) EXPECT_TRUE(sim.Step().ok);
+    return sim.CurrentSample();
+  };
+  const Sample a_alone = alone(a), b_alone = alone(b);
+  Simulation sa(a), sb(b);
+  for (int i = 0; i < 600; ++i) {
+    EXPECT_TRUE(sa.Step().ok);
+    EXPECT_TRUE(sb.Step().ok);
+  }
+  // Equal values, or both NaN (the target before the schedule starts).
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  for (double Sample::*f : TimeseriesFields()) {
+    EXPECT_TRUE(same(sa.CurrentSample().*f, a_alone.*f));
+    EXPECT_TRUE(same(sb.CurrentSample().*f, b_alone.*f));
+  }
+  EXPECT_NE(a_alone.ship_heave_m, b_alone.ship_heave_m);
 }
 
 }  // namespace
