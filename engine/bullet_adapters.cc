@@ -123,7 +123,9 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
     btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
     btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
     btIDebugDraw* debug_drawer) {
-  planar_path_ = Gather(constraints, num_constraints, info);
+  // The planar loop does Bullet's arithmetic in double: with single-precision Bullet it would
+  // not be Bullet's bit for bit, so such builds always take Bullet's own loop.
+  planar_path_ = sizeof(btScalar) == sizeof(double) && Gather(constraints, num_constraints, info);
   if (!planar_path_) {
     return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations(
         bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,

@@ -178,7 +178,11 @@ TEST(BulletAdapters, WeightStaysWithinItsLimitsAndMovesAftOnPositiveCommand) {
     }
     if (std::abs(s.t_s - 2.5) < 1e-9) first_pos = s.weight_pos_m;
     if (s.t_s < 2.0) {
-      ASSERT_NEAR(s.weight_pos_m, 0.0, 1e-6) << "held at 0 before control";
+      // Held by the slider's locked limits to its solver error: 1 um in double precision. In
+      // single precision the bodies' positions (~5 m from the origin by t = 2 s) resolve only
+      // 5 m * 2^-24 = 0.3 um each, and L is a difference of rotated positions: 10 um.
+      ASSERT_NEAR(s.weight_pos_m, 0.0, sizeof(btScalar) == sizeof(double) ? 1e-6 : 1e-5)
+          << "held at 0 before control";
     }
     last_moment = s.weight_moment_Nm;
   }

@@ -103,6 +103,9 @@ using BulletWorld = SliderWorld<btSequentialImpulseConstraintSolver, btDiscreteD
 using TowsimWorld = SliderWorld<PlanarJointSolver, ContactFreeWorld>;
 
 TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolverAndWorld) {
+  if (sizeof(btScalar) != sizeof(double)) {
+    GTEST_SKIP() << "single-precision Bullet: the planar loop is off (bullet_adapters.cc)";
+  }
   BulletWorld bullet(btVector3(1, 0, 1));
   TowsimWorld planar(btVector3(1, 0, 1));
   ASSERT_TRUE(planar.world().contact_free());

@@ -28,7 +28,7 @@ fs::path TempDir(const std::string& name) {
   return p;
 }
 
-uint64_t Fnv1a(const std::string& s) {
+[[maybe_unused]] uint64_t Fnv1a(const std::string& s) {  // used by the double build only
   uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   return h;

@@ -30,8 +30,10 @@ TEST(Tuning, FromDetunedGainsBeatsThePapersGains) {
   EXPECT_GT(r.start_value, paper_m.iae);
   EXPECT_LT(r.best_value, paper_m.iae);
   EXPECT_LE(r.history.size(), 30u);
-  // The weight stays inside its travel (to the slider's residual error, see reproduction.cc).
-  for (const StageMetrics& s : r.best_metrics.stages) EXPECT_LE(s.weight_max_abs_m, 0.4 + 1e-5);
+  // The weight stays inside its travel, to the slider's residual error: 10 um, or 1 mm with
+  // single-precision Bullet (the same allowance as engine/reproduction.cc, which says why).
+  const double slack = TOWSIM_BULLET_DOUBLE ? 1e-5 : 1e-3;
+  for (const StageMetrics& s : r.best_metrics.stages) EXPECT_LE(s.weight_max_abs_m, 0.4 + slack);
   // The reported objective is what a fresh run of the tuned gains gives, computed as cases.csv
   // computes it: the same function on the same (deterministic) samples.
   SceneDef tuned = detuned;

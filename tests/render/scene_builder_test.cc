@@ -29,10 +29,13 @@ TEST(SystemView, PoseAgreesWithTheSimulation) {
   const SystemPose p = view.PoseOf(s);
   // The towing point is computed from the ship's Bullet pose in the simulation and from the
   // sample here; both are double-precision rigid transforms of the same numbers (1e-9 m).
-  EXPECT_NEAR(p.towpoint_W.y(), s.towpoint_z_m, 1e-9);
   // The ship's x (speed · t, derived here) gives back the simulation's wave at the ship; the
-  // Bullet integration of x accumulates round-off of ~1e-12 m over the steps.
-  EXPECT_NEAR(view.waves().Elevation(p.ship_W.x(), s.t_s), s.wave_at_ship_m, 1e-9);
+  // Bullet integration of x accumulates round-off of ~1e-12 m over the steps (1e-9). With
+  // single-precision Bullet every step rounds x (~32 m here) by up to 2e-6 m: over 1234 steps
+  // up to 2.3 mm, which moves the wave seen at the ship by ζa k δx = 1e-4 m.
+  const double tol = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-4;
+  EXPECT_NEAR(p.towpoint_W.y(), s.towpoint_z_m, tol);
+  EXPECT_NEAR(view.waves().Elevation(p.ship_W.x(), s.t_s), s.wave_at_ship_m, tol);
   EXPECT_NEAR(p.vehicle_W.y(), s.vehicle_z_m, 0.0);
   EXPECT_NEAR(p.vehicle_W.x() - p.towpoint_W.x(), s.vehicle_x_m, 1e-12);
 }
@@ -69,7 +72,10 @@ TEST(Figure13Times, AreTheFourWavePhasesAtTheShip) {
   const std::vector<Sample> s = SimulateAt(scene, {t.begin(), t.end()});
   // The simulation's own wave at the ship, at the nearest step (|Δt| <= dt/2 = 0.005 s, so
   // |Δη| <= ζa ω_e dt/2 = 0.25 · 1.757 · 0.005 = 2.2 mm): trough, rising zero, crest, falling zero.
-  const double a = 0.25, tol = 0.0023;
+  // With single-precision Bullet the ship's x (~500 m by then) is rounded every step by up to
+  // ulp(500 m)/2 = 3e-5 m; over 19 500 steps it drifts by up to tenths of a metre from U t,
+  // shifting the wave seen at the ship by ζa k δx: 1 cm allows 0.23 m of drift (measured 4 mm).
+  const double a = 0.25, tol = TOWSIM_BULLET_DOUBLE ? 0.0023 : 0.01;
   EXPECT_NEAR(s[0].wave_at_ship_m, -a, tol);
   EXPECT_NEAR(s[1].wave_at_ship_m, 0.0, tol);
   EXPECT_NEAR(s[2].wave_at_ship_m, a, tol);
