@@ -34,9 +34,7 @@ hydro::LumpedCableParams LumpedCableParamsOf(const CableDef& c, double rho, doub
   p.segments = c.segments;
   p.axial_stiffness_N = c.stiffness_Npm * c.length_m;
   p.mass_per_length_kgpm = c.mass_per_length_kgpm;
-  const double area = hydro::kPi * c.diameter_m * c.diameter_m / 4.0;
-  p.weight_per_length_N_per_m =
-      c.mass_per_length_kgpm * g - (c.weight == CableWeight::kSubmerged ? rho * g * area : 0.0);
+  p.weight_per_length_N_per_m = CableWeightPerLength(c, rho, g);
   p.diameter_m = c.diameter_m;
   p.water_density_kgpm3 = rho;
   p.normal_drag_coefficient = c.normal_drag_coefficient;

@@ -2,6 +2,11 @@
 
 namespace towsim {
 
+double CableWeightPerLength(const CableDef& c, double rho, double g) {
+  const double area = hydro::kPi * c.diameter_m * c.diameter_m / 4.0;
+  return c.mass_per_length_kgpm * g - (c.weight == CableWeight::kSubmerged ? rho * g * area : 0.0);
+}
+
 SceneDef DefaultScene() {
   SceneDef s;
   s.name = "default";

@@ -124,6 +124,10 @@ struct SceneDef {
   ControllerDef controller;
 };
 
+/// The cable's weight per unstretched length [N/m]: dry m0 g (the paper), or submerged
+/// m0 g − ρ g π d²/4, which is negative for a buoyant cable.
+double CableWeightPerLength(const CableDef& cable, double water_density_kgpm3, double g_mps2);
+
 /// Default scene: the paper's Section-5 setup with towsim's default geometry choices.
 SceneDef DefaultScene();
 

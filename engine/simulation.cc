@@ -99,6 +99,15 @@ double EncounterFrequencyOf(const SceneDef& scene) {
   return w.amplitude_m() == 0.0 ? 0.0 : w.encounter_frequency_radps(scene.ship.speed_mps);
 }
 
+hydro::CatenaryParams CatenaryParamsOf(const SceneDef& scene) {
+  hydro::CatenaryParams cp;
+  cp.unstretched_length_m = scene.cable.length_m;
+  cp.axial_stiffness_N = scene.cable.stiffness_Npm * scene.cable.length_m;
+  cp.weight_per_length_N_per_m =
+      CableWeightPerLength(scene.cable, scene.water.density_kgpm3, scene.simulation.gravity_mps2);
+  return cp;
+}
+
 Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.scene = scene;
@@ -221,13 +230,7 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   m.world.addConstraint(m.slider.get(), true);
 
   // Adapters, in the order Bullet will call them.
-  hydro::CatenaryParams cp;
-  cp.unstretched_length_m = scene.cable.length_m;
-  cp.axial_stiffness_N = scene.cable.stiffness_Npm * scene.cable.length_m;
-  const double d = scene.cable.diameter_m;
-  cp.weight_per_length_N_per_m =
-      scene.cable.mass_per_length_kgpm * g -
-      (scene.cable.weight == CableWeight::kSubmerged ? rho * g * hydro::kPi * d * d / 4.0 : 0.0);
+  const hydro::CatenaryParams cp = CatenaryParamsOf(scene);
   m.clock_action = std::make_unique<ClockAction>(&m.clock);
   m.ship_gravity =
       std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g, &m.impulses);
@@ -293,14 +296,14 @@ StepStatus Simulation::Step() {
         std::pair{"weight", m.weight.get()}}) {
     const btVector3& p = body->getCenterOfMassPosition();
     const btVector3& v = body->getLinearVelocity();
-    const bool finite =
-        std::isfinite(p.x()) && std::isfinite(p.z()) && std::isfinite(v.x()) && std::isfinite(v.z());
+    const bool finite = std::isfinite(p.x()) && std::isfinite(p.z()) && std::isfinite(v.x()) &&
+                        std::isfinite(v.z());
     // A blow-up: far from the water (10 km) or faster than anything towed moves (100 m/s).
     if (!finite || std::abs(p.z()) > 1e4 || v.length() > 100.0) {
       st.ok = false;
       char what[160];
       std::snprintf(what, sizeof what, "%s state %s at t = %.2f s", name,
-                    !finite ? "became non-finite"
+                    !finite                 ? "became non-finite"
                     : std::abs(p.z()) > 1e4 ? "left the domain (|z| > 10 km)"
                                             : "blew up (speed > 100 m/s)",
                     m.clock.t_s);

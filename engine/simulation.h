@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/scene.h"
+#include "hydro/catenary.h"
 #include "hydro/waves.h"
 
 namespace towsim {
@@ -42,6 +43,9 @@ struct StepStatus {
 hydro::RegularWave WavesOf(const SceneDef& scene);
 /// Encounter frequency of the scene's wave at the ship's speed [rad/s]; 0 in calm water.
 double EncounterFrequencyOf(const SceneDef& scene);
+/// The scene's quasi-static cable: L_r, EA = k L_r and the weight per length (dry m0 g, or
+/// submerged m0 g − ρ g π d²/4, which may be negative: a buoyant cable).
+hydro::CatenaryParams CatenaryParamsOf(const SceneDef& scene);
 
 class Simulation {
  public:

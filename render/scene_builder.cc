@@ -33,13 +33,7 @@ double FitDistance(double half_width, double half_height, double aspect) {
 SystemView::SystemView(const SceneDef& scene) : scene_(scene) {
   // The wave field and the cable exactly as towsim::Simulation builds them.
   waves_ = WavesOf(scene);
-  const double g = scene.simulation.gravity_mps2, d = scene.cable.diameter_m;
-  cable_.unstretched_length_m = scene.cable.length_m;
-  cable_.axial_stiffness_N = scene.cable.stiffness_Npm * scene.cable.length_m;
-  cable_.weight_per_length_N_per_m = scene.cable.mass_per_length_kgpm * g -
-                                     (scene.cable.weight == CableWeight::kSubmerged
-                                          ? scene.water.density_kgpm3 * g * hydro::kPi * d * d / 4.0
-                                          : 0.0);
+  cable_ = CatenaryParamsOf(scene);
   ship_eq_z_ = Simulation(scene).ship_equilibrium_z_m();
 }
 
