@@ -1,6 +1,7 @@
 # towsim::hydro — waves, strip hydrodynamics, lifting surfaces, catenary. Eigen only.
 add_library(towsim_hydro
   waves.cc
+  added_mass.cc
   sections.cc
   strip_body.cc
   lifting_surface.cc
