@@ -181,8 +181,8 @@ TEST(SeakeepingVerification, BargeHeaveNaturalPeriodIsTheClosedForm) {
   const double measured = (up.back() - up.front()) / (up.size() - 1);
   // Tolerance 1e-4 relative. The box's walls are vertical, so its restoring force is exactly
   // linear (the strips' bottom pressure ρ g T·B); what is left is the integrator:
-  // semi-implicit Euler oscillates at (2/dt) asin(ω dt/2), (ω dt)²/24 = 1.5e-5 fast at
-  // ω = 1.9 rad/s, dt = 0.01 s; the crossings' linear interpolation errs by less.
+  // semi-implicit Euler oscillates at (2/dt) asin(ω dt/2), (ω dt)²/24 = 1.4e-5 fast at
+  // ω = 1.82 rad/s, dt = 0.01 s (measured: 1.37e-5); the crossings' interpolation errs less.
   EXPECT_NEAR(measured, expected, 1e-4 * expected) << "A33 = " << a33 << " kg";
   // And the added mass is what the Lewis form gives for B/2T = 2, σ = 1 (a33 = C33 ρ π B²/8
   // per length), not something the split changed.
@@ -218,7 +218,7 @@ TEST(SeakeepingVerification, BargeHeaveDecayHasTheRadiationDampingsRatio) {
     const double measured = delta / std::sqrt(4.0 * hydro::kPi * hydro::kPi + delta * delta);
     // Tolerance 0.5% of ζ. The explicit damping of semi-implicit Euler decays at
     // ln(1 − 2ζω dt)/(2 dt), 1 + ζ ω dt = 1.001 times the exact rate at dt = 2 ms; b33 varies
-    // with the draft as e^{−2kT}, ±1.5% over a 2 cm swing, which averages out over a cycle to
+    // with the draft as e^{−2kT}, ±1.3% over a 2 cm swing, which averages out over a cycle to
     // first order (what remains is ~1e-4); the peak parabola errs by < 1e-5.
     EXPECT_NEAR(measured, zeta, 5e-3 * zeta)
         << "peak " << i << ": " << peaks[i] << " -> " << peaks[i + 1] << " m, B33 = " << b33;
@@ -292,8 +292,10 @@ TEST(SeakeepingVerification, TrimmedBargeSettlesToOneArchimedesEquilibriumFromAn
   // Archimedes' volume and the rigid box's draft. Its trim is not compared with the rigid
   // box's: the strips' vertical sections put each strip's buoyancy on the station's vertical,
   // not at the tilted section's centroid, so their pitch stiffness is ρ g V BM_L (1 − 1/N²)
-  // where the rigid box's is ρ g V GM_L (6.1% less here, KB − KG = −0.5 m): they settle at
-  // −3.45° where RigidBoxEquilibrium gives −3.64°.
+  // where the rigid box's is ρ g V GM_L, GM_L = BM_L + KB − KG = BM_L − 0.5 m (the strips are
+  // 6.1% stiffer): they settle at −3.45° where RigidBoxEquilibrium gives −3.64°. (The N
+  // midpoint strips alone would cost 1/N² = 0.25% of the trim: they integrate the trapezoid's
+  // linear depth exactly, its first moment, quadratic, to a factor 1 − 1/N².)
   const double x_hull = -0.5;
   hydro::StripBodyDef def = Barge();
   def.hull_center_B = {x_hull, 0.0};
