@@ -7,6 +7,7 @@ add_library(towsim_hydro
   lifting_surface.cc
   catenary.cc
   lumped_cable.cc
+  radiation_memory.cc
 )
 add_library(towsim::hydro ALIAS towsim_hydro)
 target_include_directories(towsim_hydro PUBLIC

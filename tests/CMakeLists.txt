@@ -10,6 +10,7 @@ add_executable(towsim_hydro_tests
   hydro/catenary_shooting_test.cc
   hydro/lumped_cable_test.cc
   hydro/added_mass_test.cc
+  hydro/radiation_memory_test.cc
 )
 target_link_libraries(towsim_hydro_tests PRIVATE towsim::hydro GTest::gtest_main towsim_warnings)
 gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
