@@ -57,22 +57,35 @@ double OneMinusSincOverTheta(double theta) {
 
 double Sinc(double x) { return x == 0.0 ? 1.0 : std::sin(x) / x; }
 
-// Σ_k w[k] cos(k θ), the cosines from a rotation recurrence re-seeded every kBlock terms.
-double CosineSum(std::span<const double> w, double theta) {
-  const double cr = std::cos(theta), sr = std::sin(theta);
-  double sum = 0.0;
+// Time samples whose cosine sums run side by side: independent recurrences the compiler can
+// put in SIMD lanes, each lane doing exactly the operations of a lone sum.
+constexpr std::size_t kLanes = 4;
+
+// sum[l] = Σ_k w[k] cos(k θ_l) for kLanes angles, the cosines from a rotation recurrence
+// re-seeded every kBlock terms.
+void CosineSums(std::span<const double> w, const double (&theta)[kLanes], double (&sum)[kLanes]) {
+  double cr[kLanes], sr[kLanes], c[kLanes], s[kLanes];
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    cr[l] = std::cos(theta[l]);
+    sr[l] = std::sin(theta[l]);
+    sum[l] = 0.0;
+  }
   for (std::size_t k0 = 0; k0 < w.size(); k0 += kBlock) {
-    const double phase = static_cast<double>(k0) * theta;
-    double c = std::cos(phase), s = std::sin(phase);
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double phase = static_cast<double>(k0) * theta[l];
+      c[l] = std::cos(phase);
+      s[l] = std::sin(phase);
+    }
     const std::size_t k1 = std::min(w.size(), k0 + kBlock);
     for (std::size_t k = k0; k < k1; ++k) {
-      sum += w[k] * c;
-      const double c_next = c * cr - s * sr;
-      s = s * cr + c * sr;
-      c = c_next;
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        sum[l] += w[k] * c[l];
+        const double c_next = c[l] * cr[l] - s[l] * sr[l];
+        s[l] = s[l] * cr[l] + c[l] * sr[l];
+        c[l] = c_next;
+      }
     }
   }
-  return sum;
 }
 
 }  // namespace
@@ -126,15 +139,23 @@ RetardationKernel RetardationKernel::FromDamping(const DampingFunction& damping,
 
   // K(t_j) = (2/π)[dω sinc²(θ/2) Σ w_k cos kθ + b_N sin(Ωt) (1 − sinc θ)/t], θ = t dω.
   kernel.samples_.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const double t = kernel.dt_ * static_cast<double>(j);
-    const double theta = t * dw;
-    const double sinc_half = Sinc(0.5 * theta);
-    double k_t = dw * sinc_half * sinc_half * CosineSum(b, theta);
-    if (b_end != 0.0) {
-      k_t += b_end * std::sin(kernel.cutoff_ * t) * dw * OneMinusSincOverTheta(theta);
+  for (std::size_t j0 = 0; j0 < n; j0 += kLanes) {
+    // A group of kLanes samples (the last group repeats its first time in unused lanes).
+    double theta[kLanes], sums[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t j = j0 + l < n ? j0 + l : j0;
+      theta[l] = kernel.dt_ * static_cast<double>(j) * dw;
     }
-    kernel.samples_[j] = (2.0 / kPi) * k_t;
+    CosineSums(b, theta, sums);
+    for (std::size_t l = 0; l < kLanes && j0 + l < n; ++l) {
+      const double t = kernel.dt_ * static_cast<double>(j0 + l);
+      const double sinc_half = Sinc(0.5 * theta[l]);
+      double k_t = dw * sinc_half * sinc_half * sums[l];
+      if (b_end != 0.0) {
+        k_t += b_end * std::sin(kernel.cutoff_ * t) * dw * OneMinusSincOverTheta(theta[l]);
+      }
+      kernel.samples_[j0 + l] = (2.0 / kPi) * k_t;
+    }
   }
   return kernel;
 }
