@@ -23,6 +23,9 @@ struct RetardationKernelSettings {
   /// Time step dt > 0 [s] of the samples t_j = j dt (the simulation's step).
   double time_step_s = 0.01;
   /// Kernel length t_max > 0 [s]: n = ceil(duration / dt) + 1 samples, t_max = (n − 1) dt.
+  /// Strip kernels decay only like −(2/π) ρ B²/t² (b ≈ ρ B² ω at low ω), so cutting them at
+  /// t_max changes b(ω) by about (2/π) ρ B²/(ω t_max²): for B = 2.5 m at most 74, 18 and
+  /// 7 N s/m² over 0.5–6 rad/s for 10, 20 and 30 s (peak b 5900–9200 N s/m² for T = 1–0.3 m).
   double duration_s = 20.0;
   /// Largest frequency step dω [rad/s] of the quadrature. The step used is at most this and at
   /// most π / (16 t_max) (32 nodes per period of cos ωt at t = t_max), shrunk so that the grid
