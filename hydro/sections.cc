@@ -2,12 +2,74 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "hydro/frames.h"
 
 namespace towsim::hydro {
+namespace {
+
+constexpr int kIntervals = kTabulatedLevels - 1;
+
+// Area and first moment about ζ = 0 of a tabulated section below ζ = top (clamped to the
+// section): whole trapezoids up to the level below `top`, then the part of the next one.
+struct AreaMoment {
+  double area_m2 = 0.0;
+  double moment_m3 = 0.0;
+};
+
+AreaMoment TabulatedBelow(const Section& s, double top) {
+  AreaMoment r;
+  const double D = s.height_m;
+  for (int k = 0; k < kIntervals; ++k) {
+    const double z0 = TabulationLevel(D, k);
+    if (z0 >= top) break;
+    const double z1_full = TabulationLevel(D, k + 1);
+    const double w0 = s.breadth_m[k];
+    double z1 = z1_full, w1 = s.breadth_m[k + 1];
+    if (top < z1_full) {
+      z1 = top;
+      w1 = BreadthAt(s, top);
+    }
+    // Trapezoid of height t and breadths w0, w1: area t (w0 + w1)/2, moment about its base
+    // ∫₀ᵗ s w(s) ds = t² (w0 + 2 w1)/6.
+    const double t = z1 - z0;
+    const double area = 0.5 * t * (w0 + w1);
+    r.area_m2 += area;
+    r.moment_m3 += z0 * area + t * t * (w0 + 2.0 * w1) / 6.0;
+  }
+  return r;
+}
+
+}  // namespace
+
+double TabulationLevel(double D, int k) {
+  if (k >= kIntervals) return 0.5 * D;
+  return -0.5 * D + D * k / kIntervals;
+}
+
+Section TabulatedSection(double D, const std::array<double, kTabulatedLevels>& breadth) {
+  if (!std::isfinite(D) || D < 0.0) {
+    throw std::invalid_argument("tabulated section: height must be finite and >= 0, got " +
+                                std::to_string(D));
+  }
+  Section s;
+  s.shape = SectionShape::kTabulated;
+  s.height_m = D;
+  for (int k = 0; k < kTabulatedLevels; ++k) {
+    if (!std::isfinite(breadth[k]) || breadth[k] < 0.0) {
+      throw std::invalid_argument("tabulated section: breadth at level " + std::to_string(k) +
+                                  " must be finite and >= 0, got " + std::to_string(breadth[k]));
+    }
+    s.beam_m = std::max(s.beam_m, breadth[k]);
+  }
+  s.breadth_m = breadth;
+  return s;
+}
 
 double SectionArea(const Section& s) {
+  if (s.shape == SectionShape::kTabulated) return TabulatedBelow(s, 0.5 * s.height_m).area_m2;
   if (s.shape == SectionShape::kRectangle) return s.beam_m * s.height_m;
   return kPi * 0.25 * s.beam_m * s.height_m;
 }
@@ -16,6 +78,14 @@ double BreadthAt(const Section& s, double zeta) {
   const double b = 0.5 * s.height_m;
   if (b <= 0.0 || std::abs(zeta) > b) return 0.0;
   if (s.shape == SectionShape::kRectangle) return s.beam_m;
+  if (s.shape == SectionShape::kTabulated) {
+    // Interval k holding ζ, and the fraction of the way up it.
+    const double u = (zeta + b) / s.height_m * kIntervals;
+    if (std::isnan(u)) return u;
+    const int k = std::clamp(static_cast<int>(u), 0, kIntervals - 1);
+    const double f = std::clamp(u - k, 0.0, 1.0);
+    return s.breadth_m[k] + f * (s.breadth_m[k + 1] - s.breadth_m[k]);
+  }
   const double u = zeta / b;
   return s.beam_m * std::sqrt(std::max(0.0, 1.0 - u * u));
 }
@@ -31,7 +101,11 @@ ImmersedSection Immerse(const Section& s, double h) {
   r.fully_submerged = h >= half;
   r.top_zeta_m = std::min(h, half);
   r.draft_m = r.top_zeta_m - r.bottom_zeta_m;
-  if (s.shape == SectionShape::kRectangle) {
+  if (s.shape == SectionShape::kTabulated) {
+    const AreaMoment below = TabulatedBelow(s, r.top_zeta_m);
+    r.area_m2 = below.area_m2;
+    r.centroid_zeta_m = r.area_m2 > 0.0 ? below.moment_m3 / r.area_m2 : -half;
+  } else if (s.shape == SectionShape::kRectangle) {
     r.area_m2 = s.beam_m * r.draft_m;
     r.centroid_zeta_m = 0.5 * (r.top_zeta_m + r.bottom_zeta_m);
   } else {
@@ -86,6 +160,11 @@ double HeaveAddedMassPerLength(const Section& s, double h, double rho) {
   const double a = 0.5 * s.beam_m;
   if (im.fully_submerged) {
     if (s.shape == SectionShape::kEllipse) return rho * kPi * a * a;
+    if (s.shape == SectionShape::kTabulated) {
+      // Double-body Lewis form of the section's lower half (beam B, draft D/2, area A/2).
+      const double sigma = SectionArea(s) / (s.beam_m * s.height_m);
+      return rho * kPi * a * a * LewisHeaveCoefficient(s.beam_m / s.height_m, sigma);
+    }
     // Double-body rectangle: the Lewis coefficient of its lower half (beam B, draft D/2).
     const double c = LewisHeaveCoefficient(s.beam_m / s.height_m, 1.0);
     return rho * kPi * a * a * c;

@@ -5,17 +5,36 @@
 // section's centre (positive up); the section spans ζ ∈ [−D/2, D/2] and has beam B.
 #pragma once
 
+#include <array>
+
 namespace towsim::hydro {
 
-/// Section shape.
-enum class SectionShape { kRectangle, kEllipse };
+/// Section shape: a rectangle or an ellipse of beam B and height D, or a breadth tabulated at
+/// kTabulatedLevels equally spaced levels (a section sliced from a hull mesh).
+enum class SectionShape { kRectangle, kEllipse, kTabulated };
 
-/// A section: shape, beam B and height D [m] (both >= 0).
+/// Number of levels of a kTabulated section, ζ_k = −D/2 + k D/(kTabulatedLevels − 1). 65 levels
+/// (64 intervals) keep the trapezoid error of a round section's area at 0.2 % (its breadth grows
+/// like √ζ from the keel, so the error falls only like (D/64)^{3/2}); 33 levels would give 0.6 %.
+inline constexpr int kTabulatedLevels = 65;
+
+/// A section: shape, beam B and height D [m] (both >= 0). For kTabulated, `breadth_m[k]` is the
+/// breadth at level ζ_k (piecewise-linear in between) and `beam_m` the largest of them; the other
+/// shapes leave `breadth_m` zero. A plain value: no heap allocation.
 struct Section {
   SectionShape shape = SectionShape::kRectangle;
   double beam_m = 0.0;
   double height_m = 0.0;
+  std::array<double, kTabulatedLevels> breadth_m{};
 };
+
+/// ζ [m] of tabulation level k ∈ [0, kTabulatedLevels) of a section of height D: −D/2 at k = 0,
+/// +D/2 at the last level (exactly).
+double TabulationLevel(double height_m, int k);
+
+/// The kTabulated section of height D with breadths `breadth_m` at the levels ζ_k; beam_m is the
+/// largest breadth. Throws std::invalid_argument if D or a breadth is negative or not finite.
+Section TabulatedSection(double height_m, const std::array<double, kTabulatedLevels>& breadth_m);
 
 /// Geometry of the part of a section below the local waterline ζ = h (section coordinates).
 struct ImmersedSection {
@@ -28,7 +47,8 @@ struct ImmersedSection {
   bool fully_submerged = false;   ///< h >= D/2
 };
 
-/// Immersed geometry below the waterline ζ = h. Exact for rectangles and ellipses.
+/// Immersed geometry below the waterline ζ = h. Exact for rectangles, ellipses and the
+/// piecewise-linear breadth of tabulated sections (a sum of trapezoids).
 ImmersedSection Immerse(const Section& s, double waterline_zeta_m);
 
 /// Full-section area [m²].
@@ -46,9 +66,10 @@ double LewisHeaveCoefficient(double half_beam_to_draft, double area_coefficient,
 
 /// Sectional heave added mass [kg/m] of a section immersed to waterline h, in fluid of density
 /// ρ: surface-piercing sections use the Lewis form of (waterline beam, draft, area); fully
-/// submerged ones the 2-D double-body value — ellipse ρ π (B/2)², rectangle by its Lewis
-/// double-body approximation ρ π (B/2)² · C33(B/D, σ) — and for a circle of radius R both give
-/// ρ π R² (submerged) and ρ π R²/2 (floating at its centre).
+/// submerged ones the 2-D double-body value — ellipse ρ π (B/2)², rectangle and tabulated
+/// sections by the Lewis double-body approximation ρ π (B/2)² · C33(B/D, σ = A/(B D)) with the
+/// section's own beam, height and area (σ = 1 for the rectangle) — and for a circle of radius R
+/// the ellipse gives ρ π R² (submerged) and ρ π R²/2 (floating at its centre).
 double HeaveAddedMassPerLength(const Section& s, double waterline_zeta_m, double density_kgpm3);
 
 /// Heave radiation damping [N s/m per m] of a surface-piercing section of waterline beam B and
