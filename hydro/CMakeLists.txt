@@ -3,6 +3,7 @@ add_library(towsim_hydro
   waves.cc
   added_mass.cc
   sections.cc
+  hull_mesh.cc
   strip_body.cc
   lifting_surface.cc
   catenary.cc

@@ -5,6 +5,7 @@ add_executable(towsim_hydro_tests
   hydro/waves_test.cc
   hydro/sections_test.cc
   hydro/tabulated_section_test.cc
+  hydro/hull_mesh_test.cc
   hydro/lifting_surface_test.cc
   hydro/strip_body_test.cc
   hydro/catenary_test.cc
