@@ -2,6 +2,7 @@
 add_library(towsim_engine
   scene.cc
   scene_io.cc
+  hull_mesh_io.cc
   pid.cc
   stats.cc
   bullet_adapters.cc
@@ -15,6 +16,9 @@ add_library(towsim_engine
   rao.cc
 )
 add_library(towsim::engine ALIAS towsim_engine)
+# assimp reads hull meshes (hull_mesh_io.cc); render/ finds it too, for the pictures' models.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+target_link_libraries(towsim_engine PRIVATE PkgConfig::ASSIMP)
 target_include_directories(towsim_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/towsim>)

@@ -20,6 +20,7 @@ gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
 add_executable(towsim_engine_tests
   engine/pid_test.cc
   engine/scene_io_test.cc
+  engine/hull_mesh_io_test.cc
   engine/stats_test.cc
   engine/bullet_test.cc
   engine/run_test.cc
