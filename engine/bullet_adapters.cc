@@ -357,9 +357,14 @@ HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* mode
                                  const AddedMassSplit& split, ImpulseBuffer* buffer)
     : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {}
 
+HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
+                                 const hydro::Sea* sea, const SimClock* clock,
+                                 const AddedMassSplit& split, ImpulseBuffer* buffer)
+    : body_(body), model_(model), sea_(sea), clock_(clock), split_(split), buffer_(buffer) {}
+
 void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::PlanarState s = ReadPlanarState(*body_, buffer_->frame());
-  last_ = model_->Forces(s, *waves_, clock_->t_s);
+  last_ = sea_ ? model_->Forces(s, *sea_, clock_->t_s) : model_->Forces(s, *waves_, clock_->t_s);
   Eigen::Vector2d force = last_.total.force_W;
   double moment = last_.total.moment_Nm;
   // Explicit added-mass remainder from the acceleration over the last step.

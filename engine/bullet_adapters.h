@@ -227,6 +227,9 @@ class HydroBodyAction : public btActionInterface {
   /// `model`, `waves` and `clock` must outlive the action.
   HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::RegularWave* waves,
                   const SimClock* clock, const AddedMassSplit& split, ImpulseBuffer* buffer);
+  /// The same in any sea (regular, irregular or calm); `sea` must outlive the action.
+  HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::Sea* sea,
+                  const SimClock* clock, const AddedMassSplit& split, ImpulseBuffer* buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -236,7 +239,8 @@ class HydroBodyAction : public btActionInterface {
  private:
   btRigidBody* body_;
   const hydro::StripBody* model_;
-  const hydro::RegularWave* waves_;
+  const hydro::RegularWave* waves_ = nullptr;  // one of waves_ and sea_ is set
+  const hydro::Sea* sea_ = nullptr;
   const SimClock* clock_;
   AddedMassSplit split_;
   ImpulseBuffer* buffer_;

@@ -52,8 +52,8 @@ Eigen::Vector2d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector2d& 
 LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
                                      btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
                                      const hydro::LumpedCableParams& params,
-                                     const hydro::RegularWave* waves, const SimClock* clock,
-                                     double dt_s, ImpulseBuffer* buffer)
+                                     const hydro::Sea* waves, const SimClock* clock, double dt_s,
+                                     ImpulseBuffer* buffer)
     : top_(top_body),
       top_B_(top_B),
       bottom_(bottom_body),

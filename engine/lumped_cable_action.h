@@ -17,7 +17,7 @@
 
 #include "engine/bullet_adapters.h"
 #include "hydro/lumped_cable.h"
-#include "hydro/waves.h"
+#include "hydro/sea.h"
 
 namespace towsim {
 
@@ -36,7 +36,7 @@ class LumpedCableAction : public btActionInterface {
   /// updates per world step of dt_s.
   LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
                     btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
-                    const hydro::LumpedCableParams& params, const hydro::RegularWave* waves,
+                    const hydro::LumpedCableParams& params, const hydro::Sea* waves,
                     const SimClock* clock, double dt_s, ImpulseBuffer* buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
@@ -53,7 +53,7 @@ class LumpedCableAction : public btActionInterface {
  private:
   // The wave's orbital velocity as the cable's water field.
   struct WaveWater : hydro::WaterVelocityField {
-    const hydro::RegularWave* waves = nullptr;
+    const hydro::Sea* waves = nullptr;
     Eigen::Vector2d VelocityAt(const Eigen::Vector2d& p_W, double t_s) const override;
   };
 

@@ -24,13 +24,17 @@ void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* he
             double* pitch_rao) {
   const double rho = in.density_kgpm3, g = in.gravity_mps2, L = in.length_m, B = in.beam_m,
                T = in.draft_m;
-  const double sigma = 0.5 * k * L, smith = std::exp(-k * T);
+  // Along the hull the wave's phase varies at k |cos μ| (k in head and following seas).
+  const double kx = k * std::abs(in.cos_heading);
+  const double sigma = 0.5 * kx * L, smith = std::exp(-k * T);
   // Per unit wave amplitude: pressure and damping excitation per length, integrated over x.
   const std::complex<double> per_length(rho * g * B, omega * in.b33_per_length_Nspm2);
   const std::complex<double> f3 =
       per_length * L * smith * (sigma > 0 ? std::sin(sigma) / sigma : 1.0);
+  // (sin σ − σ cos σ)/k_x² → σ³/(3 k_x²) → 0 in beam seas.
   const std::complex<double> f5 =
-      per_length * 2.0 * smith * (std::sin(sigma) - sigma * std::cos(sigma)) / (k * k);
+      kx > 0 ? per_length * 2.0 * smith * (std::sin(sigma) - sigma * std::cos(sigma)) / (kx * kx)
+             : std::complex<double>(0.0, 0.0);
   const double volume = L * B * T;
   const double gm_l = L * L / (12.0 * T) + 0.5 * T - in.kg_m;
   const double c33 = rho * g * B * L, c55 = rho * g * volume * gm_l;
@@ -53,6 +57,8 @@ std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<doubl
     if (!(T > 0.0)) throw std::invalid_argument("wave periods must be > 0");
     SceneDef s = scene;
     s.waves.enabled = true;
+    s.waves.type = WaveType::kRegular;
+    s.waves.components.clear();
     if (!(s.waves.height_m > 0.0)) s.waves.height_m = 0.5;
     s.waves.length_m = 0.0;  // from the period
     s.waves.period_s = T;
@@ -113,7 +119,8 @@ std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<doubl
           am.a55_kgm2,
           hydro::HeaveRadiationDampingPerLength(s.ship.hull.beam_m, draft, we, rho, g),
           rho,
-          g};
+          g,
+          std::cos(s.waves.heading_rad)};
       BoxRao(in, k, w.frequency_radps(), we, &p.heave_rao_closed_form, &p.pitch_rao_closed_form);
     }
     out.push_back(p);

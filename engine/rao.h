@@ -28,19 +28,20 @@ struct RaoPoint {
 };
 
 /// The linear uncoupled heave and pitch RAOs of a box barge (length L, beam B, draft T, its
-/// CG `kg_m` above the keel, pitch gyradius r) in head seas at speed U, in the strip theory of
-/// relative motion that the time-domain model uses (its damping acts on the velocity relative
+/// CG `kg_m` above the keel, pitch gyradius r) at speed U in waves of heading μ, in the strip
+/// theory of relative motion that the time-domain model uses (its damping acts on the velocity relative
 /// to the water, so the water's own motion excites through b33 too):
 ///   F3 = (ρ g B + i ω b33) L ζa e^{−kT} sin σ / σ,
-///   F5 = (ρ g B + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k²,  σ = kL/2
+///   F5 = (ρ g B + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k_x²,  σ = k_x L/2, k_x = k |cos μ|
 ///   (Froude–Krylov and the damping part of diffraction, Smith-corrected), C33 = ρ g B L,
 ///   C55 = ρ g V GM_L, GM_L = L²/(12 T) + T/2 − KG; responses
-///   |F / (C − (M + A) ω_e² + i ω_e B)| at ω_e = ω + kU,
+///   |F / (C − (M + A) ω_e² + i ω_e B)| at ω_e = |ω − kU cos μ| (ω + kU in head seas),
 /// with A33, A55 and the heave damping b33(ω_e) per length (B55 = B33 L²/12) as given.
 struct BoxRaoInput {
   double length_m, beam_m, draft_m, kg_m, mass_kg, gyradius_m;
   double a33_kg, a55_kgm2, b33_per_length_Nspm2;
   double density_kgpm3, gravity_mps2;
+  double cos_heading = -1.0;  ///< cos μ of the wave heading (−1: head seas)
 };
 void BoxRao(const BoxRaoInput& in, double k_radpm, double omega_radps, double omega_e_radps,
             double* heave_rao, double* pitch_rao);

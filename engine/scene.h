@@ -27,12 +27,33 @@ struct WaterDef {
   double depth_m = std::numeric_limits<double>::infinity();  ///< inf: deep water
 };
 
+/// Sea-state model: one regular wave, a JONSWAP or Pierson–Moskowitz spectrum, or calm water.
+enum class WaveType { kRegular, kJonswap, kPiersonMoskowitz, kNone };
+
+/// One extra regular component, superposed on the sea of `waves.type`.
+struct WaveComponentDef {
+  double height_m = 0.0;            ///< crest to trough
+  double period_s = 0.0;            ///< wave period (> 0)
+  double phase_rad = 0.0;           ///< phase at x = 0, t = 0
+  double heading_rad = hydro::kPi;  ///< direction of travel from +x (π: head seas)
+};
+
+/// The waves (hydro/waves.h, hydro/irregular_waves.h). Headings are measured from the ship's
+/// course +x to the direction the waves travel: 180° head seas, 0° following, 90° beam.
 struct WavesDef {
-  bool enabled = true;
-  double height_m = 0.5;   ///< crest to trough
-  double length_m = 36.0;  ///< wavelength, or 0 to use the period
-  double period_s = 0.0;   ///< used when length is 0
-  double phase_rad = 0.0;  ///< phase at x = 0, t = 0
+  bool enabled = true;  ///< false: calm water, whatever the type
+  WaveType type = WaveType::kRegular;
+  double height_m = 0.5;                     ///< regular: crest to trough
+  double length_m = 36.0;                    ///< regular: wavelength, or 0 to use the period
+  double period_s = 0.0;                     ///< regular: used when length is 0
+  double phase_rad = 0.0;                    ///< regular: phase at x = 0, t = 0
+  double heading_rad = hydro::kPi;           ///< regular and spectra: direction of travel
+  double hs_m = 0.5;                         ///< spectra: significant wave height 4 √m0
+  double tp_s = 4.8;                         ///< spectra: peak period
+  double gamma = 3.3;                        ///< JONSWAP peak enhancement factor
+  int seed = 1;                              ///< spectra: seed of the random frequencies and phases
+  int spectrum_components = 64;              ///< spectra: number of components
+  std::vector<WaveComponentDef> components;  ///< extra regular components (any type)
 };
 
 /// Radiation frequency choice for surface-piercing strips.

@@ -75,12 +75,40 @@ void Describe(V& v, WaterDef& d) {
 }
 
 template <class V>
+void Describe(V& v, WaveComponentDef& d) {
+  v.Number("height", d.height_m, "m", "crest to trough", Check::kPositive);
+  v.Number("period", d.period_s, "s", "wave period", Check::kPositive);
+  v.Number("phase_deg", d.phase_rad, "deg", "phase of the crest at x = 0, t = 0", Check::kAny);
+  v.Number("heading_deg", d.heading_rad, "deg",
+           "direction of travel from the ship's course: 180 head, 0 following, 90 beam",
+           Check::kAny);
+}
+
+template <class V>
 void Describe(V& v, WavesDef& d) {
   v.Boolean("enabled", d.enabled, "false: calm water");
-  v.Number("height", d.height_m, "m", "wave height, crest to trough", Check::kNonNegative);
-  v.Number("length", d.length_m, "m", "wavelength (0: derive from period)", Check::kNonNegative);
-  v.Number("period", d.period_s, "s", "wave period, used when length is 0", Check::kNonNegative);
-  v.Number("phase_deg", d.phase_rad, "deg", "phase of the crest at x = 0, t = 0", Check::kAny);
+  v.Choice("type", d.type,
+           "regular (height, length or period), jonswap or pm (hs, tp, gamma, seed), or none",
+           {std::pair{"regular", WaveType::kRegular}, std::pair{"jonswap", WaveType::kJonswap},
+            std::pair{"pm", WaveType::kPiersonMoskowitz}, std::pair{"none", WaveType::kNone}});
+  v.Number("height", d.height_m, "m", "regular: wave height, crest to trough", Check::kNonNegative);
+  v.Number("length", d.length_m, "m", "regular: wavelength (0: derive from period)",
+           Check::kNonNegative);
+  v.Number("period", d.period_s, "s", "regular: wave period, used when length is 0",
+           Check::kNonNegative);
+  v.Number("phase_deg", d.phase_rad, "deg", "regular: phase of the crest at x = 0, t = 0",
+           Check::kAny);
+  v.Number("heading_deg", d.heading_rad, "deg",
+           "direction of travel from the ship's course: 180 head, 0 following, 90 beam",
+           Check::kAny);
+  v.Number("hs", d.hs_m, "m", "jonswap/pm: significant wave height 4 sqrt(m0)", Check::kPositive);
+  v.Number("tp", d.tp_s, "s", "jonswap/pm: peak period", Check::kPositive);
+  v.Number("gamma", d.gamma, "-", "jonswap: peak enhancement factor, in [1, 20]", Check::kPositive);
+  v.Integer("seed", d.seed, "jonswap/pm: seed of the random frequencies and phases", 0, 2147483647);
+  v.Integer("spectrum_components", d.spectrum_components,
+            "jonswap/pm: number of components (equal-energy bins)", 1, 512);
+  v.List("components", d.components,
+         "extra regular components [{height, period, phase_deg, heading_deg}] added to the sea");
 }
 
 template <class V>
@@ -90,10 +118,12 @@ void Describe(V& v, ShipDef& d) {
   v.Number("pitch_gyradius", d.pitch_gyradius_m, "m", "pitch radius of gyration about the CG",
            Check::kPositive);
   v.Section("hull", d.hull, "strip model of the hull; body origin at the CG");
-  v.Choice("radiation_frequency", d.radiation_frequency,
-           "frequency of the radiation damping: encounter (of the regular wave) or fixed",
-           {std::pair{"encounter", RadiationFrequency::kEncounter},
-            std::pair{"fixed", RadiationFrequency::kFixed}});
+  v.Choice(
+      "radiation_frequency", d.radiation_frequency,
+      "frequency of the radiation damping: encounter (of the regular wave; the spectral peak's in "
+      "irregular seas) or fixed",
+      {std::pair{"encounter", RadiationFrequency::kEncounter},
+       std::pair{"fixed", RadiationFrequency::kFixed}});
   v.Number("radiation_frequency_fixed", d.radiation_frequency_radps, "rad/s",
            "radiation frequency when radiation_frequency is fixed", Check::kNonNegative);
   v.Point("towpoint", d.towpoint_B, "m", "towing point P_s [x, z] in the ship's body frame");
@@ -178,7 +208,7 @@ void Describe(V& v, SceneDef& d) {
   v.Text("name", d.name, "scene name, used in outputs");
   v.Section("simulation", d.simulation, "time stepping");
   v.Section("water", d.water, "water properties");
-  v.Section("waves", d.waves, "regular head waves travelling toward -x");
+  v.Section("waves", d.waves, "regular or irregular waves");
   v.Section("ship", d.ship, "towing ship");
   v.Section("cable", d.cable, "towing cable");
   v.Section("vehicle", d.vehicle, "towed vehicle");

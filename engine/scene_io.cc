@@ -446,9 +446,17 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
              std::to_string(static_cast<long long>(sim.duration_s / sim.output_interval_s)) +
              " rows exceeds the limit of 1e7");
   }
-  if (scene.waves.enabled && scene.waves.height_m > 0 && scene.waves.length_m <= 0 &&
-      scene.waves.period_s <= 0) {
+  const WavesDef& waves = scene.waves;
+  if (waves.enabled && waves.type == WaveType::kRegular && waves.height_m > 0 &&
+      waves.length_m <= 0 && waves.period_s <= 0) {
     fail("waves.length", "give waves.length or waves.period (> 0)");
+  }
+  if (waves.type == WaveType::kJonswap && !(waves.gamma >= 1.0 && waves.gamma <= 20.0)) {
+    fail("waves.gamma", "must be in [1, 20]");
+  }
+  if ((waves.type == WaveType::kJonswap || waves.type == WaveType::kPiersonMoskowitz) &&
+      waves.spectrum_components + static_cast<int>(waves.components.size()) > 512) {
+    fail("waves.components", "the sea may have at most 512 components in all");
   }
   for (size_t i = 1; i < scene.controller.schedule.size(); ++i) {
     if (scene.controller.schedule[i].t_s <= scene.controller.schedule[i - 1].t_s) {

@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -40,7 +41,7 @@ std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass
 
 struct Simulation::Impl {
   SceneDef scene;
-  hydro::RegularWave waves = hydro::RegularWave::Calm();
+  hydro::Sea waves;
   std::unique_ptr<hydro::StripBody> ship_model, vehicle_model;
   double ship_eq_z = 0.0;
   double encounter = 0.0;
@@ -81,22 +82,100 @@ struct Simulation::Impl {
   }
 };
 
+namespace {
+
+bool WavesOff(const WavesDef& w) { return !w.enabled || w.type == WaveType::kNone; }
+bool IsSpectrum(const WavesDef& w) {
+  return w.type == WaveType::kJonswap || w.type == WaveType::kPiersonMoskowitz;
+}
+
+hydro::SpectrumSettings SpectrumOf(const WavesDef& w) {
+  hydro::SpectrumSettings s;
+  s.type = w.type == WaveType::kJonswap ? hydro::SpectrumType::kJonswap
+                                        : hydro::SpectrumType::kPiersonMoskowitz;
+  s.hs_m = w.hs_m;
+  s.tp_s = w.tp_s;
+  s.gamma = w.gamma;
+  s.components = w.spectrum_components;
+  s.seed = static_cast<std::uint64_t>(w.seed);
+  s.heading_rad = w.heading_rad;
+  return s;
+}
+
+SceneDef SceneWithoutComponents(SceneDef scene) {
+  scene.waves.components.clear();
+  return scene;
+}
+
+}  // namespace
+
+bool IsIrregular(const SceneDef& scene) {
+  const WavesDef& w = scene.waves;
+  return !WavesOff(w) && (IsSpectrum(w) || !w.components.empty());
+}
+
 hydro::RegularWave WavesOf(const SceneDef& scene) {
+  if (IsIrregular(scene)) {
+    throw std::invalid_argument(
+        "waves.type: this needs one regular wave (waves.type: regular, no waves.components)");
+  }
   hydro::RegularWaveSettings ws;
-  ws.enabled = scene.waves.enabled;
+  ws.enabled = !WavesOff(scene.waves);
   ws.height_m = scene.waves.height_m;
   ws.length_m = scene.waves.length_m;
   ws.period_s = scene.waves.period_s;
   ws.depth_m = scene.water.depth_m;
   ws.phase_rad = scene.waves.phase_rad;
+  ws.heading_rad = scene.waves.heading_rad;
   ws.gravity_mps2 = scene.simulation.gravity_mps2;
   ws.density_kgpm3 = scene.water.density_kgpm3;
   return hydro::RegularWave::Create(ws);
 }
 
+hydro::Sea SeaOf(const SceneDef& scene) {
+  if (!IsIrregular(scene)) return hydro::Sea(WavesOf(scene));
+  const WavesDef& w = scene.waves;
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  std::vector<hydro::WaveComponent> all;
+  if (IsSpectrum(w)) {
+    all = hydro::DiscretiseSpectrum(SpectrumOf(w));
+  } else {
+    // The regular wave of height/length/period, as one component among the extra ones.
+    const hydro::RegularWave r = WavesOf(SceneWithoutComponents(scene));
+    if (r.amplitude_m() > 0.0) {
+      all.push_back({r.amplitude_m(), r.frequency_radps(), w.phase_rad, w.heading_rad});
+    }
+  }
+  for (const WaveComponentDef& c : w.components) {
+    all.push_back({0.5 * c.height_m, 2.0 * hydro::kPi / c.period_s, c.phase_rad, c.heading_rad});
+  }
+  return hydro::Sea(hydro::IrregularWave::Create(all, scene.water.depth_m, rho, g));
+}
+
 double EncounterFrequencyOf(const SceneDef& scene) {
-  const hydro::RegularWave w = WavesOf(scene);
-  return w.amplitude_m() == 0.0 ? 0.0 : w.encounter_frequency_radps(scene.ship.speed_mps);
+  const WavesDef& w = scene.waves;
+  if (WavesOff(w)) return 0.0;
+  const double U = scene.ship.speed_mps;
+  if (IsSpectrum(w)) {
+    // The spectral peak's encounter frequency.
+    const double wp = 2.0 * hydro::kPi / w.tp_s;
+    const double k =
+        hydro::WaveNumberFromFrequency(wp, scene.water.depth_m, scene.simulation.gravity_mps2);
+    return std::abs(wp - k * U * std::cos(w.heading_rad));
+  }
+  if (!w.components.empty()) {
+    // The largest component's (the regular wave's if it is the largest).
+    const hydro::Sea sea = SeaOf(scene);
+    const hydro::IrregularWave& iw = sea.irregular();
+    int best = 0;
+    for (int i = 1; i < iw.size(); ++i) {
+      if (iw.components()[i].amplitude_m > iw.components()[best].amplitude_m) best = i;
+    }
+    const hydro::WaveComponent& c = iw.components()[best];
+    return std::abs(c.omega_radps - iw.wave_number_radpm(best) * U * std::cos(c.heading_rad));
+  }
+  const hydro::RegularWave r = WavesOf(scene);
+  return r.amplitude_m() == 0.0 ? 0.0 : r.encounter_frequency_radps(U);
 }
 
 hydro::CatenaryParams CatenaryParamsOf(const SceneDef& scene) {
@@ -115,7 +194,7 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   const double rho = scene.water.density_kgpm3;
 
   // Waves.
-  m.waves = WavesOf(scene);
+  m.waves = SeaOf(scene);
   m.encounter = EncounterFrequencyOf(scene);
 
   // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave

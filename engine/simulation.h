@@ -8,6 +8,7 @@
 
 #include "engine/scene.h"
 #include "hydro/catenary.h"
+#include "hydro/sea.h"
 #include "hydro/waves.h"
 
 namespace towsim {
@@ -38,10 +39,17 @@ struct StepStatus {
   std::string message;  ///< what went wrong and which setting to change
 };
 
+/// Whether the scene's sea is irregular: a spectrum, or extra components (and waves on).
+bool IsIrregular(const SceneDef& scene);
 /// The scene's regular wave (calm if waves are off). Throws std::invalid_argument on bad
-/// wave settings.
+/// wave settings, and if the sea is irregular (IsIrregular).
 hydro::RegularWave WavesOf(const SceneDef& scene);
-/// Encounter frequency of the scene's wave at the ship's speed [rad/s]; 0 in calm water.
+/// The scene's sea: calm, the regular wave, or the irregular sea of a spectrum and/or extra
+/// components. Throws std::invalid_argument on bad wave settings.
+hydro::Sea SeaOf(const SceneDef& scene);
+/// Encounter frequency of the scene's wave at the ship's speed and heading, |ω − k U cos μ|
+/// [rad/s]: the regular wave's, the spectral peak's, or the largest component's; 0 in calm
+/// water.
 double EncounterFrequencyOf(const SceneDef& scene);
 /// The scene's quasi-static cable: L_r, EA = k L_r and the weight per length (dry m0 g, or
 /// submerged m0 g − ρ g π d²/4, which may be negative: a buoyant cable).

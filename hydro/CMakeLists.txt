@@ -2,6 +2,7 @@
 add_library(towsim_hydro
   waves.cc
   added_mass.cc
+  irregular_waves.cc
   sections.cc
   hull_mesh.cc
   strip_body.cc

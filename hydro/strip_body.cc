@@ -86,7 +86,8 @@ StripBody StripBody::Create(const StripBodyDef& d) {
   return b;
 }
 
-StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {
+template <class Wave>
+StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) const {
   StripForces out;
   const double rho = w.density_kgpm3();
   const double g = w.gravity_mps2();
@@ -108,13 +109,13 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
     // wave's phase on the strip's vertical is computed once for all its queries.
     const Eigen::Vector2d r_W = to_world(s.x_B, s.center_z_B);
     const Eigen::Vector2d p = st.position_W + r_W;
-    const RegularWave::Column column = w.ColumnAt(p.x(), t);
+    const typename Wave::Column column = w.ColumnAt(p.x(), t);
     const ImmersedSection im = Immerse(s.section, column.eta_m - p.y());
     if (im.area_m2 <= 0.0) continue;
     volume += im.area_m2 * s.length_m;
     const Eigen::Vector2d c(p.x(), p.y() + im.centroid_zeta_m);  // immersed centroid, world
     const Eigen::Vector2d r_c = c - st.position_W;
-    const RegularWave::Point at_c = w.PointAt(column, c.y());
+    const typename Wave::Point at_c = w.PointAt(column, c.y());
 
     // Hydrostatic + Froude–Krylov: −∫∫∇p dA over the immersed area. Vertical part exact for
     // rectangles (B·(p_bottom − p_top)); otherwise, and for the horizontal part, the gradient at
@@ -179,7 +180,7 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
   for (const LiftingSurfaceDef& ls : def_.surfaces) {
     const Eigen::Vector2d r_W = to_world(ls.center_B.x(), ls.center_B.y());
     const Eigen::Vector2d c = st.position_W + r_W;
-    const RegularWave::Point at_c = w.PointAt(w.ColumnAt(c.x(), t), c.y());
+    const typename Wave::Point at_c = w.PointAt(w.ColumnAt(c.x(), t), c.y());
     if (!at_c.wet) continue;
     const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
     const LiftingSurfaceForce lf = ComputeLiftingSurfaceForce(ls, th, v_c, w.Velocity(at_c), rho);
@@ -189,6 +190,14 @@ StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, doubl
   }
   out.total.force_W = out.pressure_force_W + out.dynamic_force_W;
   return out;
+}
+
+StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {
+  return ForcesIn(st, w, t);
+}
+
+StripForces StripBody::Forces(const PlanarState& st, const IrregularWave& w, double t) const {
+  return ForcesIn(st, w, t);
 }
 
 AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "hydro/frames.h"
+#include "hydro/irregular_waves.h"
 #include "hydro/lifting_surface.h"
+#include "hydro/sea.h"
 #include "hydro/sections.h"
 #include "hydro/waves.h"
 
@@ -82,6 +84,12 @@ class StripBody {
   /// treated as vertical (small-pitch strip theory: each strip's waterline is the incident
   /// surface η at the strip's world x).
   StripForces Forces(const PlanarState& s, const RegularWave& w, double t_s) const;
+  /// The same in an irregular sea.
+  StripForces Forces(const PlanarState& s, const IrregularWave& w, double t_s) const;
+  /// The same in whichever sea `sea` holds.
+  StripForces Forces(const PlanarState& s, const Sea& sea, double t_s) const {
+    return sea.is_irregular() ? Forces(s, sea.irregular(), t_s) : Forces(s, sea.regular(), t_s);
+  }
 
   /// Added mass at a pose in calm water: strips use the waterline that pose gives them;
   /// lifting surfaces add their plates' normal added mass when their centre is submerged.
@@ -92,6 +100,10 @@ class StripBody {
   double FloatingHeave(double mass_kg, double density_kgpm3) const;
 
  private:
+  // The kernel, for either wave field type (both instantiated in strip_body.cc).
+  template <class Wave>
+  StripForces ForcesIn(const PlanarState& s, const Wave& w, double t_s) const;
+
   StripBodyDef def_;
   std::vector<Strip> strips_;
   double axial_area_m2_ = 0.0;

@@ -52,6 +52,7 @@ RegularWave RegularWave::Create(const RegularWaveSettings& s) {
   Require(s.gravity_mps2 > 0.0 && std::isfinite(s.gravity_mps2), "gravity must be > 0");
   Require(s.depth_m > 0.0, "waves.depth must be > 0 (or inf for deep water)");
   Require(std::isfinite(s.phase_rad), "waves.phase must be finite");
+  Require(std::isfinite(s.heading_rad), "waves.heading must be finite");
   RegularWave w = Calm(s.density_kgpm3, s.gravity_mps2);
   w.depth_ = s.depth_m;
   if (!s.enabled || s.height_m == 0.0) return w;
@@ -68,6 +69,10 @@ RegularWave RegularWave::Create(const RegularWaveSettings& s) {
   }
   w.amplitude_ = 0.5 * s.height_m;
   w.phase_ = s.phase_rad;
+  w.heading_ = s.heading_rad;
+  // cos π rounds to −1 exactly, so head seas keep kx_ = k and the same bits as before headings.
+  w.cos_mu_ = std::cos(s.heading_rad);
+  w.kx_ = -w.k_ * w.cos_mu_;
   w.deep_ = IsDeep(w.depth_, w.k_);
   return w;
 }
@@ -78,7 +83,7 @@ double RegularWave::phase_speed_mps() const { return k_ > 0.0 ? omega_ / k_ : 0.
 
 double RegularWave::Elevation(double x, double t) const {
   if (amplitude_ == 0.0) return 0.0;
-  return amplitude_ * std::cos(k_ * x + omega_ * t + phase_);
+  return amplitude_ * std::cos(kx_ * x + omega_ * t + phase_);
 }
 
 RegularWave::Decay RegularWave::FiniteDepthDecay(double z, double eta) const {

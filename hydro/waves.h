@@ -1,15 +1,21 @@
-// Regular (Airy) head waves: elevation, particle kinematics and dynamic pressure.
+// Regular (Airy) waves: elevation, particle kinematics and dynamic pressure.
 //
-// The field is written in the earth-fixed world frame (hydro/frames.h): waves travel along −x
-// (head waves for a ship moving toward +x), η(x, t) = ζa cos(k x + ω t + φ). Above the calm
-// surface the linear field is continued by Wheeler stretching, so the total pressure is exactly
-// zero on the instantaneous surface.
+// The field is written in the earth-fixed world frame (hydro/frames.h) on the plane y = 0 in
+// which the bodies move. The waves travel in the horizontal direction (cos μ, sin μ), where the
+// heading μ is measured from the ship's course +x: μ = 180° head seas (travelling toward −x, the
+// paper's case and the default), 0° following, 90° beam. On y = 0 the elevation is
+// η(x, t) = ζa cos(ω t − k cos μ · x + φ); the particle velocity's x component is the
+// propagation-direction velocity times cos μ, and its y component (sway) is not modelled, since
+// the bodies have no sway, roll or yaw. Above the calm surface the linear field is continued by
+// Wheeler stretching, so the total pressure is exactly zero on the instantaneous surface.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "hydro/frames.h"
 
 namespace towsim::hydro {
 
@@ -21,6 +27,7 @@ struct RegularWaveSettings {
   double period_s = 0.0;  ///< wave period T (> 0), used only when length_m == 0
   double depth_m = std::numeric_limits<double>::infinity();  ///< water depth h, inf = deep
   double phase_rad = 0.0;                                    ///< phase φ at x = 0, t = 0
+  double heading_rad = kPi;  ///< μ from +x: π head seas, 0 following
   double gravity_mps2 = 9.80665;
   double density_kgpm3 = 1025.0;
 };
@@ -51,8 +58,12 @@ class RegularWave {
   double period_s() const;
   double length_m() const;
   double phase_speed_mps() const;
-  /// Encounter frequency for a body moving at speed U toward +x (into the waves): ω + k U.
-  double encounter_frequency_radps(double speed_mps) const { return omega_ + k_ * speed_mps; }
+  double heading_rad() const { return heading_; }
+  /// Encounter frequency for a body moving at speed U toward +x: |ω − k U cos μ| (ω + k U in
+  /// head seas; 0 when a following wave travels with the body).
+  double encounter_frequency_radps(double speed_mps) const {
+    return std::abs(omega_ - k_ * speed_mps * cos_mu_);
+  }
   double density_kgpm3() const { return rho_; }
   double gravity_mps2() const { return g_; }
   double depth_m() const { return depth_; }
@@ -73,8 +84,8 @@ class RegularWave {
   /// The wave on the vertical line x at time t: the phase's cosine and sine and the elevation,
   /// computed once for several queries on that line (the strip kernels ask for five or six).
   struct Column {
-    double cos_theta = 1.0;  ///< cos(k x + ω t + φ)
-    double sin_theta = 0.0;  ///< sin(k x + ω t + φ)
+    double cos_theta = 1.0;  ///< cos θ, θ = ω t − k cos μ · x + φ
+    double sin_theta = 0.0;  ///< sin θ
     double eta_m = 0.0;      ///< Elevation(x, t)
   };
   /// Depth-decay factors at the Wheeler-stretched height of one point (deep water: all e^{kz'}).
@@ -112,6 +123,9 @@ class RegularWave {
   double k_ = 0.0;
   double omega_ = 0.0;
   double phase_ = 0.0;
+  double heading_ = kPi;
+  double cos_mu_ = -1.0;  // cos μ
+  double kx_ = 0.0;       // −k cos μ: the phase's rate along x (k in head seas)
   double depth_ = std::numeric_limits<double>::infinity();
   double rho_ = 1025.0;
   double g_ = 9.80665;
@@ -121,7 +135,7 @@ class RegularWave {
 inline RegularWave::Column RegularWave::ColumnAt(double x, double t) const {
   Column c;
   if (amplitude_ == 0.0) return c;
-  const double th = k_ * x + omega_ * t + phase_;
+  const double th = kx_ * x + omega_ * t + phase_;
   c.cos_theta = std::cos(th);
   c.sin_theta = std::sin(th);
   c.eta_m = amplitude_ * c.cos_theta;
@@ -145,15 +159,15 @@ inline RegularWave::Point RegularWave::PointAt(const Column& column, double z) c
 
 inline Vec2 RegularWave::Velocity(const Point& p) const {
   if (amplitude_ == 0.0 || !p.wet) return Vec2::Zero();
-  // Potential φ = (gζa/ω)·pc·sin θ for a wave travelling toward −x.
-  return {-amplitude_ * omega_ * p.decay.ch * p.column.cos_theta,
+  // Potential φ = −(gζa/ω)·pc·sin θ; the propagation-direction velocity ζa ω ch cos θ, times cos μ.
+  return {cos_mu_ * amplitude_ * omega_ * p.decay.ch * p.column.cos_theta,
           -amplitude_ * omega_ * p.decay.sh * p.column.sin_theta};
 }
 
 inline Vec2 RegularWave::Acceleration(const Point& p) const {
   if (amplitude_ == 0.0 || !p.wet) return Vec2::Zero();
   const double w2 = omega_ * omega_;
-  return {amplitude_ * w2 * p.decay.ch * p.column.sin_theta,
+  return {-cos_mu_ * amplitude_ * w2 * p.decay.ch * p.column.sin_theta,
           -amplitude_ * w2 * p.decay.sh * p.column.cos_theta};
 }
 
@@ -173,7 +187,8 @@ inline Vec2 RegularWave::PressureGradient(const Point& p) const {
   // Linear theory: ∇p = −ρ g ẑ − ρ ∂u/∂t (Euler's equation without the convective term), with
   // the pressure decay written consistently in the p-factors (cosh/cosh, sinh/cosh).
   const double a = rho_ * g_ * amplitude_ * k_;
-  return {-a * p.decay.pc * p.column.sin_theta, -rho_ * g_ + a * p.decay.ps * p.column.cos_theta};
+  return {cos_mu_ * a * p.decay.pc * p.column.sin_theta,
+          -rho_ * g_ + a * p.decay.ps * p.column.cos_theta};
 }
 
 }  // namespace towsim::hydro

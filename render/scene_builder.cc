@@ -32,7 +32,7 @@ double FitDistance(double half_width, double half_height, double aspect) {
 
 SystemView::SystemView(const SceneDef& scene) : scene_(scene) {
   // The wave field and the cable exactly as towsim::Simulation builds them.
-  waves_ = WavesOf(scene);
+  waves_ = SeaOf(scene);
   cable_ = CatenaryParamsOf(scene);
   ship_eq_z_ = Simulation(scene).ship_equilibrium_z_m();
 }

@@ -10,7 +10,7 @@
 #include "engine/scene.h"
 #include "engine/simulation.h"
 #include "hydro/catenary.h"
-#include "hydro/waves.h"
+#include "hydro/sea.h"
 #include "render/models.h"
 #include "render/visual_scene.h"
 
@@ -37,7 +37,7 @@ class SystemView {
   explicit SystemView(const SceneDef& scene);
 
   const SceneDef& scene() const { return scene_; }
-  const hydro::RegularWave& waves() const { return waves_; }
+  const hydro::Sea& waves() const { return waves_; }
   double ship_equilibrium_z_m() const { return ship_eq_z_; }
 
   /// Absolute poses for a sample: the ship's CG at x = speed · t (it starts at x = 0 and surges
@@ -57,7 +57,7 @@ class SystemView {
 
  private:
   SceneDef scene_;
-  hydro::RegularWave waves_ = hydro::RegularWave::Calm();
+  hydro::Sea waves_;
   hydro::CatenaryParams cable_;
   double ship_eq_z_ = 0.0;
 };

@@ -69,13 +69,24 @@ std::vector<double> FrameTimes(double t0_s, double t1_s, double fps) {
 }
 
 std::array<double, 4> Figure13Times(const SystemView& view, const Stage& stage) {
-  const hydro::RegularWave& w = view.waves();
+  if (view.waves().is_irregular()) {
+    throw std::invalid_argument(
+        "--snapshots figure13: the snapshots are a quarter encounter period apart, which needs "
+        "one regular wave (waves.type: regular, no waves.components); use --frames");
+  }
+  const hydro::RegularWave& w = view.waves().regular();
   if (w.amplitude_m() == 0.0) {
     throw std::invalid_argument(
         "--snapshots figure13: the scene has no waves (waves.enabled, "
         "waves.height)");
   }
-  const double we = w.encounter_frequency_radps(view.scene().ship.speed_mps);
+  // The phase at the moving ship advances at ω − k U cos μ (ω + k U in head seas).
+  const double we = w.frequency_radps() -
+                    w.wave_number_radpm() * view.scene().ship.speed_mps * std::cos(w.heading_rad());
+  if (!(we > 0.0)) {
+    throw std::invalid_argument(
+        "--snapshots figure13: the ship outruns the following waves (no encounter period)");
+  }
   const double te = 2.0 * hydro::kPi / we, phi = view.scene().waves.phase_rad;
   // Last trough whose whole cycle ends by the stage's end: ω_e t + φ = π + 2π n.
   const double n = std::floor((we * (stage.t_end_s - te) + phi - hydro::kPi) / (2.0 * hydro::kPi));

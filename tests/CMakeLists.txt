@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(towsim_hydro_tests
   hydro/waves_test.cc
+  hydro/irregular_waves_test.cc
   hydro/sections_test.cc
   hydro/tabulated_section_test.cc
   hydro/hull_mesh_test.cc

@@ -141,7 +141,7 @@ struct TowedPair {
   SimClock clock;
   ClockAction clock_action{&clock};
   ImpulseBuffer impulses;
-  hydro::RegularWave calm = hydro::RegularWave::Calm();
+  hydro::Sea calm;  // calm water
   std::unique_ptr<btRigidBody> top, bottom;
   std::unique_ptr<LumpedCableAction> cable;
 
