@@ -80,6 +80,16 @@ TriangleMesh Ellipsoid(double a, double b, double c, int around, int rings) {
   return m;
 }
 
+// Both meshes as one (b's indices shifted past a's vertices).
+TriangleMesh Merged(TriangleMesh a, const TriangleMesh& b) {
+  const int offset = static_cast<int>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) {
+    a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+  return a;
+}
+
 double StripVolume(const std::vector<Strip>& strips) {
   double v = 0.0;
   for (const Strip& s : strips) v += SectionArea(s.section) * s.length_m;
@@ -172,17 +182,28 @@ TEST(HullMesh, StationsThroughVerticesAndGapsBetweenParts) {
     EXPECT_DOUBLE_EQ(s.section.beam_m, B) << "x = " << s.x_B;
   }
   // Two unit cubes at x ∈ [0, 1] and [2, 3] in one mesh: the middle strip of three is empty.
-  TriangleMesh two = Box(1.0, 1.0, 1.0, 0.5);
-  const TriangleMesh other = Box(1.0, 1.0, 1.0, 2.5);
-  const int offset = static_cast<int>(two.vertices.size());
-  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
-  for (const auto& t : other.triangles)
-    two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  const std::vector<Strip> strips = StripsFromMesh(two, 3);
+  const std::vector<Strip> strips =
+      StripsFromMesh(Merged(Box(1.0, 1.0, 1.0, 0.5), Box(1.0, 1.0, 1.0, 2.5)), 3);
   EXPECT_NEAR(SectionArea(strips[0].section), 1.0, 1e-13);
   EXPECT_EQ(SectionArea(strips[1].section), 0.0);
   EXPECT_EQ(Immerse(strips[1].section, 10.0).area_m2, 0.0);
   EXPECT_NEAR(SectionArea(strips[2].section), 1.0, 1e-13);
+}
+
+TEST(HullMesh, TwinHullsAddTheirBreadths) {
+  // Two B × D boxes side by side at y = ±s in one mesh (a catamaran): every horizontal line
+  // through the slice crosses four sides, and the breadth is the inside length, 2B, not the
+  // span 2s + B.
+  const double B = 1.0, D = 0.5, s = 1.5;
+  const auto hull = [=](double y) {
+    return Prism({{y - B / 2, -D / 2}, {y + B / 2, -D / 2}, {y + B / 2, D / 2}, {y - B / 2, D / 2}},
+                 {0.0, 6.0});
+  };
+  for (const Strip& strip : StripsFromMesh(Merged(hull(-s), hull(s)), 3)) {
+    EXPECT_DOUBLE_EQ(strip.section.beam_m, 2 * B);
+    EXPECT_NEAR(SectionArea(strip.section), 2 * B * D, 1e-13);
+    EXPECT_NEAR(Immerse(strip.section, 0.0).waterline_beam_m, 2 * B, 1e-13);
+  }
 }
 
 TEST(HullMesh, EllipsoidVolumeAndStripsMatchTheFacetedClosedForms) {
