@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -66,6 +67,54 @@ TEST(HullMeshIo, ObjectsOfOneFileAreMerged) {
   const hydro::TriangleMesh mesh = LoadHullMesh(path);
   EXPECT_EQ(mesh.triangles.size(), 24u);
   EXPECT_NEAR(hydro::MeshVolume(mesh), 2.0, 1e-12);
+}
+
+TEST(HullMeshIo, NodeTransformsAreApplied) {
+  // The same box in COLLADA, under a node that scales it by 2 and moves it 5 m along x: eight
+  // times the volume, x ∈ [5 − 2, 5 + 2].
+  const std::string path = WriteFile("scaled_box.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="box" name="box">
+      <mesh>
+        <source id="box-positions">
+          <float_array id="box-positions-array" count="24">-1 -0.5 -0.25 1 -0.5 -0.25 1 0.5 -0.25 -1 0.5 -0.25 -1 -0.5 0.25 1 -0.5 0.25 1 0.5 0.25 -1 0.5 0.25</float_array>
+          <technique_common>
+            <accessor source="#box-positions-array" count="8" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="box-vertices"><input semantic="POSITION" source="#box-positions"/></vertices>
+        <triangles count="12">
+          <input semantic="VERTEX" source="#box-vertices" offset="0"/>
+          <p>0 3 2 0 2 1 4 5 6 4 6 7 1 2 6 1 6 5 0 4 7 0 7 3 0 1 5 0 5 4 3 7 6 3 6 2</p>
+        </triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene">
+      <node id="hull" name="hull">
+        <matrix>2 0 0 5 0 2 0 0 0 0 2 0 0 0 0 1</matrix>
+        <instance_geometry url="#box"/>
+      </node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)");
+  const hydro::TriangleMesh mesh = LoadHullMesh(path);
+  ASSERT_EQ(mesh.triangles.size(), 12u);
+  double x_lo = mesh.vertices[0].x(), x_hi = x_lo;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    x_lo = std::min(x_lo, v.x());
+    x_hi = std::max(x_hi, v.x());
+  }
+  EXPECT_DOUBLE_EQ(x_lo, 3.0);
+  EXPECT_DOUBLE_EQ(x_hi, 7.0);
+  EXPECT_NEAR(hydro::MeshVolume(mesh), 8.0, 1e-12);  // 2³ L B D, rounding only
 }
 
 TEST(HullMeshIo, MissingFileNamesThePath) {
