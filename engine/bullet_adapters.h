@@ -18,12 +18,14 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "engine/pid.h"
 #include "hydro/catenary.h"
+#include "hydro/radiation_memory.h"
 #include "hydro/strip_body.h"
 
 namespace towsim {
@@ -236,6 +238,14 @@ class HydroBodyAction : public btActionInterface {
   /// Forces of the last update (for outputs).
   const hydro::StripForces& last_forces() const { return last_; }
 
+  /// Radiates the surface-piercing strips by the Cummins memory term instead of the model's
+  /// constant b33 (give the model radiation_frequency_radps = 0): `kernels[strip_kernel[i]]` is
+  /// strip i's retardation kernel, sampled at the world's fixed step. Each update convolves the
+  /// strips' relative velocities up to the previous step (an explicit, one-step lag) and adds
+  /// this step's. Needs the Sea constructor. Throws std::invalid_argument on a size mismatch.
+  void UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
+                          const std::vector<int>& strip_kernel);
+
  private:
   btRigidBody* body_;
   const hydro::StripBody* model_;
@@ -247,6 +257,11 @@ class HydroBodyAction : public btActionInterface {
   hydro::PlanarState prev_;
   bool has_prev_ = false;
   hydro::StripForces last_;
+  // Radiation memory (UseRadiationMemory): kernels, each strip's, history and buffers.
+  std::vector<hydro::RetardationKernel> kernels_;
+  std::vector<const hydro::RetardationKernel*> strip_kernels_;
+  std::unique_ptr<hydro::RadiationMemory> memory_;
+  std::vector<double> memory_force_, relative_velocity_;
 };
 
 /// A quasi-static elastic catenary between a top point on one body and a bottom point on another.

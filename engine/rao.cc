@@ -21,20 +21,30 @@ constexpr double kDeg = 180.0 / hydro::kPi;
 }  // namespace
 
 void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* heave_rao,
-            double* pitch_rao) {
+            double* pitch_rao, std::complex<double>* heave_transfer) {
   const double rho = in.density_kgpm3, g = in.gravity_mps2, L = in.length_m, B = in.beam_m,
                T = in.draft_m;
   // Along the hull the wave's phase varies at k |cos μ| (k in head and following seas).
   const double kx = k * std::abs(in.cos_heading);
   const double sigma = 0.5 * kx * L, smith = std::exp(-k * T);
   // Per unit wave amplitude: pressure and damping excitation per length, integrated over x.
-  const std::complex<double> per_length(rho * g * B, omega * in.b33_per_length_Nspm2);
+  const std::complex<double> per_length(
+      rho * g * B - omega * omega * in.relative_added_mass_per_length_kgpm,
+      omega * in.b33_per_length_Nspm2);
   const std::complex<double> f3 =
       per_length * L * smith * (sigma > 0 ? std::sin(sigma) / sigma : 1.0);
   // (sin σ − σ cos σ)/k_x² → σ³/(3 k_x²) → 0 in beam seas.
-  const std::complex<double> f5 =
+  std::complex<double> f5 =
       kx > 0 ? per_length * 2.0 * smith * (std::sin(sigma) - sigma * std::cos(sigma)) / (kx * kx)
              : std::complex<double>(0.0, 0.0);
+  // The horizontal Froude–Krylov force −∂p/∂x = ρ g ζa k_x e^{kz} sin θ on the wetted depth, about
+  // the CG at z_G = KG − T: its moment ρ g B k_x I L sin σ/σ, in phase with the vertical one, with
+  // I = ∫_{−T}^0 (z − z_G) e^{kz} dz. In long waves the two give ρ g V (BM_L + KB − KG) k ζa:
+  // the body follows the slope.
+  const double z_g = in.kg_m - T;
+  const double depth_moment =
+      -1.0 / (k * k) + smith * (T / k + 1.0 / (k * k)) - z_g * (1.0 - smith) / k;
+  f5 += rho * g * B * kx * depth_moment * L * (sigma > 0 ? std::sin(sigma) / sigma : 1.0);
   const double volume = L * B * T;
   const double gm_l = L * L / (12.0 * T) + 0.5 * T - in.kg_m;
   const double c33 = rho * g * B * L, c55 = rho * g * volume * gm_l;
@@ -42,8 +52,32 @@ void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* he
   const double i55 = in.mass_kg * in.gyradius_m * in.gyradius_m;
   const std::complex<double> z3(c33 - (in.mass_kg + in.a33_kg) * we * we, we * b33);
   const std::complex<double> z5(c55 - (i55 + in.a55_kgm2) * we * we, we * b55);
+  if (heave_transfer) *heave_transfer = f3 / z3;
   *heave_rao = std::abs(f3 / z3);
   *pitch_rao = std::abs(f5 / z5) / k;  // per unit wave slope k ζa
+}
+
+BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
+  // The box at its calm-water draft, with the strip model's own added mass and damping.
+  const hydro::StripBody model = hydro::StripBody::Create(s.ship.hull);
+  const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
+  const double draft = s.ship.mass_kg / (rho * s.ship.hull.length_m * s.ship.hull.beam_m);
+  hydro::PlanarState eq;
+  eq.position_W = {0.0, model.FloatingHeave(s.ship.mass_kg, rho)};
+  const hydro::AddedMass am = model.AddedMassAt(eq, rho);
+  const double keel_B = s.ship.hull.hull_center_B.y() - 0.5 * s.ship.hull.height_m;
+  return {s.ship.hull.length_m,
+          s.ship.hull.beam_m,
+          draft,
+          -keel_B,
+          s.ship.mass_kg,
+          s.ship.pitch_gyradius_m,
+          am.a33_kg,
+          am.a55_kgm2,
+          hydro::HeaveRadiationDampingPerLength(s.ship.hull.beam_m, draft, omega_e_radps, rho, g),
+          rho,
+          g,
+          std::cos(s.waves.heading_rad)};
 }
 
 std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<double>& periods_s,
@@ -100,27 +134,7 @@ std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<doubl
     p.pitch_rao = p.pitch_amplitude_deg / (k * za * kDeg);
     p.heave_rao_closed_form = p.pitch_rao_closed_form = kNaN;
     if (ship && s.ship.hull.shape == hydro::HullShape::kBox) {
-      // The box at its calm-water draft, with the strip model's own added mass and damping.
-      const hydro::StripBody model = hydro::StripBody::Create(s.ship.hull);
-      const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
-      const double draft = s.ship.mass_kg / (rho * s.ship.hull.length_m * s.ship.hull.beam_m);
-      hydro::PlanarState eq;
-      eq.position_W = {0.0, model.FloatingHeave(s.ship.mass_kg, rho)};
-      const hydro::AddedMass am = model.AddedMassAt(eq, rho);
-      const double keel_B = s.ship.hull.hull_center_B.y() - 0.5 * s.ship.hull.height_m;
-      const BoxRaoInput in{
-          s.ship.hull.length_m,
-          s.ship.hull.beam_m,
-          draft,
-          -keel_B,
-          s.ship.mass_kg,
-          s.ship.pitch_gyradius_m,
-          am.a33_kg,
-          am.a55_kgm2,
-          hydro::HeaveRadiationDampingPerLength(s.ship.hull.beam_m, draft, we, rho, g),
-          rho,
-          g,
-          std::cos(s.waves.heading_rad)};
+      const BoxRaoInput in = ShipBoxRaoInput(s, we);
       BoxRao(in, k, w.frequency_radps(), we, &p.heave_rao_closed_form, &p.pitch_rao_closed_form);
     }
     out.push_back(p);

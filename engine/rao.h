@@ -3,6 +3,7 @@
 // amplitudes of a body are measured. For a box hull the linear closed form is given beside it.
 #pragma once
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,11 @@ struct RaoPoint {
 
 /// The linear uncoupled heave and pitch RAOs of a box barge (length L, beam B, draft T, its
 /// CG `kg_m` above the keel, pitch gyradius r) at speed U in waves of heading μ, in the strip
-/// theory of relative motion that the time-domain model uses (its damping acts on the velocity relative
-/// to the water, so the water's own motion excites through b33 too):
+/// theory of relative motion that the time-domain model uses (its damping acts on the velocity
+/// relative to the water, so the water's own motion excites through b33 too):
 ///   F3 = (ρ g B + i ω b33) L ζa e^{−kT} sin σ / σ,
 ///   F5 = (ρ g B + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k_x²,  σ = k_x L/2, k_x = k |cos μ|
+///        + ρ g B k_x ζa L (sin σ/σ) ∫_{−T}^0 (z − z_G) e^{kz} dz  (horizontal Froude–Krylov)
 ///   (Froude–Krylov and the damping part of diffraction, Smith-corrected), C33 = ρ g B L,
 ///   C55 = ρ g V GM_L, GM_L = L²/(12 T) + T/2 − KG; responses
 ///   |F / (C − (M + A) ω_e² + i ω_e B)| at ω_e = |ω − kU cos μ| (ω + kU in head seas),
@@ -42,9 +44,20 @@ struct BoxRaoInput {
   double a33_kg, a55_kgm2, b33_per_length_Nspm2;
   double density_kgpm3, gravity_mps2;
   double cos_heading = -1.0;  ///< cos μ of the wave heading (−1: head seas)
+  /// Added mass per length that acts on the motion relative to the water, so that the water's
+  /// acceleration excites through it too: 0 for the constant-b33 model (its A∞ acts on the
+  /// body's acceleration only), A(ω) − A∞ for the memory term, which convolves the relative
+  /// velocity. Adds −ω² ΔA to the per-length excitation (ρ g B + i ω b33).
+  double relative_added_mass_per_length_kgpm = 0.0;
 };
+/// `heave_transfer`, if given, receives the complex heave per unit wave amplitude, F3/Z3: the
+/// heave is Re{F3/Z3 · ζa e^{i(ω_e t + φ)}} for the elevation ζa cos(ω_e t + φ) at the CG.
 void BoxRao(const BoxRaoInput& in, double k_radpm, double omega_radps, double omega_e_radps,
-            double* heave_rao, double* pitch_rao);
+            double* heave_rao, double* pitch_rao, std::complex<double>* heave_transfer = nullptr);
+
+/// The BoxRaoInput of the scene's box ship at its calm-water draft: the strip model's own added
+/// mass (A33, A55) and b33 at ω_e. Throws std::invalid_argument if the hull cannot float.
+BoxRaoInput ShipBoxRaoInput(const SceneDef& scene, double omega_e_radps);
 
 /// RAO points of `scene`'s `body` at each wave period. Throws std::invalid_argument for an
 /// unknown body or a period <= 0.

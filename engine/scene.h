@@ -57,7 +57,7 @@ struct WavesDef {
 };
 
 /// Radiation frequency choice for surface-piercing strips.
-enum class RadiationFrequency { kEncounter, kFixed };
+enum class RadiationFrequency { kEncounter, kFixed, kMemory };
 
 /// The towing ship: free in heave and pitch, moving at a constant speed toward +x.
 struct ShipDef {

@@ -31,9 +31,13 @@ void Describe(V& v, hydro::LiftingSurfaceDef& d) {
 
 template <class V>
 void Describe(V& v, hydro::StripBodyDef& d) {
-  v.Choice("shape", d.shape, "hull form of the strips",
+  v.Choice("shape", d.shape, "hull form of the strips: box, ellipsoid, or mesh (from `mesh`)",
            {std::pair{"box", hydro::HullShape::kBox},
-            std::pair{"ellipsoid", hydro::HullShape::kEllipsoid}});
+            std::pair{"ellipsoid", hydro::HullShape::kEllipsoid},
+            std::pair{"mesh", hydro::HullShape::kMesh}});
+  v.Text("mesh", d.mesh_path,
+         "shape mesh: closed triangle mesh of the hull in the body frame, metres (OBJ, STL, PLY, "
+         "... via assimp); relative to the scene file; length, beam, height, center unused");
   v.Number("length", d.length_m, "m", "hull length along the body x axis", Check::kPositive);
   v.Number("beam", d.beam_m, "m", "largest beam", Check::kPositive);
   v.Number("height", d.height_m, "m", "largest section height", Check::kPositive);
@@ -118,12 +122,13 @@ void Describe(V& v, ShipDef& d) {
   v.Number("pitch_gyradius", d.pitch_gyradius_m, "m", "pitch radius of gyration about the CG",
            Check::kPositive);
   v.Section("hull", d.hull, "strip model of the hull; body origin at the CG");
-  v.Choice(
-      "radiation_frequency", d.radiation_frequency,
-      "frequency of the radiation damping: encounter (of the regular wave; the spectral peak's in "
-      "irregular seas) or fixed",
-      {std::pair{"encounter", RadiationFrequency::kEncounter},
-       std::pair{"fixed", RadiationFrequency::kFixed}});
+  v.Choice("radiation_frequency", d.radiation_frequency,
+           "radiation damping of the hull: encounter (b33 at the regular wave's encounter "
+           "frequency; in irregular seas, which have no one frequency, memory), fixed, or memory "
+           "(Cummins convolution of b33(omega))",
+           {std::pair{"encounter", RadiationFrequency::kEncounter},
+            std::pair{"fixed", RadiationFrequency::kFixed},
+            std::pair{"memory", RadiationFrequency::kMemory}});
   v.Number("radiation_frequency_fixed", d.radiation_frequency_radps, "rad/s",
            "radiation frequency when radiation_frequency is fixed", Check::kNonNegative);
   v.Point("towpoint", d.towpoint_B, "m", "towing point P_s [x, z] in the ship's body frame");

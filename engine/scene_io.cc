@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -464,6 +465,17 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
     }
   }
   const VehicleDef& v = scene.vehicle;
+  for (auto [key, hull] :
+       {std::pair{"ship.hull", &scene.ship.hull}, std::pair{"vehicle.hull", &scene.vehicle.hull}}) {
+    if (hull->shape == hydro::HullShape::kMesh && hull->mesh_path.empty()) {
+      fail((std::string(key) + ".shape").c_str(),
+           "mesh needs " + std::string(key) + ".mesh, the hull's mesh file");
+    }
+  }
+  if (v.match_displacement && v.hull.shape == hydro::HullShape::kMesh) {
+    fail("vehicle.hull.shape",
+         "mesh needs vehicle.match_displacement: false (the file fixes the hull's volume)");
+  }
   if (v.mass_in_air_kg <= v.weight.mass_kg) {
     fail("vehicle.mass_in_air", "must exceed vehicle.weight.mass");
   }
@@ -518,7 +530,20 @@ SceneDef LoadSceneFile(const std::string& path, const std::vector<Override>& ove
   if (!in) throw SceneError(path + ": cannot open scene file");
   std::stringstream buf;
   buf << in.rdbuf();
-  return LoadSceneFromString(buf.str(), path, overrides);
+  SceneDef scene = LoadSceneFromString(buf.str(), path, overrides);
+  // Mesh files named in the scene file are relative to it; those given by --set to the working
+  // directory. Both are made absolute, so the scene as written (scene.yaml) finds them too.
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  for (auto [key, hull] : {std::pair{"ship.hull.mesh", &scene.ship.hull},
+                           std::pair{"vehicle.hull.mesh", &scene.vehicle.hull}}) {
+    if (hull->mesh_path.empty()) continue;
+    bool overridden = false;
+    for (const Override& o : overrides) overridden = overridden || o.path == key;
+    std::filesystem::path p(hull->mesh_path);
+    if (p.is_relative() && !overridden) p = dir / p;
+    hull->mesh_path = std::filesystem::absolute(p).lexically_normal().string();
+  }
+  return scene;
 }
 
 std::string SceneToYaml(const SceneDef& scene) {

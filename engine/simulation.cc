@@ -6,10 +6,16 @@
 #include <cstdint>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "engine/bullet_adapters.h"
+#include "engine/hull_mesh_io.h"
 #include "engine/lumped_cable_action.h"
 #include "hydro/catenary.h"
+#include "hydro/hull_mesh.h"
+#include "hydro/radiation_memory.h"
+#include "hydro/sections.h"
 #include "hydro/waves.h"
 
 namespace towsim {
@@ -35,6 +41,21 @@ std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setDamping(0, 0);
   return body;
+}
+
+// A mesh hull's strips, cut from its file (hull.shape: mesh); other hulls unchanged. `key` is
+// the hull's scene key for messages.
+hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key) {
+  if (def.shape != hydro::HullShape::kMesh) return def;
+  if (def.mesh_path.empty()) {
+    throw std::invalid_argument(key + ".mesh: hull.shape mesh needs the hull's mesh file");
+  }
+  try {
+    def.mesh_strips = hydro::StripsFromMesh(LoadHullMesh(def.mesh_path), def.strips);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(key + ".mesh: " + e.what());
+  }
+  return def;
 }
 
 }  // namespace
@@ -198,8 +219,9 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   m.encounter = EncounterFrequencyOf(scene);
 
   // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave
-  // frequency in calm water, or fixed).
-  hydro::StripBodyDef ship_def = scene.ship.hull;
+  // frequency in calm water, or fixed), or the memory term instead (asked for, or in irregular
+  // seas, where there is no one encounter frequency).
+  hydro::StripBodyDef ship_def = WithMeshStrips(scene.ship.hull, "ship.hull");
   m.ship_model = std::make_unique<hydro::StripBody>(hydro::StripBody::Create(ship_def));
   try {
     m.ship_eq_z = m.ship_model->FloatingHeave(scene.ship.mass_kg, rho);
@@ -210,7 +232,13 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   hydro::PlanarState ship0;
   ship0.position_W = {0.0, m.ship_eq_z};
   const hydro::AddedMass ship_am = m.ship_model->AddedMassAt(ship0, rho);
-  if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
+  const bool ship_memory =
+      ship_def.radiation_damping &&
+      (scene.ship.radiation_frequency == RadiationFrequency::kMemory ||
+       (scene.ship.radiation_frequency == RadiationFrequency::kEncounter && IsIrregular(scene)));
+  if (ship_memory) {
+    ship_def.radiation_frequency_radps = 0.0;  // no constant b33: the memory term radiates
+  } else if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
     ship_def.radiation_frequency_radps = scene.ship.radiation_frequency_radps;
   } else if (m.encounter > 0.0) {
     ship_def.radiation_frequency_radps = m.encounter;
@@ -223,8 +251,13 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
 
   // Vehicle hull, scaled to its displacement if asked.
   const VehicleDef& vd = scene.vehicle;
-  hydro::StripBodyDef veh_def = vd.hull;
+  hydro::StripBodyDef veh_def = WithMeshStrips(vd.hull, "vehicle.hull");
   const double target_volume = (vd.mass_in_air_kg - vd.mass_in_water_kg) / rho;
+  if (vd.match_displacement && veh_def.shape == hydro::HullShape::kMesh) {
+    throw std::invalid_argument(
+        "vehicle.match_displacement: scales a parametric hull's beam and height; set it false "
+        "for a mesh hull (vehicle.hull.shape: mesh), whose file fixes its volume");
+  }
   if (vd.match_displacement) {
     const double v0 = hydro::StripBody::Create(veh_def).Volume();
     const double f = std::sqrt(target_volume / v0);
@@ -318,6 +351,28 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
       std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g, &m.impulses);
   m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), m.ship_model.get(), &m.waves,
                                                    &m.clock, ship_split, &m.impulses);
+  if (ship_memory) {
+    // One retardation kernel per distinct calm-water section (waterline beam, draft) of the
+    // level ship at its equilibrium; a box has one.
+    hydro::RetardationKernelSettings ks;
+    ks.time_step_s = scene.simulation.dt_s;
+    std::vector<hydro::RetardationKernel> kernels;
+    std::vector<std::pair<double, double>> sections;
+    std::vector<int> strip_kernel;
+    for (const hydro::Strip& s : m.ship_model->strips()) {
+      const hydro::ImmersedSection im = hydro::Immerse(s.section, -(m.ship_eq_z + s.center_z_B));
+      const std::pair<double, double> key{im.waterline_beam_m, im.draft_m};
+      size_t k = 0;
+      while (k < sections.size() && sections[k] != key) ++k;
+      if (k == sections.size()) {
+        sections.push_back(key);
+        kernels.push_back(
+            hydro::RetardationKernel::ForStripSection(key.first, key.second, rho, g, ks));
+      }
+      strip_kernel.push_back(static_cast<int>(k));
+    }
+    m.ship_hydro->UseRadiationMemory(std::move(kernels), strip_kernel);
+  }
   m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),
                                                       &m.waves, &m.clock, veh_split, &m.impulses);
   btActionInterface* cable_action = nullptr;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace towsim::hydro {
@@ -22,7 +23,32 @@ double PlateAddedMass(double area, double span, double rho) {
   return rho * kPi * chord * chord * span / 4.0 * aspect / std::sqrt(1.0 + aspect * aspect);
 }
 
-StripBody StripBody::Create(const StripBodyDef& d) {
+StripBody StripBody::Create(const StripBodyDef& def) {
+  StripBodyDef d = def;
+  if (d.shape == HullShape::kMesh) {
+    // The hull's dimensions from its strips: length, largest beam and height, and the centre of
+    // their x extent and z extent (axial drag acts there; FloatingHeave searches around it).
+    Require(!d.mesh_strips.empty(), "hull.mesh: the mesh hull has no strips");
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double x0 = kInf, x1 = -kInf, z0 = kInf, z1 = -kInf;
+    d.beam_m = d.height_m = 0.0;
+    for (const Strip& s : d.mesh_strips) {
+      Require(Finite(s.x_B) && Finite(s.length_m) && s.length_m > 0.0 && Finite(s.center_z_B),
+              "hull.mesh: bad strip");
+      x0 = std::min(x0, s.x_B - 0.5 * s.length_m);
+      x1 = std::max(x1, s.x_B + 0.5 * s.length_m);
+      if (s.section.height_m > 0.0) {
+        z0 = std::min(z0, s.center_z_B - 0.5 * s.section.height_m);
+        z1 = std::max(z1, s.center_z_B + 0.5 * s.section.height_m);
+      }
+      d.beam_m = std::max(d.beam_m, s.section.beam_m);
+      d.height_m = std::max(d.height_m, s.section.height_m);
+    }
+    Require(z1 > z0, "hull.mesh: the mesh hull has no volume");
+    d.length_m = x1 - x0;
+    d.hull_center_B = {0.5 * (x0 + x1), 0.5 * (z0 + z1)};
+    d.strips = static_cast<int>(d.mesh_strips.size());
+  }
   Require(Finite(d.length_m) && d.length_m > 0.0, "hull.length must be > 0");
   Require(Finite(d.beam_m) && d.beam_m > 0.0, "hull.beam must be > 0");
   Require(Finite(d.height_m) && d.height_m > 0.0, "hull.height must be > 0");
@@ -55,7 +81,8 @@ StripBody StripBody::Create(const StripBodyDef& d) {
   // Equal-length strips; each takes the section at its mid-station.
   const double dx = d.length_m / d.strips;
   b.strips_.reserve(d.strips);
-  for (int i = 0; i < d.strips; ++i) {
+  if (d.shape == HullShape::kMesh) b.strips_ = d.mesh_strips;
+  for (int i = 0; i < d.strips && d.shape != HullShape::kMesh; ++i) {
     const double xi = -0.5 * d.length_m + (i + 0.5) * dx;  // relative to the hull centre
     Strip s;
     s.x_B = d.hull_center_B.x() + xi;
@@ -87,7 +114,8 @@ StripBody StripBody::Create(const StripBodyDef& d) {
 }
 
 template <class Wave>
-StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) const {
+StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
+                                StripRadiationIO* radiation) const {
   StripForces out;
   const double rho = w.density_kgpm3();
   const double g = w.gravity_mps2();
@@ -104,7 +132,12 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) 
   const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
                                           def_.radiation_frequency_radps, rho, g);
   double volume = 0.0;
-  for (const Strip& s : strips_) {
+  const bool memory = radiation && !radiation->force_per_length.empty();
+  if (radiation) {
+    for (double& v : radiation->relative_velocity) v = 0.0;
+  }
+  for (size_t i = 0; i < strips_.size(); ++i) {
+    const Strip& s = strips_[i];
     // Where the strip is and how deep its section sits below the local incident surface. The
     // wave's phase on the strip's vertical is computed once for all its queries.
     const Eigen::Vector2d r_W = to_world(s.x_B, s.center_z_B);
@@ -113,8 +146,13 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) 
     const ImmersedSection im = Immerse(s.section, column.eta_m - p.y());
     if (im.area_m2 <= 0.0) continue;
     volume += im.area_m2 * s.length_m;
+    // The pressures are taken on the strip's world vertical (c), but the force acts at the
+    // immersed centroid as it sits in the tilted section (r_c): that arm puts the centre of
+    // buoyancy at its height KB, so pitch restores with ρ g V GM_L (GM_L = KB + BM_L − KG).
+    // On the vertical through p the restoring would use the section centre's height instead
+    // (6 % too stiff for a 10 × 4 × 2 m barge; tests/engine/seakeeping_verification_test.cc).
     const Eigen::Vector2d c(p.x(), p.y() + im.centroid_zeta_m);  // immersed centroid, world
-    const Eigen::Vector2d r_c = c - st.position_W;
+    const Eigen::Vector2d r_c = to_world(s.x_B, s.center_z_B + im.centroid_zeta_m);
     const typename Wave::Point at_c = w.PointAt(column, c.y());
 
     // Hydrostatic + Froude–Krylov: −∫∫∇p dA over the immersed area. Vertical part exact for
@@ -147,6 +185,10 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) 
         const double a33 = rho * s.submerged_added_mass_per_density_m2;
         f_n += a33 * w.Acceleration(at_c).dot(n_W);
       }
+    } else if (radiation) {
+      // The memory model's force, and this step's velocity for its history.
+      radiation->relative_velocity[i] = w_rel;
+      if (memory) f_n -= radiation->force_per_length[i];
     } else if (radiating) {
       // Radiation damping on the velocity relative to the incident flow.
       const double b33 =
@@ -193,11 +235,17 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t) 
 }
 
 StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {
-  return ForcesIn(st, w, t);
+  return ForcesIn(st, w, t, nullptr);
 }
 
 StripForces StripBody::Forces(const PlanarState& st, const IrregularWave& w, double t) const {
-  return ForcesIn(st, w, t);
+  return ForcesIn(st, w, t, nullptr);
+}
+
+StripForces StripBody::Forces(const PlanarState& st, const Sea& sea, double t,
+                              StripRadiationIO* radiation) const {
+  return sea.is_irregular() ? ForcesIn(st, sea.irregular(), t, radiation)
+                            : ForcesIn(st, sea.regular(), t, radiation);
 }
 
 AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {

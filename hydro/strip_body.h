@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,21 @@
 
 namespace towsim::hydro {
 
-/// Parametric hull: a box (rectangular sections, constant beam and height) or an ellipsoid
-/// (elliptic sections whose semi-axes follow x²/a² + y²/b² + z²/c² = 1).
-enum class HullShape { kBox, kEllipsoid };
+/// Hull form: a box (rectangular sections, constant beam and height), an ellipsoid (elliptic
+/// sections whose semi-axes follow x²/a² + y²/b² + z²/c² = 1), or strips cut from a closed mesh
+/// (StripsFromMesh in hydro/hull_mesh.h; tabulated sections).
+enum class HullShape { kBox, kEllipsoid, kMesh };
+
+/// One strip: station x_B of its centre, length, section and the section centre's z_B.
+struct Strip {
+  double x_B = 0.0;
+  double length_m = 0.0;
+  double center_z_B = 0.0;
+  Section section;
+  /// Heave added mass per length per unit fluid density when fully submerged [m²]
+  /// (a33 = ρ · this); computed once at Create() for the diffraction term.
+  double submerged_added_mass_per_density_m2 = 0.0;
+};
 
 /// Everything a strip body is made of. Immutable once built.
 struct StripBodyDef {
@@ -39,17 +52,12 @@ struct StripBodyDef {
   bool diffraction_inertia = true;          ///< a33 · fluid acceleration on submerged strips
   std::vector<LiftingSurfaceDef> surfaces;  ///< wings and fins
   double surface_added_mass_factor = 1.0;   ///< scales the plates' normal added mass
-};
-
-/// One strip: station x_B of its centre, length, section and the section centre's z_B.
-struct Strip {
-  double x_B = 0.0;
-  double length_m = 0.0;
-  double center_z_B = 0.0;
-  Section section;
-  /// Heave added mass per length per unit fluid density when fully submerged [m²]
-  /// (a33 = ρ · this); computed once at Create() for the diffraction term.
-  double submerged_added_mass_per_density_m2 = 0.0;
+  /// kMesh: the hull's mesh file (body frame, metres). The hydro layer reads no files: whoever
+  /// builds the body loads it into mesh_strips (the engine does, with LoadHullMesh).
+  std::string mesh_path;
+  /// kMesh: the strips, from StripsFromMesh. Create() takes length, beam, height and the hull
+  /// centre from them and ignores the parametric fields.
+  std::vector<Strip> mesh_strips;
 };
 
 /// Rigid-body added-mass terms about the body origin in B (surge, heave, pitch, nose-up sign).
@@ -69,6 +77,16 @@ struct StripForces {
   double immersed_volume_m3 = 0.0;
 };
 
+/// The radiation of surface-piercing strips by a memory model (Cummins, hydro/radiation_memory.h)
+/// instead of a constant b33: the caller supplies each strip's radiation force per length μ_i
+/// from the history of its velocities (the force on the strip is −μ_i along z_B), and receives
+/// each strip's normal velocity relative to the water, w_rel,i (0 for strips that are dry or
+/// fully submerged), to add to that history. Both spans have one entry per strip.
+struct StripRadiationIO {
+  std::span<const double> force_per_length;  ///< μ_i [N/m]; empty: no memory force
+  std::span<double> relative_velocity;       ///< out: w_rel,i [m/s]
+};
+
 /// A validated strip body. Build with Create(); evaluate with Forces() (no allocation).
 class StripBody {
  public:
@@ -86,10 +104,9 @@ class StripBody {
   StripForces Forces(const PlanarState& s, const RegularWave& w, double t_s) const;
   /// The same in an irregular sea.
   StripForces Forces(const PlanarState& s, const IrregularWave& w, double t_s) const;
-  /// The same in whichever sea `sea` holds.
-  StripForces Forces(const PlanarState& s, const Sea& sea, double t_s) const {
-    return sea.is_irregular() ? Forces(s, sea.irregular(), t_s) : Forces(s, sea.regular(), t_s);
-  }
+  /// The same in whichever sea `sea` holds; with `radiation`, the memory model's exchange.
+  StripForces Forces(const PlanarState& s, const Sea& sea, double t_s,
+                     StripRadiationIO* radiation = nullptr) const;
 
   /// Added mass at a pose in calm water: strips use the waterline that pose gives them;
   /// lifting surfaces add their plates' normal added mass when their centre is submerged.
@@ -102,7 +119,8 @@ class StripBody {
  private:
   // The kernel, for either wave field type (both instantiated in strip_body.cc).
   template <class Wave>
-  StripForces ForcesIn(const PlanarState& s, const Wave& w, double t_s) const;
+  StripForces ForcesIn(const PlanarState& s, const Wave& w, double t_s,
+                       StripRadiationIO* radiation) const;
 
   StripBodyDef def_;
   std::vector<Strip> strips_;

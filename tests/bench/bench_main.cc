@@ -287,6 +287,48 @@ void BM_ReferenceScenarioStepsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceScenarioStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// Irregular seas (issue 4): the ship's strips in a JONSWAP sea of N components, and the whole
+// scenario in the default 64-component sea (the memory term radiates there) and with the
+// memory term alone in the regular wave.
+void BM_ShipStripForcesJonswapVsComponents(benchmark::State& state) {
+  const Hulls h;
+  towsim::SceneDef s = h.scene;
+  s.waves.type = towsim::WaveType::kJonswap;
+  s.waves.spectrum_components = static_cast<int>(state.range(0));
+  const hydro::Sea sea = towsim::SeaOf(s);
+  const hydro::StripBody body = h.Ship(h.scene.ship.hull.strips);
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(body.Forces(h.ship_state, sea, t));
+    t += 0.01;
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ShipStripForcesJonswapVsComponents)->RangeMultiplier(2)->Range(8, 256)->Complexity();
+
+void RunSteps(benchmark::State& state, const towsim::SceneDef& scene) {
+  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  for (auto _ : state) {
+    towsim::Simulation sim(scene);
+    for (long i = 0; i < steps; ++i) sim.Step();
+    benchmark::DoNotOptimize(sim.CurrentSample());
+  }
+}
+
+void BM_ReferenceScenarioJonswapStepsOnly(benchmark::State& state) {
+  towsim::SceneDef scene = ReferenceScene();
+  scene.waves.type = towsim::WaveType::kJonswap;
+  RunSteps(state, scene);
+}
+BENCHMARK(BM_ReferenceScenarioJonswapStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_ReferenceScenarioMemoryStepsOnly(benchmark::State& state) {
+  towsim::SceneDef scene = ReferenceScene();
+  scene.ship.radiation_frequency = towsim::RadiationFrequency::kMemory;
+  RunSteps(state, scene);
+}
+BENCHMARK(BM_ReferenceScenarioMemoryStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();

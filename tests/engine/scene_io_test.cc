@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace towsim {
@@ -46,7 +48,7 @@ TEST(SceneIo, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(ErrorOf("waves:\n  height: abc\n"),
             "t.yaml:2:11: waves.height: must be a number, got 'abc'");
   EXPECT_EQ(ErrorOf("ship:\n  hull: {shape: sphere}\n"),
-            "t.yaml:2:17: ship.hull.shape: must be one of box, ellipsoid, got 'sphere'");
+            "t.yaml:2:17: ship.hull.shape: must be one of box, ellipsoid, mesh, got 'sphere'");
   EXPECT_EQ(ErrorOf("controller:\n  schedule: [{t: 5, z: 1}, {t: 2, z: 1}]\n"),
             "t.yaml:2:13: controller.schedule: times must increase");
   EXPECT_EQ(ErrorOf("simulation: {dt: 0.01, output_interval: 0.015}\n"),
@@ -127,6 +129,50 @@ TEST(SceneIo, KeyReferenceListsEveryKey) {
                           "controller.kd", "controller.period", "controller.schedule"}) {
     EXPECT_NE(md.find(std::string("`") + key + "`"), std::string::npos) << key;
   }
+}
+
+TEST(SceneIo, WaveTypesAndTheirErrors) {
+  const SceneDef s = LoadSceneFromString(
+      "waves: {type: jonswap, hs: 1.2, tp: 6, gamma: 2, seed: 7, heading_deg: 150,\n"
+      "        components: [{height: 0.2, period: 9, heading_deg: 0}]}\n",
+      "t.yaml");
+  EXPECT_EQ(s.waves.type, WaveType::kJonswap);
+  EXPECT_DOUBLE_EQ(s.waves.hs_m, 1.2);
+  EXPECT_EQ(s.waves.seed, 7);
+  EXPECT_NEAR(s.waves.heading_rad, 150 * M_PI / 180, 1e-15);
+  ASSERT_EQ(s.waves.components.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.waves.components[0].period_s, 9.0);
+  EXPECT_EQ(ErrorOf("waves:\n  type: swell\n"),
+            "t.yaml:2:9: waves.type: must be one of regular, jonswap, pm, none, got 'swell'");
+  EXPECT_EQ(ErrorOf("waves:\n  type: jonswap\n  gamma: 30\n"),
+            "t.yaml:3:10: waves.gamma: must be in [1, 20]");
+  EXPECT_EQ(ErrorOf("waves:\n  components: [{height: 0.1}]\n"),
+            "t.yaml:2:16: waves.components[0].period: missing; must be given (> 0)");
+  EXPECT_EQ(ErrorOf("", {ParseOverride("waves.hs=-1")}), "--set waves.hs: must be > 0, got -1");
+}
+
+TEST(SceneIo, MeshHullsNeedTheirFileAndNoDisplacementScaling) {
+  EXPECT_EQ(ErrorOf("ship:\n  hull: {shape: mesh}\n"),
+            "t.yaml:2:17: ship.hull.shape: mesh needs ship.hull.mesh, the hull's mesh file");
+  EXPECT_EQ(ErrorOf("vehicle:\n  hull: {shape: mesh, mesh: v.obj}\n"),
+            "t.yaml:2:17: vehicle.hull.shape: mesh needs vehicle.match_displacement: false (the "
+            "file fixes the hull's volume)");
+}
+
+TEST(SceneIo, MeshPathsAreRelativeToTheSceneFile) {
+  // Named in the file: relative to the file's folder; by --set: to the working directory. Both
+  // end absolute, so the scene as written finds the mesh from anywhere.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "towsim_mesh_path";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "s.yaml").string();
+  std::ofstream(file) << "ship:\n  hull: {shape: mesh, mesh: hulls/a.obj}\n";
+  const SceneDef s = LoadSceneFile(file);
+  EXPECT_EQ(s.ship.hull.mesh_path, (dir / "hulls/a.obj").lexically_normal().string());
+  const SceneDef t = LoadSceneFile(file, {ParseOverride("ship.hull.mesh=b.obj")});
+  EXPECT_EQ(t.ship.hull.mesh_path,
+            (std::filesystem::current_path() / "b.obj").lexically_normal().string());
+  EXPECT_EQ(LoadSceneFromString(SceneToYaml(s), "w.yaml").ship.hull.mesh_path,
+            s.ship.hull.mesh_path);
 }
 
 }  // namespace

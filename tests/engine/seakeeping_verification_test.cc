@@ -1,7 +1,7 @@
 // Seakeeping verification (issue 4): a free box barge integrated through Bullet by the engine
 // adapters, against closed forms and independently computed answers — the heave natural
 // period, the heave decay's damping, the floating equilibrium from any start, and the long-wave
-// heave limit.
+// heave and pitch limits.
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
@@ -289,13 +289,7 @@ TEST(SeakeepingVerification, TrimmedBargeSettlesToOneArchimedesEquilibriumFromAn
   // The CG 0.5 m forward of the hull's centre: the barge trims by the head. Started from four
   // poses (30 cm high, 30 cm deep, 6° nose up, 9° nose down), heave and pitch free, damped by
   // radiation (at ω_n) and cross-flow drag (C_D = 1), it must settle to one equilibrium, with
-  // Archimedes' volume and the rigid box's draft. Its trim is not compared with the rigid
-  // box's: the strips' vertical sections put each strip's buoyancy on the station's vertical,
-  // not at the tilted section's centroid, so their pitch stiffness is ρ g V BM_L (1 − 1/N²)
-  // where the rigid box's is ρ g V GM_L, GM_L = BM_L + KB − KG = BM_L − 0.5 m (the strips are
-  // 6.1% stiffer): they settle at −3.45° where RigidBoxEquilibrium gives −3.64°. (The N
-  // midpoint strips alone would cost 1/N² = 0.25% of the trim: they integrate the trapezoid's
-  // linear depth exactly, its first moment, quadratic, to a factor 1 − 1/N².)
+  // Archimedes' volume and the rigid box's draft and trim.
   const double x_hull = -0.5;
   hydro::StripBodyDef def = Barge();
   def.hull_center_B = {x_hull, 0.0};
@@ -334,12 +328,33 @@ TEST(SeakeepingVerification, TrimmedBargeSettlesToOneArchimedesEquilibriumFromAn
     EXPECT_NEAR(s.position_W.y(), settled.front().position_W.y(), 1e-6);
     EXPECT_NEAR(s.pitch_rad, settled.front().pitch_rad, 1e-6);
   }
+  // Trim. The hull's centre is on the waterline, so the immersed depth (from the keel, normal
+  // to the hull) at ξ = x_B − x_hull is d = T − s ξ, its centroid (d − D)/2 from the CG's
+  // height, and the vertical buoyancy ∝ d at that centroid has no moment about the CG when
+  // cos θ (x_hull − s BM_L) + sin θ ((KG − KB) − s² BM_L/2) = 0, KG − KB = T/2, which for the
+  // two geometries reads:
+  //   rigid box: s = tan θ, exact integrals:  tan θ (BM_L (1 + tan²θ/2) − T/2) = x_hull;
+  //   strips:    s = sin θ (depth on the world vertical), midpoint sum Σξ² = L³/12 (1 − 1/N²),
+  //              cos θ + sin²θ/2 = 1 + O(θ⁴):  tan θ (BM_L (1 − 1/N²) − T/2) = x_hull.
+  // So the strips trim further, by δ_N = BM_L/(N² GM_L) = 2.660e-3 (discretisation) plus
+  // δ_θ = BM_L tan²θ/(2 GM_L) = 2.158e-3 (the rigid hull's finite-angle stiffening), with
+  // GM_L = BM_L + KB − KG = 7.833 m: measured rigid −3.6444°, strips −3.6619°,
+  // θ_strips/θ_rigid − 1 = 4.819e-3 against δ_N + δ_θ = 4.817e-3. Tolerance 5e-5 on that ratio:
+  // what the first-order sum leaves out — GM_L instead of the strips' own GM_L − BM_L/N² (0.27%
+  // of δ, 1.3e-5), θ instead of tan θ (2θ²/3 of δ, 1.3e-5), δ_N δ_θ (6e-6) — and the settled
+  // residual (1e-6 rad, 1.6e-5).
+  const double bm_l = kLength * kLength / (12.0 * kDraft);
+  const double gm_l = bm_l + 0.5 * kDraft - 0.5 * kDepth;
+  const double delta_n = bm_l / (def.strips * def.strips * gm_l);
+  const double delta_theta = bm_l * std::pow(std::tan(rigid.y()), 2) / (2.0 * gm_l);
+  EXPECT_NEAR(settled.front().pitch_rad / rigid.y() - 1.0, delta_n + delta_theta, 5e-5)
+      << "strips " << settled.front().pitch_rad << " rad, rigid box " << rigid.y() << " rad";
 }
 
-// Steady-state heave amplitude of the barge (heave and pitch free, surge held) in a regular
-// wave of period T and amplitude ζa at zero speed, and the wave's k.
+// Steady-state heave and pitch amplitudes of the barge (heave and pitch free, surge held) in a
+// regular wave of period T and amplitude ζa at zero speed, and the wave's k.
 struct Response {
-  double heave_m = 0.0, k = 0.0;
+  double heave_m = 0.0, pitch_rad = 0.0, k = 0.0;
 };
 Response LongWaveResponse(double period_s, double amplitude_m) {
   hydro::RegularWaveSettings ws;
@@ -362,13 +377,15 @@ Response LongWaveResponse(double period_s, double amplitude_m) {
   const double dt = 0.01;
   // Two periods to settle, two measured.
   while (hull.t_s() < 2.0 * period_s) hull.Step(dt);
-  double z_min = 1e9, z_max = -1e9;
+  double z_min = 1e9, z_max = -1e9, pitch_min = 1e9, pitch_max = -1e9;
   while (hull.t_s() < 4.0 * period_s) {
     hull.Step(dt);
     z_min = std::min(z_min, hull.state().position_W.y());
     z_max = std::max(z_max, hull.state().position_W.y());
+    pitch_min = std::min(pitch_min, hull.state().pitch_rad);
+    pitch_max = std::max(pitch_max, hull.state().pitch_rad);
   }
-  return {0.5 * (z_max - z_min), wave.wave_number_radpm()};
+  return {0.5 * (z_max - z_min), 0.5 * (pitch_max - pitch_min), wave.wave_number_radpm()};
 }
 
 TEST(SeakeepingVerification, LongWavesAreFollowedInHeaveAtZeroSpeed) {
@@ -392,6 +409,44 @@ TEST(SeakeepingVerification, LongWavesAreFollowedInHeaveAtZeroSpeed) {
   // (1.3% of ζa, decaying at ζ ≈ 0.08 over two periods) is below 1e-5. It resolves the two
   // factors above (1.3% and 0.45%).
   EXPECT_NEAR(r.heave_m / amplitude, expected, 1e-3 * expected);
+}
+
+TEST(SeakeepingVerification, LongWavesAreFollowedInPitchAtZeroSpeed) {
+  // The run of the heave test above (30 s, 10 cm, zero speed, heave and pitch free, surge held),
+  // its pitch. Expected: the box's linear pitch in the same strip theory (engine/rao.h, BoxRao),
+  // written out here, per unit wave slope k ζa: |F5 / (C55 − (I55 + A55) ω² + i ω B55)| / k with
+  //   F5 = (ρ g B + i ω b33) 2 e^{−kT} (sin σ − σ cos σ)/k²   (vertical pressure and damping)
+  //        + ρ g B k L (sin σ/σ) ∫_{−T}^0 (z − z_G) e^{kz} dz  (horizontal Froude–Krylov),
+  // C55 = ρ g V GM_L, GM_L = L²/(12 T) + T/2 − KG = 8.333 + 0.5 − 1 = 7.833 m, B55 = b33 L³/12,
+  // A55 the strips' value at the calm draft (the one in Bullet's inertia), z_G = KG − T = 0.
+  // In this limit it is 1 times the dynamic amplification 1/(1 − (I55 + A55) ω²/C55) = 1.0131
+  // and the Smith-type factor |F5|/(k ζa C55) = 0.9956: 1.00844. Without the horizontal
+  // Froude–Krylov moment (ρ g V (KB − KG) k ζa, −6% of the vertical one) it would be 1.0729.
+  const double amplitude = 0.1, period = 30.0;
+  const Response r = LongWaveResponse(period, amplitude);
+  const double omega = 2.0 * hydro::kPi / period, k = r.k;
+  const double b33 = hydro::HeaveRadiationDampingPerLength(kBeam, kDraft, omega, kRho, kG);
+  const double sigma = 0.5 * k * kLength, smith = std::exp(-k * kDraft);
+  const double kg = 0.5 * kDepth, z_g = kg - kDraft;
+  const double depth_moment =
+      -1.0 / (k * k) + smith * (kDraft / k + 1.0 / (k * k)) - z_g * (1.0 - smith) / k;
+  const std::complex<double> f5 =
+      std::complex<double>(kRho * kG * kBeam, omega * b33) * 2.0 * smith *
+          (std::sin(sigma) - sigma * std::cos(sigma)) / (k * k) +
+      kRho * kG * kBeam * k * depth_moment * kLength * std::sin(sigma) / sigma;
+  const double gm_l = kLength * kLength / (12.0 * kDraft) + 0.5 * kDraft - kg;
+  const double c55 = kRho * kG * kLength * kBeam * kDraft * gm_l;
+  const double a55 =
+      hydro::StripBody::Create(Barge()).AddedMassAt(Level(0.5 * kDepth - kDraft), kRho).a55_kgm2;
+  const std::complex<double> z5(c55 - (kMass * kGyradius * kGyradius + a55) * omega * omega,
+                                omega * b33 * kLength * kLength * kLength / 12.0);
+  const double expected = std::abs(f5 / z5) / k;
+  // Tolerance 1e-3, as for heave: the time domain's second-order terms are of order
+  // k ζa = 4.5e-4. The strips' midpoint sums give C55 and the vertical moment the same
+  // BM_L (1 − 1/N²), which cancels in their ratio, leaving 1/N² (ω/ω_n)² = 3.5e-5; the
+  // horizontal force taken at the section's centroid errs by O((kT)²) = 2e-5; the start's
+  // transient is below 1e-5 after two periods. Measured: 1.008409 against 1.008441 (−3.2e-5).
+  EXPECT_NEAR(r.pitch_rad / (k * amplitude), expected, 1e-3 * expected);
 }
 }  // namespace
 }  // namespace towsim

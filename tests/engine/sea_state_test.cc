@@ -1,0 +1,166 @@
+// Sea states through the whole simulation (issue 4): a JONSWAP run against the linear response
+// the closed form predicts component by component, the radiation memory against the frequency-
+// domain coefficients it stands for, and a hull cut from a mesh file against the parametric box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "engine/rao.h"
+#include "engine/scene_io.h"
+#include "engine/simulation.h"
+#include "engine/tuning.h"
+#include "hydro/radiation_memory.h"
+
+namespace towsim {
+namespace {
+
+SceneDef Reference(const std::vector<Override>& o = {}) {
+  return LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml", o);
+}
+
+// The reference ship in its linear regime: zero speed, no cross-flow drag, controller off.
+SceneDef LinearShip(const std::vector<Override>& extra) {
+  std::vector<Override> o = {ParseOverride("ship.speed=0"),
+                             ParseOverride("ship.hull.crossflow_drag_coefficient=0"),
+                             ParseOverride("controller.enabled=false")};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return Reference(o);
+}
+
+// The box ship's heave transfer function at ω (zero speed) with frequency-dependent
+// coefficients: A33 = A∞ + L·ΔA(ω) and b33 = B(ω), both from the retardation kernel of its
+// calm-water section (what the memory term stands for, by Kramers–Kronig).
+std::complex<double> HeaveTransfer(const SceneDef& s, const hydro::RetardationKernel& kernel,
+                                   double omega) {
+  BoxRaoInput in = ShipBoxRaoInput(s, omega);
+  // The memory convolves the velocity relative to the water, so A(ω) − A∞ acts on the relative
+  // motion: on the body's acceleration and, as excitation, on the water's.
+  in.a33_kg += kernel.AddedMassChangeAt(omega) * in.length_m;
+  in.relative_added_mass_per_length_kgpm = kernel.AddedMassChangeAt(omega);
+  in.b33_per_length_Nspm2 = kernel.DampingAt(omega);
+  const double k = omega * omega / s.simulation.gravity_mps2;
+  double heave = 0, pitch = 0;
+  std::complex<double> h;
+  BoxRao(in, k, omega, omega, &heave, &pitch, &h);
+  return h;
+}
+
+hydro::RetardationKernel ShipKernel(const SceneDef& s) {
+  const BoxRaoInput in = ShipBoxRaoInput(s, 1.0);
+  hydro::RetardationKernelSettings ks;
+  ks.time_step_s = s.simulation.dt_s;
+  return hydro::RetardationKernel::ForStripSection(in.beam_m, in.draft_m, s.water.density_kgpm3,
+                                                   s.simulation.gravity_mps2, ks);
+}
+
+TEST(SeaState, JonswapHeaveIsTheSumOfTheComponentsLinearResponses) {
+  // A JONSWAP sea (Hs = 0.1 m, Tp = 4.8 s, 32 components) on the linear ship. Irregular seas
+  // radiate through the memory term. The time-domain heave must be the superposition
+  // Σ Re{H(ω_i) ζ_i e^{i(ω_i t + φ_i)}} of the closed-form box transfer function with the
+  // kernel's own A(ω) and B(ω), sample by sample over 200 s after a 100 s start-up. The
+  // tolerance, 5 % of the rms, is the regular-wave agreement of the same model (3 %,
+  // Rao.LinearRegimeMatchesTheBoxClosedForm) plus the memory's one-step lag (ω dt = 1-3 %
+  // of the damping force's phase, which is itself ~30 % of the response near resonance).
+  const SceneDef s = LinearShip({ParseOverride("waves.type=jonswap"), ParseOverride("waves.hs=0.1"),
+                                 ParseOverride("waves.spectrum_components=32"),
+                                 ParseOverride("simulation.duration=300")});
+  const hydro::Sea sea = SeaOf(s);
+  ASSERT_TRUE(sea.is_irregular());
+  const hydro::RetardationKernel kernel = ShipKernel(s);
+  std::vector<std::complex<double>> h;
+  for (const hydro::WaveComponent& c : sea.irregular().components()) {
+    h.push_back(HeaveTransfer(s, kernel, c.omega_radps) * c.amplitude_m);
+  }
+  std::string error;
+  const std::vector<Sample> a = SimulateSamples(s, &error);
+  ASSERT_TRUE(error.empty()) << error;
+  double err2 = 0, ref2 = 0;
+  for (const Sample& x : a) {
+    if (x.t_s < 100.0) continue;
+    double lin = 0;
+    const auto& comps = sea.irregular().components();
+    for (size_t i = 0; i < comps.size(); ++i) {
+      lin += std::real(h[i] * std::polar(1.0, comps[i].omega_radps * x.t_s + comps[i].phase_rad));
+    }
+    err2 += (x.ship_heave_m - lin) * (x.ship_heave_m - lin);
+    ref2 += lin * lin;
+  }
+  const double rel = std::sqrt(err2 / ref2);
+  std::printf("JONSWAP heave: rms difference %.4f of the linear prediction's rms\n", rel);
+  EXPECT_LT(rel, 0.05);
+
+  // Same input, same bytes.
+  const std::vector<Sample> b = SimulateSamples(s, &error);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); i += 97) {
+    EXPECT_EQ(a[i].ship_heave_m, b[i].ship_heave_m);
+    EXPECT_EQ(a[i].vehicle_z_m, b[i].vehicle_z_m);
+  }
+}
+
+TEST(SeaState, RadiationMemoryGivesTheFrequencyDependentHeaveRao) {
+  // Regular waves with ship.radiation_frequency: memory. The steady heave must be the box's
+  // closed form with A(ω) and B(ω) from the kernel (HeaveTransfer), to the same 3 % as the
+  // constant-coefficient model against its own closed form (rao_test.cc), plus 1 % for the
+  // memory's one-step lag.
+  const SceneDef s = LinearShip(
+      {ParseOverride("ship.radiation_frequency=memory"), ParseOverride("waves.height=0.05")});
+  const hydro::RetardationKernel kernel = ShipKernel(s);
+  const std::vector<RaoPoint> r = ComputeRaos(s, {2.5, 3.0, 4.0, 6.0}, {});
+  for (const RaoPoint& p : r) {
+    SCOPED_TRACE("T = " + std::to_string(p.period_s) + " s");
+    ASSERT_TRUE(p.ok) << p.message;
+    const double expected = std::abs(HeaveTransfer(s, kernel, 2 * M_PI / p.period_s));
+    std::printf("T = %.1f s: heave RAO %.4f, closed form with A(w), B(w) %.4f\n", p.period_s,
+                p.heave_rao, expected);
+    EXPECT_NEAR(p.heave_rao, expected, 0.04 * expected);
+  }
+}
+
+TEST(SeaState, MeshHullIsTheParametricBox) {
+  // models/ship_hull.obj is the reference ship's box (written from the scene by
+  // towsim_make_models): cut into the same 36 strips it must move like the parametric box.
+  // What differs is the tabulated section's vertical pressure force, taken as the gradient at
+  // the centroid times the area instead of the rectangle's exact p_bottom − p_top: the
+  // midpoint rule's (k d)²/24 = 5.6e-5 of the wave force for d = 0.21 m in a 36 m wave
+  // (measured: 6e-6 of the heave, 4e-6 of the pitch); 1e-4 of the amplitudes.
+  const std::vector<Override> duration = {ParseOverride("simulation.duration=40")};
+  const SceneDef box = Reference(duration);
+  SceneDef mesh = box;
+  mesh.ship.hull.shape = hydro::HullShape::kMesh;
+  mesh.ship.hull.mesh_path = std::string(TOWSIM_SOURCE_DIR) + "/models/ship_hull.obj";
+  std::string error;
+  const std::vector<Sample> a = SimulateSamples(box, &error), b = SimulateSamples(mesh, &error);
+  ASSERT_TRUE(error.empty()) << error;
+  ASSERT_EQ(a.size(), b.size());
+  double dh = 0, dp = 0, amp_h = 0, amp_p = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    dh = std::max(dh, std::abs(a[i].ship_heave_m - b[i].ship_heave_m));
+    dp = std::max(dp, std::abs(a[i].ship_pitch_deg - b[i].ship_pitch_deg));
+    amp_h = std::max(amp_h, std::abs(a[i].ship_heave_m));
+    amp_p = std::max(amp_p, std::abs(a[i].ship_pitch_deg));
+  }
+  std::printf("mesh vs box: heave %.2e of %.3f m, pitch %.2e of %.3f deg\n", dh, amp_h, dp, amp_p);
+  EXPECT_LT(dh, 1e-4 * amp_h);
+  EXPECT_LT(dp, 1e-4 * amp_p);
+}
+
+TEST(SeaState, BadMeshFilesNameTheKeyAndThePath) {
+  SceneDef s = Reference();
+  s.ship.hull.shape = hydro::HullShape::kMesh;
+  s.ship.hull.mesh_path = "/nonexistent/hull.obj";
+  try {
+    Simulation sim(s);
+    FAIL() << "a missing mesh file must not build";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("ship.hull.mesh: /nonexistent/hull.obj", 0), 0u)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace towsim
