@@ -21,6 +21,7 @@
 #include "cli/tune_command.h"
 #include "engine/runner.h"
 #include "engine/scene_io.h"
+#include "engine/simulation.h"
 #include "hydro/catenary.h"
 
 namespace {
@@ -164,7 +165,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
   run->add_flag("--quiet,-q", quiet, "no progress output");
 
-  CLI::App* validate = app.add_subcommand("validate", "check a scene without running it");
+  CLI::App* validate = app.add_subcommand(
+      "validate", "check a scene without running it (it is built: meshes and floating too)");
   validate->add_option("scene", scene_path, "scene file (YAML)")->required();
   validate->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
   bool print_scene = false;
@@ -260,6 +262,14 @@ int main(int argc, char** argv) {
     if (*run) return RunCommand(scene_path, out_dir, sets, quiet);
     if (*validate) {
       const towsim::SceneDef scene = Load(scene_path, sets);
+      try {
+        // Built, not run: what only the build can check (mesh files, a hull that cannot
+        // float, wave settings) is checked too.
+        const towsim::Simulation sim(scene);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "towsim: " << scene_path << ": " << e.what() << "\n";
+        return kExitBadInput;
+      }
       if (print_scene) std::cout << towsim::SceneToYaml(scene);
       std::cerr << scene_path << ": ok\n";
       return 0;

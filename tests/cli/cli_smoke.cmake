@@ -31,6 +31,31 @@ expect_run(2 ${TOWSIM} validate ${WORK}/bad.yaml)
 if(NOT LAST_ERR MATCHES "bad.yaml:3:3: waves.lenght: unknown key; did you mean 'length'")
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
+# Sea states and hulls from files (issue 4): a JONSWAP run and a mesh hull run; a missing mesh
+# file is bad input for validate and run alike, named with its key and path.
+expect_run(0 ${TOWSIM} run ${SCENE} --out ${WORK}/jonswap --set simulation.duration=5 --quiet
+           --set waves.type=jonswap --set waves.hs=0.5 --set waves.tp=4.8 --set waves.seed=3)
+if(NOT EXISTS ${WORK}/jonswap/timeseries.csv)
+  message(FATAL_ERROR "the JONSWAP run did not write timeseries.csv")
+endif()
+file(READ ${WORK}/jonswap/scene.yaml jonswap_scene)
+if(NOT jonswap_scene MATCHES "type: jonswap" OR NOT jonswap_scene MATCHES "seed: 3")
+  message(FATAL_ERROR "scene.yaml lacks the sea state: ${jonswap_scene}")
+endif()
+expect_run(0 ${TOWSIM} run ${SCENE} --out ${WORK}/mesh --set simulation.duration=2 --quiet
+           --set ship.hull.shape=mesh --set ship.hull.mesh=${SRC}/models/ship_hull.obj)
+foreach(out_option "" "--out;${WORK}/nomesh")
+  if(out_option)
+    set(cmd run)
+  else()
+    set(cmd validate)
+  endif()
+  expect_run(2 ${TOWSIM} ${cmd} ${SCENE} ${out_option} --set ship.hull.shape=mesh
+             --set ship.hull.mesh=${WORK}/no_such_hull.obj)
+  if(NOT LAST_ERR MATCHES "ship.hull.mesh: [^ ]*no_such_hull.obj: cannot load mesh")
+    message(FATAL_ERROR "${cmd}: unexpected message: ${LAST_ERR}")
+  endif()
+endforeach()
 # Missing scene and unknown option: exit 2.
 expect_run(2 ${TOWSIM} run ${WORK}/missing.yaml --out ${WORK}/m)
 expect_run(2 ${TOWSIM} run ${SCENE})
