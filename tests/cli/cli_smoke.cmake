@@ -44,6 +44,9 @@ if(NOT jonswap_scene MATCHES "type: jonswap" OR NOT jonswap_scene MATCHES "seed:
 endif()
 expect_run(0 ${TOWSIM} run ${SCENE} --out ${WORK}/mesh --set simulation.duration=2 --quiet
            --set ship.hull.shape=mesh --set ship.hull.mesh=${SRC}/models/ship_hull.obj)
+# A scene file naming its hull file relative to itself, run from another directory.
+expect_run(0 ${TOWSIM} run ${SRC}/scenes/wigley_jonswap.yaml --out ${WORK}/wigley --quiet
+           --set simulation.duration=2)
 foreach(out_option "" "--out;${WORK}/nomesh")
   if(out_option)
     set(cmd run)

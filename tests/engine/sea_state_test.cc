@@ -9,11 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/hull_mesh_io.h"
 #include "engine/rao.h"
 #include "engine/scene_io.h"
 #include "engine/simulation.h"
 #include "engine/tuning.h"
+#include "hydro/hull_mesh.h"
 #include "hydro/radiation_memory.h"
+#include "hydro/sections.h"
 
 namespace towsim {
 namespace {
@@ -147,6 +150,29 @@ TEST(SeaState, MeshHullIsTheParametricBox) {
   std::printf("mesh vs box: heave %.2e of %.3f m, pitch %.2e of %.3f deg\n", dh, amp_h, dp, amp_p);
   EXPECT_LT(dh, 1e-4 * amp_h);
   EXPECT_LT(dp, 1e-4 * amp_p);
+}
+
+TEST(SeaState, WigleyHullFileDisplacesItsClosedFormVolume) {
+  // models/hulls/wigley_9m.obj (scripts/make-wigley-hull.py): half-breadth
+  // B/2 (1 − (2x/L)²)(1 − (z/T)²) below the design waterline, L = 9, B = 2, T = 0.5 m, body
+  // origin 0.3 m above the waterline; its displacement there is (4/9) L B T = 4 m³. Loaded,
+  // checked closed and sliced into 36 strips, the level hull at that waterline must displace
+  // it within the sum of the approximations' errors (each derived for the parabolas): facets,
+  // 80 along x (−1/80² = −1.6e-4) and 20 over the draft (−1/(4·20²) = −6.3e-4); the strips'
+  // midpoint rule along x (+1/(2·36²) = +3.9e-4): −4.0e-4 together. Measured −7.1e-4; the
+  // rest, 3e-4, is the 65-level tabulation of a breadth whose kinks (the facet rows) fall
+  // between its levels. Bound: the three magnitudes (1.2e-3) plus that, 1.5e-3.
+  const hydro::TriangleMesh mesh =
+      LoadHullMesh(std::string(TOWSIM_SOURCE_DIR) + "/models/hulls/wigley_9m.obj");
+  const std::vector<hydro::Strip> strips = hydro::StripsFromMesh(mesh, 36);
+  double volume = 0.0;
+  for (const hydro::Strip& st : strips) {
+    volume += hydro::Immerse(st.section, -(0.3 + st.center_z_B)).area_m2 * st.length_m;
+  }
+  const double expected = 4.0 / 9.0 * 9.0 * 2.0 * 0.5;
+  std::printf("Wigley: %.6f m^3 displaced, closed form %.6f (%.2e)\n", volume, expected,
+              volume / expected - 1.0);
+  EXPECT_NEAR(volume, expected, 1.5e-3 * expected);
 }
 
 TEST(SeaState, BadMeshFilesNameTheKeyAndThePath) {
