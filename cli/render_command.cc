@@ -18,6 +18,7 @@
 #include "cli/exit_codes.h"
 #include "engine/scene_io.h"
 #include "render/image.h"
+#include "render/mesh_io.h"
 #include "render/osmesa_renderer.h"
 #include "render/scene_builder.h"
 #include "render/timeline.h"
@@ -262,6 +263,16 @@ int Run(const RenderOptions& o) {
   try {
     plan = MakePlan(o);
     models = render::LoadSystemModels(plan.models_dir);
+    // A hull the scene takes from a mesh file is drawn from that file (and the reference
+    // ship's deckhouse, sized for its box, is left off).
+    const SceneDef& scene = plan.view->scene();
+    if (scene.ship.hull.shape == hydro::HullShape::kMesh) {
+      models.ship_hull = render::LoadMesh(scene.ship.hull.mesh_path);
+      models.ship_deckhouse = nullptr;
+    }
+    if (scene.vehicle.hull.shape == hydro::HullShape::kMesh) {
+      models.vehicle_hull = render::LoadMesh(scene.vehicle.hull.mesh_path);
+    }
   } catch (const ToolError& e) {
     return Fail(kExitTool, e);
   } catch (const std::runtime_error& e) {  // BadInput, SceneError, a missing or corrupt mesh

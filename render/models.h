@@ -15,7 +15,7 @@ namespace towsim::render {
 /// vehicle frame (origin O_2), the weight about its own centre.
 struct SystemModels {
   std::shared_ptr<const TriangleMesh> ship_hull;       ///< the hydro box
-  std::shared_ptr<const TriangleMesh> ship_deckhouse;  ///< visual only, on the deck
+  std::shared_ptr<const TriangleMesh> ship_deckhouse;  ///< visual only, on the deck; may be null
   std::shared_ptr<const TriangleMesh> vehicle_hull;    ///< the hydro ellipsoid as matched
   std::shared_ptr<const TriangleMesh> vehicle_wings;   ///< one plate per lifting surface
   std::shared_ptr<const TriangleMesh> weight;          ///< the shifting weight (steel block)

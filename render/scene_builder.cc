@@ -132,7 +132,9 @@ VisualScene BuildVisualScene(const SystemView& view, const SystemModels& models,
   const Eigen::Isometry3d ship = PlanarPose(pose.ship_W, pose.ship_pitch_rad);
   const Eigen::Isometry3d vehicle = PlanarPose(pose.vehicle_W, pose.vehicle_pitch_rad);
   v.meshes.push_back({models.ship_hull, ship, Rgba(0.62f, 0.12f, 0.10f, 1.0f)});
-  v.meshes.push_back({models.ship_deckhouse, ship, Rgba(0.92f, 0.92f, 0.88f, 1.0f)});
+  if (models.ship_deckhouse) {  // none on a hull from a mesh file
+    v.meshes.push_back({models.ship_deckhouse, ship, Rgba(0.92f, 0.92f, 0.88f, 1.0f)});
+  }
   v.meshes.push_back({models.vehicle_wings, vehicle, Rgba(0.95f, 0.50f, 0.05f, 1.0f)});
   v.meshes.push_back({models.weight, PlanarPose(pose.weight_W, pose.vehicle_pitch_rad),
                       Rgba(0.10f, 0.10f, 0.12f, 1.0f)});

@@ -50,6 +50,17 @@ if(video_bytes LESS 1000)
   message(FATAL_ERROR "video too small: ${video_bytes} bytes")
 endif()
 
+# A hull from a mesh file in an irregular sea: drawn from that file; Figure-13 snapshots need
+# one regular wave and say so.
+expect_run(0 ${TOWSIM} render ${SRC}/scenes/wigley_jonswap.yaml --out ${WORK}/wigley --frames
+           --fps 10 --from 0 --to 0 --size 160x90 --quiet)
+expect_files(${WORK}/wigley/frame_00000.png)
+expect_run(2 ${TOWSIM} render ${SRC}/scenes/wigley_jonswap.yaml --out ${WORK}/wigley13
+           --snapshots figure13)
+if(NOT LAST_ERR MATCHES "needs one regular wave")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+
 # Bad options: exit 2 with one line naming the problem, nothing written.
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --size 10x10)
 if(NOT LAST_ERR MATCHES "--size: width and height must be in")
