@@ -138,10 +138,9 @@ IrregularWave IrregularWave::Create(const std::vector<WaveComponent>& components
   // Sorted by frequency, hence by wave number: PointAt stops at the first component whose
   // decay has underflowed.
   w.components_ = components;
-  std::stable_sort(w.components_.begin(), w.components_.end(),
-                   [](const WaveComponent& a, const WaveComponent& b) {
-                     return a.omega_radps < b.omega_radps;
-                   });
+  std::stable_sort(
+      w.components_.begin(), w.components_.end(),
+      [](const WaveComponent& a, const WaveComponent& b) { return a.omega_radps < b.omega_radps; });
   for (const WaveComponent& c : w.components_) {
     const double k = WaveNumberFromFrequency(c.omega_radps, depth_m, gravity_mps2);
     const double cos_mu = std::cos(c.heading_rad);

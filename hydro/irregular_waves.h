@@ -20,10 +20,10 @@ namespace towsim::hydro {
 
 /// One regular component of an irregular sea.
 struct WaveComponent {
-  double amplitude_m = 0.0;   ///< ζ_i (>= 0)
-  double omega_radps = 0.0;   ///< ω_i (> 0)
-  double phase_rad = 0.0;     ///< φ_i
-  double heading_rad = kPi;   ///< μ_i from +x: π head seas, 0 following, π/2 beam
+  double amplitude_m = 0.0;  ///< ζ_i (>= 0)
+  double omega_radps = 0.0;  ///< ω_i (> 0)
+  double phase_rad = 0.0;    ///< φ_i
+  double heading_rad = kPi;  ///< μ_i from +x: π head seas, 0 following, π/2 beam
 };
 
 /// Wave spectrum shapes.

@@ -45,12 +45,10 @@ TEST(Spectrum, PiersonMoskowitzHasItsClosedFormMoments) {
   s.type = SpectrumType::kPiersonMoskowitz;
   const Spectrum sp = Spectrum::Create(s);
   const double wp = 2 * kPi / 8.0, m0 = 4.0 / 16.0;
-  const double inside =
-      Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, 60 * wp, 200000);
+  const double inside = Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, 60 * wp, 200000);
   const double above = m0 * (1 - std::exp(-1.25 * std::pow(1.0 / 60, 4)));
   EXPECT_NEAR(inside + above, m0, 1e-8 * m0);
-  const double below_peak =
-      Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, wp, 20000);
+  const double below_peak = Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, wp, 20000);
   EXPECT_NEAR(below_peak, m0 * std::exp(-1.25), 1e-8 * m0);
 }
 
@@ -62,8 +60,7 @@ TEST(Spectrum, JonswapIsNormalisedToItsSignificantHeight) {
     const SpectrumSettings s = Jonswap(3.0, 10.0, gamma);
     const Spectrum sp = Spectrum::Create(s);
     const double wp = 2 * kPi / 10.0;
-    const double m0 =
-        Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, 60 * wp, 200000);
+    const double m0 = Simpson([&](double w) { return sp.Density(w); }, 0.2 * wp, 60 * wp, 200000);
     EXPECT_NEAR(4 * std::sqrt(m0), 3.0, 3.0 * 1e-6);
     // At the peak the enhancement is γ exactly, so S(ωp) / (γ S_PM(ωp)) is the scale A.
     SpectrumSettings pm = s;
@@ -97,11 +94,10 @@ TEST(Spectrum, DiscretisationKeepsTheEnergyInEqualBins) {
   // about m0/n each (each lies somewhere inside its bin, so two neighbours span between 0 and 2
   // bins' worth; on average one). Checked in aggregate: the energy below component i is within
   // one bin of i/n of the band's, by the test's own quadrature.
-  const double band = Simpson([&](double w) { return sp.Density(w); }, 0.5 * wp,
-                              6.0 * wp, 20000);
+  const double band = Simpson([&](double w) { return sp.Density(w); }, 0.5 * wp, 6.0 * wp, 20000);
   for (size_t i = 0; i < c.size(); i += 8) {
-    const double below = Simpson([&](double w) { return sp.Density(w); }, 0.5 * wp,
-                                 c[i].omega_radps, 4000);
+    const double below =
+        Simpson([&](double w) { return sp.Density(w); }, 0.5 * wp, c[i].omega_radps, 4000);
     EXPECT_NEAR(below / band, (i + 0.5) / 64.0, 0.5 / 64.0 + 1e-4) << "component " << i;
   }
 }
@@ -159,8 +155,8 @@ TEST(IrregularWave, RecordHasTheSpectrumsStatisticsAndDoesNotRepeat) {
   EXPECT_NEAR(4 * std::sqrt(var), s.hs_m, 0.04 * s.hs_m);
   const double wp = 2 * kPi / s.tp_s;
   const auto moment = [&](int p) {
-    return Simpson([&](double om) { return std::pow(om, p) * sp.Density(om); }, 0.5 * wp,
-                   6 * wp, 20000);
+    return Simpson([&](double om) { return std::pow(om, p) * sp.Density(om); }, 0.5 * wp, 6 * wp,
+                   20000);
   };
   // Rice's T_z of the discretised sea itself (Σ ζ²/2 ω^n), and that of the spectrum: the
   // wide top bins (the last one spans 3.3-6 ωp) weigh on m2 through ω², so the discretised
@@ -206,8 +202,8 @@ TEST(IrregularWave, OneComponentIsTheRegularWave) {
       rs.phase_rad = 0.4;
       rs.heading_rad = heading;
       const RegularWave r = RegularWave::Create(rs);
-      const IrregularWave w = IrregularWave::Create(
-          {{0.4, 2 * kPi / 5.0, 0.4, heading}}, depth, 1025.0, kG);
+      const IrregularWave w =
+          IrregularWave::Create({{0.4, 2 * kPi / 5.0, 0.4, heading}}, depth, 1025.0, kG);
       for (double x : {-7.0, 0.0, 3.3}) {
         for (double t : {0.0, 1.7}) {
           EXPECT_NEAR(w.Elevation(x, t), r.Elevation(x, t), 1e-14);
@@ -251,8 +247,8 @@ TEST(IrregularWave, SummedFieldSatisfiesLinearTheory) {
       // that component's own).
       const double z = -3.0;
       const double du_a = (a.Velocity(x, z, t + h).x() - a.Velocity(x, z, t - h).x()) / (2 * h);
-      const double stretch_a = a.wave_number_radpm(0) *
-                               (a.Elevation(x, t + h) - a.Elevation(x, t - h)) / (2 * h);
+      const double stretch_a =
+          a.wave_number_radpm(0) * (a.Elevation(x, t + h) - a.Elevation(x, t - h)) / (2 * h);
       EXPECT_NEAR(du_a, a.Acceleration(x, z, t).x() - stretch_a * a.Velocity(x, z, t).x(), 1e-8);
     }
   }
@@ -300,8 +296,8 @@ TEST(IrregularWave, StripForcesInOneComponentMatchTheRegularWave) {
   rs.length_m = 20.0;
   rs.heading_rad = 0.8 * kPi;
   const RegularWave r = RegularWave::Create(rs);
-  const IrregularWave w = IrregularWave::Create(
-      {{0.25, r.frequency_radps(), 0.0, rs.heading_rad}}, kDeep, 1025.0, kG);
+  const IrregularWave w =
+      IrregularWave::Create({{0.25, r.frequency_radps(), 0.0, rs.heading_rad}}, kDeep, 1025.0, kG);
   const StripBody body = StripBody::Create(d);
   PlanarState s;
   s.position_W = {1.0, -0.3};
