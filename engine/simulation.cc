@@ -361,13 +361,18 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
     std::vector<int> strip_kernel;
     for (const hydro::Strip& s : m.ship_model->strips()) {
       const hydro::ImmersedSection im = hydro::Immerse(s.section, -(m.ship_eq_z + s.center_z_B));
-      const std::pair<double, double> key{im.waterline_beam_m, im.draft_m};
+      // A strip dry or fully submerged at rest (a gap in a mesh hull, a bulb) radiates nothing
+      // in the linearised memory: the zero kernel, shared as (0, 0).
+      const bool piercing = im.waterline_beam_m > 0.0 && im.draft_m > 0.0;
+      const std::pair<double, double> key =
+          piercing ? std::pair{im.waterline_beam_m, im.draft_m} : std::pair{0.0, 0.0};
       size_t k = 0;
       while (k < sections.size() && sections[k] != key) ++k;
       if (k == sections.size()) {
         sections.push_back(key);
         kernels.push_back(
-            hydro::RetardationKernel::ForStripSection(key.first, key.second, rho, g, ks));
+            piercing ? hydro::RetardationKernel::ForStripSection(key.first, key.second, rho, g, ks)
+                     : hydro::RetardationKernel::FromDamping([](double) { return 0.0; }, ks));
       }
       strip_kernel.push_back(static_cast<int>(k));
     }

@@ -3,9 +3,12 @@
 // domain coefficients it stands for, and a hull cut from a mesh file against the parametric box.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -173,6 +176,50 @@ TEST(SeaState, WigleyHullFileDisplacesItsClosedFormVolume) {
   std::printf("Wigley: %.6f m^3 displaced, closed form %.6f (%.2e)\n", volume, expected,
               volume / expected - 1.0);
   EXPECT_NEAR(volume, expected, 1.5e-3 * expected);
+}
+
+TEST(SeaState, MemoryTakesHullsWithStripsThatDoNotPierceTheSurface) {
+  // Two 4.5 m pontoons 1 m apart, as one mesh file: the strips in the gap are empty. In an
+  // irregular sea the memory term gives them the zero kernel (they radiate nothing) and the
+  // ship still floats and moves, at the draft T = m/(ρ·2·4.5·2) of the two boxes (the strips
+  // integrate a box exactly; 1e-3 T is the bisection and the strip ends at the gap).
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "towsim_two_pontoons.obj";
+  {
+    std::ofstream obj(file);
+    int base = 0;
+    for (double x0 : {-5.0, 0.5}) {
+      for (int c = 0; c < 8; ++c) {
+        obj << "v " << x0 + 4.5 * (c & 1) << " " << ((c & 2) ? 1.0 : -1.0) << " "
+            << ((c & 4) ? 1.045 : -1.045) + 0.245 << "\n";
+      }
+      // 12 outward triangles of the box with corners base+1 .. base+8.
+      for (const auto& f : {std::array{1, 3, 4},
+                            {1, 4, 2},
+                            {5, 6, 8},
+                            {5, 8, 7},
+                            {1, 2, 6},
+                            {1, 6, 5},
+                            {3, 7, 8},
+                            {3, 8, 4},
+                            {1, 5, 7},
+                            {1, 7, 3},
+                            {2, 4, 8},
+                            {2, 8, 6}}) {
+        obj << "f " << base + f[0] << " " << base + f[1] << " " << base + f[2] << "\n";
+      }
+      base += 8;
+    }
+  }
+  SceneDef s = Reference({ParseOverride("waves.type=jonswap")});
+  s.ship.hull.shape = hydro::HullShape::kMesh;
+  s.ship.hull.mesh_path = file.string();
+  s.ship.hull.strips = 40;
+  Simulation sim(s);
+  const double draft = s.ship.mass_kg / (s.water.density_kgpm3 * 2 * 4.5 * 2);
+  EXPECT_NEAR(sim.ship_equilibrium_z_m(), 1.045 - 0.245 - draft, 1e-3 * draft);  // keel at −T
+  for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step().ok);
+  EXPECT_TRUE(std::isfinite(sim.CurrentSample().ship_heave_m));
 }
 
 TEST(SeaState, BadMeshFilesNameTheKeyAndThePath) {
