@@ -175,7 +175,11 @@ std::vector<Strip> StripsFromMesh(const TriangleMesh& m, int strips) {
   Require(strips >= 2 && strips <= 100000,
           "strips must be in [2, 100000], got " + std::to_string(strips));
   RequireWellFormed(m);
-  const auto [lo, hi] = Bounds(m);
+  // Not a structured binding: the lambdas below capture lo, which clang 14 (the fuzz build's)
+  // refuses for bindings.
+  const std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds = Bounds(m);
+  const Eigen::Vector3d& lo = bounds.first;
+  const Eigen::Vector3d& hi = bounds.second;
   const double length = hi.x() - lo.x();
   Require(length > 0.0, "mesh has zero extent along x_B");
   MeshVolume(m);  // closed and outward
