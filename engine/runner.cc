@@ -68,7 +68,8 @@ std::vector<double> Column(const std::vector<Sample>& s, double Sample::*field) 
 
 std::string StatsJson(const WindowStats& w, bool with_period) {
   std::string s = "{\"mean\": " + JsonNum(w.mean) + ", \"amplitude\": " + JsonNum(w.amplitude) +
-                  ", \"min\": " + JsonNum(w.min) + ", \"max\": " + JsonNum(w.max);
+                  ", \"min\": " + JsonNum(w.min) + ", \"max\": " + JsonNum(w.max) +
+                  ", \"std\": " + JsonNum(w.std);
   if (with_period) s += ", \"period_s\": " + JsonNum(w.period_s);
   return s + "}";
 }

@@ -1,6 +1,7 @@
 #include "engine/stats.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace towsim {
@@ -21,6 +22,12 @@ WindowStats ComputeWindowStats(const std::vector<double>& t, const std::vector<d
   if (s.samples == 0) return WindowStats{};
   s.mean = sum / s.samples;
   s.amplitude = 0.5 * (s.max - s.min);
+  double sq = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t0 - 1e-9 || t[i] > t1 + 1e-9) continue;
+    sq += (v[i] - s.mean) * (v[i] - s.mean);
+  }
+  s.std = std::sqrt(sq / s.samples);
   // Up-crossings of the mean, interpolated.
   double first = 0.0, last = 0.0;
   int crossings = 0;

@@ -12,6 +12,9 @@ struct WindowStats {
   double min = 0.0;
   double max = 0.0;
   double period_s = 0.0;  ///< 0 when fewer than two up-crossings
+  /// Standard deviation about the window mean (population form): in an irregular sea the
+  /// significant amplitude is 2·std (4·std the significant height), which the range overstates.
+  double std = 0.0;
   int samples = 0;
 };
 

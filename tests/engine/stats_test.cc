@@ -23,6 +23,10 @@ TEST(WindowStats, SineWave) {
   // Interpolated up-crossings: period to well under a sample spacing.
   EXPECT_NEAR(s.period_s, T, 1e-3);
   EXPECT_EQ(s.samples, 5001);
+  // std of a sine is A/√2. Over 13.97 periods the partial period's cos 2ωt term changes the
+  // variance by at most A² T/(4π · 50 s), so the std by that over 2 A/√2: 4.0e-3 A
+  // (measured 7.6e-4 A).
+  EXPECT_NEAR(s.std, A / std::sqrt(2.0), 4.0e-3 * A);
 }
 
 TEST(WindowStats, EmptyWindow) {
