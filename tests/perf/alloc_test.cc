@@ -150,5 +150,31 @@ TEST(NoAllocation, StepAndCurrentSampleWithTheLumpedCable) {
   EXPECT_TRUE(std::isfinite(sum));
 }
 
+// Irregular seas (issue 4): the JONSWAP sea's summed field and the ship's radiation memory
+// (its ring buffer and kernels are allocated when the world is built) allocate nothing either,
+// over 120 s through the start of control at 100 s.
+TEST(NoAllocation, StepAndCurrentSampleInAJonswapSea) {
+  SceneDef scene = LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  scene.waves.type = WaveType::kJonswap;
+  Simulation sim(scene);
+  const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
+  const long steps = std::lround(120.0 / scene.simulation.dt_s);
+  double sum = 0.0;
+  for (long i = 0; i < warm_up; ++i) {
+    ASSERT_TRUE(sim.Step().ok);
+    sum += sim.CurrentSample().ship_heave_m;
+  }
+  const AllocationCounter count;
+  long failed = 0;
+  for (long i = warm_up; i < steps; ++i) {
+    if (!sim.Step().ok) ++failed;
+    sum += sim.CurrentSample().ship_heave_m;
+  }
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(count.news(), 0) << "operator new calls in " << steps - warm_up << " steps";
+  EXPECT_EQ(count.bullet(), 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
 }  // namespace
 }  // namespace towsim
