@@ -29,7 +29,7 @@ void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* he
   const double sigma = 0.5 * kx * L, smith = std::exp(-k * T);
   // Per unit wave amplitude: pressure and damping excitation per length, integrated over x.
   const std::complex<double> per_length(
-      rho * g * B - omega * omega * in.relative_added_mass_per_length_kgpm,
+      rho * g * B - omega * we * in.relative_added_mass_per_length_kgpm,
       omega * in.b33_per_length_Nspm2);
   const std::complex<double> f3 =
       per_length * L * smith * (sigma > 0 ? std::sin(sigma) / sigma : 1.0);

@@ -47,7 +47,8 @@ struct BoxRaoInput {
   /// Added mass per length that acts on the motion relative to the water, so that the water's
   /// acceleration excites through it too: 0 for the constant-b33 model (its A∞ acts on the
   /// body's acceleration only), A(ω) − A∞ for the memory term, which convolves the relative
-  /// velocity. Adds −ω² ΔA to the per-length excitation (ρ g B + i ω b33).
+  /// velocity. Adds −ω ω_e ΔA to the per-length excitation (ρ g B + i ω b33): the water's
+  /// velocity at the moving hull has amplitude ω ζa and changes at ω_e.
   double relative_added_mass_per_length_kgpm = 0.0;
 };
 /// `heave_transfer`, if given, receives the complex heave per unit wave amplitude, F3/Z3: the

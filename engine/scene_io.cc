@@ -455,8 +455,11 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   if (waves.type == WaveType::kJonswap && !(waves.gamma >= 1.0 && waves.gamma <= 20.0)) {
     fail("waves.gamma", "must be in [1, 20]");
   }
-  if ((waves.type == WaveType::kJonswap || waves.type == WaveType::kPiersonMoskowitz) &&
-      waves.spectrum_components + static_cast<int>(waves.components.size()) > 512) {
+  const bool spectrum =
+      waves.type == WaveType::kJonswap || waves.type == WaveType::kPiersonMoskowitz;
+  const int own = spectrum ? waves.spectrum_components
+                           : (waves.type == WaveType::kRegular && waves.height_m > 0 ? 1 : 0);
+  if (own + static_cast<int>(waves.components.size()) > 512) {
     fail("waves.components", "the sea may have at most 512 components in all");
   }
   for (size_t i = 1; i < scene.controller.schedule.size(); ++i) {

@@ -20,8 +20,10 @@ constexpr int kFineIntervals = 20000;
 void CheckSettings(const SpectrumSettings& s) {
   Require(std::isfinite(s.hs_m) && s.hs_m > 0.0, "waves.hs must be > 0");
   Require(std::isfinite(s.tp_s) && s.tp_s > 0.0, "waves.tp must be > 0");
-  Require(std::isfinite(s.gamma) && s.gamma >= 1.0 && s.gamma <= 20.0,
-          "waves.gamma must be in [1, 20]");
+  if (s.type == SpectrumType::kJonswap) {
+    Require(std::isfinite(s.gamma) && s.gamma >= 1.0 && s.gamma <= 20.0,
+            "waves.gamma must be in [1, 20]");
+  }
   Require(s.components >= 1 && s.components <= IrregularWave::kMaxComponents,
           "waves.spectrum_components must be in [1, " +
               std::to_string(IrregularWave::kMaxComponents) + "]");
@@ -183,14 +185,16 @@ IrregularWave::Point IrregularWave::PointAt(const Column& col, double z) const {
   p.wet = !(z > col.eta_m);
   if (!p.wet) return p;
   const bool finite = std::isfinite(depth_);
-  // Wheeler stretching of the total elevation maps [−h, η] onto [−h, 0] (deep: z − η).
-  const double zs = finite ? (z - col.eta_m) * depth_ / (depth_ + col.eta_m) : z - col.eta_m;
+  // Wheeler stretching of the total elevation maps [−h, η] onto [−h, 0]; components that are
+  // deep (k h > 20) decay with e^{k(z − η)}, as RegularWave's do.
+  const double zd = z - col.eta_m;
+  const double zs = finite ? zd * depth_ / (depth_ + col.eta_m) : zd;
   const double rg = rho_ * g_;
   double u = 0, w = 0, ax = 0, az = 0, pd = 0, gx = 0, gz = 0;
   for (int i = 0; i < col.n; ++i) {
     double ch, sh, pc, ps;
     if (inv_sinh_[i] == 0.0) {
-      const double kz = k_[i] * zs;
+      const double kz = k_[i] * zd;
       if (kz < -40.0) break;  // e^{−40} = 4e-18: this and every shorter component are gone
       ch = sh = pc = ps = std::exp(kz);
     } else {

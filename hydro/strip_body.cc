@@ -134,6 +134,12 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
   double volume = 0.0;
   const bool memory = radiation && !radiation->force_per_length.empty();
   if (radiation) {
+    // Checked without building the message unless it fails: Forces must not allocate.
+    if (radiation->relative_velocity.size() != strips_.size() ||
+        (memory && radiation->force_per_length.size() != strips_.size())) {
+      throw std::invalid_argument("StripRadiationIO: one entry per strip (" +
+                                  std::to_string(strips_.size()) + ")");
+    }
     for (double& v : radiation->relative_velocity) v = 0.0;
   }
   for (size_t i = 0; i < strips_.size(); ++i) {

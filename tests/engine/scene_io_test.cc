@@ -149,6 +149,12 @@ TEST(SceneIo, WaveTypesAndTheirErrors) {
   EXPECT_EQ(ErrorOf("waves:\n  components: [{height: 0.1}]\n"),
             "t.yaml:2:16: waves.components[0].period: missing; must be given (> 0)");
   EXPECT_EQ(ErrorOf("", {ParseOverride("waves.hs=-1")}), "--set waves.hs: must be > 0, got -1");
+  // The regular wave and 512 extra components are 513.
+  std::string many = "waves:\n  components:\n";
+  for (int i = 0; i < 512; ++i) many += "    - {height: 0.01, period: 5}\n";
+  EXPECT_EQ(ErrorOf(many),
+            "t.yaml:3:5: waves.components: the sea may have at most 512 components in all");
+  EXPECT_EQ(ErrorOf("waves: {type: pm, gamma: 25}\n"), "");  // γ is JONSWAP's only
 }
 
 TEST(SceneIo, MeshHullsNeedTheirFileAndNoDisplacementScaling) {

@@ -190,20 +190,22 @@ TEST(IrregularWave, RecordHasTheSpectrumsStatisticsAndDoesNotRepeat) {
 
 TEST(IrregularWave, OneComponentIsTheRegularWave) {
   // The summed field of one component must be the regular wave of the same ζ, ω, φ and μ:
-  // same elevation, kinematics and pressures, in deep and finite depth and at any heading
+  // same elevation, kinematics and pressures, in deep and finite depth (a 5 s wave in 12 m,
+  // k h = 1.9; and a 1.2 s wave there, k h = 34, which both treat as deep) and at any heading
   // (agreement to rounding: the expressions differ only in the order of products).
-  for (double depth : {kDeep, 12.0}) {
+  for (const auto& [depth, period] : {std::pair{kDeep, 5.0}, {12.0, 5.0}, {12.0, 1.2}}) {
     for (double heading : {kPi, 0.0, 0.25 * kPi, 0.5 * kPi}) {
-      SCOPED_TRACE("depth " + std::to_string(depth) + ", heading " + std::to_string(heading));
+      SCOPED_TRACE("depth " + std::to_string(depth) + ", period " + std::to_string(period) +
+                   ", heading " + std::to_string(heading));
       RegularWaveSettings rs;
       rs.height_m = 0.8;
-      rs.period_s = 5.0;
+      rs.period_s = period;
       rs.depth_m = depth;
       rs.phase_rad = 0.4;
       rs.heading_rad = heading;
       const RegularWave r = RegularWave::Create(rs);
       const IrregularWave w =
-          IrregularWave::Create({{0.4, 2 * kPi / 5.0, 0.4, heading}}, depth, 1025.0, kG);
+          IrregularWave::Create({{0.4, 2 * kPi / period, 0.4, heading}}, depth, 1025.0, kG);
       for (double x : {-7.0, 0.0, 3.3}) {
         for (double t : {0.0, 1.7}) {
           EXPECT_NEAR(w.Elevation(x, t), r.Elevation(x, t), 1e-14);
@@ -309,6 +311,13 @@ TEST(IrregularWave, StripForcesInOneComponentMatchTheRegularWave) {
     EXPECT_NEAR(fw.total.force_W.y(), fr.total.force_W.y(), 1e-7 * fr.total.force_W.norm());
     EXPECT_NEAR(fw.total.moment_Nm, fr.total.moment_Nm, 1e-7 * fr.total.force_W.norm() * 9.0);
   }
+  // The memory exchange needs one entry per strip in each span it is given.
+  std::vector<double> mu(30, 0.0), w_rel(29, 0.0);
+  StripRadiationIO io{mu, w_rel};
+  EXPECT_THROW(body.Forces(s, Sea(w), 0.0, &io), std::invalid_argument);
+  w_rel.resize(30);
+  io.relative_velocity = w_rel;
+  EXPECT_NO_THROW(body.Forces(s, Sea(w), 0.0, &io));
 }
 
 TEST(IrregularWave, RejectsBadSettings) {
