@@ -97,83 +97,58 @@ TEST(CountingAllocator, SeesOperatorNewAndBulletsAllocator) {
   EXPECT_EQ(count.bullet(), 1);
 }
 
-// The whole reference run, 400 s: after the first second every step and every sample is made
-// without a single allocation — through the start of control at 100 s (the slider's limit row
-// appears), the stage changes at 200 and 300 s, the weight at its stops.
-TEST(NoAllocation, StepAndCurrentSampleOfTheReferenceRun) {
-  const SceneDef scene =
-      LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+SceneDef ReferenceScene() {
+  return LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+}
+
+// Steps `scene` to `until_s` and checks that, after a first second of warm-up, no step and no
+// sample allocates (operator new or Bullet's allocator) and every step succeeds.
+void ExpectNoAllocationWhileStepping(const SceneDef& scene, double until_s) {
   Simulation sim(scene);
-  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  const long steps = std::lround(until_s / scene.simulation.dt_s);
   const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
   double sum = 0.0;  // keeps the samples from being optimised away
   for (long i = 0; i < warm_up; ++i) {
     ASSERT_TRUE(sim.Step().ok);
-    sum += sim.CurrentSample().vehicle_z_m;
+    sum += sim.CurrentSample().vehicle_z_m + sim.CurrentSample().tension_towpoint_N;
   }
   const AllocationCounter count;
   long failed = 0;
   for (long i = warm_up; i < steps; ++i) {
     if (!sim.Step().ok) ++failed;
-    sum += sim.CurrentSample().vehicle_z_m;
+    sum += sim.CurrentSample().vehicle_z_m + sim.CurrentSample().tension_towpoint_N;
   }
   const long news = count.news(), bullet = count.bullet();
   EXPECT_EQ(failed, 0);
   EXPECT_EQ(news, 0) << "operator new calls in " << steps - warm_up << " steps";
   EXPECT_EQ(bullet, 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
-  EXPECT_NEAR(sim.time_s(), scene.simulation.duration_s, 1e-9);
+  EXPECT_NEAR(sim.time_s(), until_s, 1e-9);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// The whole reference run, 400 s: after the first second every step and every sample is made
+// without a single allocation — through the start of control at 100 s (the slider's limit row
+// appears), the stage changes at 200 and 300 s, the weight at its stops.
+TEST(NoAllocation, StepAndCurrentSampleOfTheReferenceRun) {
+  const SceneDef scene = ReferenceScene();
+  ExpectNoAllocationWhileStepping(scene, scene.simulation.duration_s);
 }
 
 // The same with the dynamic lumped-mass cable (cable.model: lumped): its nodes, sub-steps and
 // wave sampling allocate nothing either, over 150 s through the start of control at 100 s.
 TEST(NoAllocation, StepAndCurrentSampleWithTheLumpedCable) {
-  SceneDef scene = LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  SceneDef scene = ReferenceScene();
   scene.cable.model = CableModel::kLumped;
-  Simulation sim(scene);
-  const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
-  const long steps = std::lround(150.0 / scene.simulation.dt_s);
-  double sum = 0.0;
-  for (long i = 0; i < warm_up; ++i) {
-    ASSERT_TRUE(sim.Step().ok);
-    sum += sim.CurrentSample().tension_towpoint_N;
-  }
-  const AllocationCounter count;
-  long failed = 0;
-  for (long i = warm_up; i < steps; ++i) {
-    if (!sim.Step().ok) ++failed;
-    sum += sim.CurrentSample().tension_towpoint_N;
-  }
-  EXPECT_EQ(failed, 0);
-  EXPECT_EQ(count.news(), 0) << "operator new calls in " << steps - warm_up << " steps";
-  EXPECT_EQ(count.bullet(), 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
-  EXPECT_TRUE(std::isfinite(sum));
+  ExpectNoAllocationWhileStepping(scene, 150.0);
 }
 
 // Irregular seas (issue 4): the JONSWAP sea's summed field and the ship's radiation memory
 // (its ring buffer and kernels are allocated when the world is built) allocate nothing either,
 // over 120 s through the start of control at 100 s.
 TEST(NoAllocation, StepAndCurrentSampleInAJonswapSea) {
-  SceneDef scene = LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+  SceneDef scene = ReferenceScene();
   scene.waves.type = WaveType::kJonswap;
-  Simulation sim(scene);
-  const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
-  const long steps = std::lround(120.0 / scene.simulation.dt_s);
-  double sum = 0.0;
-  for (long i = 0; i < warm_up; ++i) {
-    ASSERT_TRUE(sim.Step().ok);
-    sum += sim.CurrentSample().ship_heave_m;
-  }
-  const AllocationCounter count;
-  long failed = 0;
-  for (long i = warm_up; i < steps; ++i) {
-    if (!sim.Step().ok) ++failed;
-    sum += sim.CurrentSample().ship_heave_m;
-  }
-  EXPECT_EQ(failed, 0);
-  EXPECT_EQ(count.news(), 0) << "operator new calls in " << steps - warm_up << " steps";
-  EXPECT_EQ(count.bullet(), 0) << "btAlignedAlloc calls in " << steps - warm_up << " steps";
-  EXPECT_TRUE(std::isfinite(sum));
+  ExpectNoAllocationWhileStepping(scene, 120.0);
 }
 
 }  // namespace
