@@ -127,6 +127,38 @@ TEST(SeaState, RadiationMemoryGivesTheFrequencyDependentHeaveRao) {
   }
 }
 
+TEST(SeaState, ObliqueSeasFollowTheClosedFormAlongTheHull) {
+  // Bow-quartering waves (heading 135°) on the linear ship. Along the hull the wave's phase
+  // varies at k_x = k |cos μ|, so BoxRao takes σ = k_x L/2 and scales the horizontal
+  // Froude–Krylov force by cos μ; the time domain must follow it as closely as in head seas,
+  // compared the same way (Rao.LinearRegimeMatchesTheBoxClosedForm): heave on the scene as it
+  // is, pitch with the towpoint at the CG (the stern cable's pitch moment is in no hull closed
+  // form), both within 3 % (the damping excitation's depth and the cable's vertical load).
+  // Measured: heave +0.3 to +1.5 %, pitch −0.1 to +1.1 %.
+  const SceneDef s =
+      LinearShip({ParseOverride("waves.height=0.05"), ParseOverride("waves.heading_deg=135")});
+  SceneDef towed_at_cg = s;
+  towed_at_cg.ship.towpoint_B = {0.0, 0.0};
+  const std::vector<double> periods = {3.0, 4.0, 6.0, 10.0};
+  const std::vector<RaoPoint> r = ComputeRaos(s, periods, {});
+  const std::vector<RaoPoint> rc = ComputeRaos(towed_at_cg, periods, {});
+  ASSERT_EQ(r.size(), periods.size());
+  ASSERT_EQ(rc.size(), periods.size());
+  for (size_t i = 0; i < r.size(); ++i) {
+    SCOPED_TRACE("T = " + std::to_string(periods[i]) + " s");
+    ASSERT_TRUE(r[i].ok && rc[i].ok) << r[i].message << rc[i].message;
+    std::printf("135 deg, T = %.0f s: heave %.4f / %.4f, pitch %.4f / %.4f\n", periods[i],
+                r[i].heave_rao, r[i].heave_rao_closed_form, rc[i].pitch_rao,
+                rc[i].pitch_rao_closed_form);
+    EXPECT_NEAR(r[i].heave_rao, r[i].heave_rao_closed_form, 0.03 * r[i].heave_rao_closed_form);
+    EXPECT_NEAR(rc[i].pitch_rao, rc[i].pitch_rao_closed_form, 0.03 * rc[i].pitch_rao_closed_form);
+  }
+  // The pitch RAO is per unit slope k ζa, and the slope along the hull is k_x ζa: in long waves
+  // it tends to |cos μ| = 0.707, times the closed form's own dynamic amplification at T = 10 s
+  // (1.033): 4 %.
+  EXPECT_NEAR(rc.back().pitch_rao, std::sqrt(0.5), 0.04 * std::sqrt(0.5));
+}
+
 TEST(SeaState, MeshHullIsTheParametricBox) {
   // models/ship_hull.obj is the reference ship's box (written from the scene by
   // towsim_make_models): cut into the same 36 strips it must move like the parametric box.
