@@ -190,7 +190,7 @@ IrregularWave::Point IrregularWave::PointAt(const Column& col, double z) const {
   const double zd = z - col.eta_m;
   const double zs = finite ? zd * depth_ / (depth_ + col.eta_m) : zd;
   const double rg = rho_ * g_;
-  double u = 0, w = 0, ax = 0, az = 0, pd = 0, gx = 0, gz = 0;
+  double u = 0, w = 0, ax = 0, az = 0, pd = 0, gx = 0, gz = 0, ux = 0, wx = 0;
   for (int i = 0; i < col.n; ++i) {
     double ch, sh, pc, ps;
     if (inv_sinh_[i] == 0.0) {
@@ -210,6 +210,8 @@ IrregularWave::Point IrregularWave::PointAt(const Column& col, double z) const {
     w -= aw * sh * sn;
     ax -= cos_mu_[i] * aw2 * ch * sn;
     az -= aw2 * sh * cs;
+    ux -= cos_mu_[i] * aw * kx_[i] * ch * sn;
+    wx -= aw * kx_[i] * sh * cs;
     const double pa = rg * a_[i];
     pd += pa * pc * cs;
     gx += cos_mu_[i] * pa * k_[i] * pc * sn;
@@ -217,6 +219,7 @@ IrregularWave::Point IrregularWave::PointAt(const Column& col, double z) const {
   }
   p.velocity = {u, w};
   p.acceleration = {ax, az};
+  p.velocity_gradient_x = {ux, wx};
   p.dynamic_pressure_Pa = pd;
   p.dynamic_gradient = {gx, gz};
   return p;

@@ -106,6 +106,7 @@ class IrregularWave {
     bool wet = false;
     Vec2 velocity = Vec2::Zero();
     Vec2 acceleration = Vec2::Zero();
+    Vec2 velocity_gradient_x = Vec2::Zero();  ///< ∂u/∂x (see RegularWave::VelocityGradientX)
     double dynamic_pressure_Pa = 0.0;
     Vec2 dynamic_gradient = Vec2::Zero();  ///< ∇p_d (without the hydrostatic −ρ g ẑ)
   };
@@ -114,6 +115,7 @@ class IrregularWave {
 
   Vec2 Velocity(const Point& p) const { return p.velocity; }
   Vec2 Acceleration(const Point& p) const { return p.acceleration; }
+  Vec2 VelocityGradientX(const Point& p) const { return p.velocity_gradient_x; }
   double DynamicPressure(const Point& p) const { return p.dynamic_pressure_Pa; }
   double TotalPressure(const Point& p) const {
     return p.wet ? -rho_ * g_ * p.z_m + p.dynamic_pressure_Pa : 0.0;

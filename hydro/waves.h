@@ -110,6 +110,10 @@ class RegularWave {
   /// Inline: the strip kernels call them a few times per strip and step.
   Vec2 Velocity(const Point& p) const;
   Vec2 Acceleration(const Point& p) const;
+  /// ∂u/∂x: the particle velocity's rate of change along world x at the point [1/s · m/s]
+  /// (linear theory; (0, 0) above the surface). With it a point moving at velocity v_x sees the
+  /// water's velocity change at Acceleration + v_x · VelocityGradientX.
+  Vec2 VelocityGradientX(const Point& p) const;
   double DynamicPressure(const Point& p) const;
   double TotalPressure(const Point& p) const;
   Vec2 PressureGradient(const Point& p) const;
@@ -169,6 +173,13 @@ inline Vec2 RegularWave::Acceleration(const Point& p) const {
   const double w2 = omega_ * omega_;
   return {-cos_mu_ * amplitude_ * w2 * p.decay.ch * p.column.sin_theta,
           -amplitude_ * w2 * p.decay.sh * p.column.cos_theta};
+}
+
+inline Vec2 RegularWave::VelocityGradientX(const Point& p) const {
+  if (amplitude_ == 0.0 || !p.wet) return Vec2::Zero();
+  // θ changes along x at kx_ = −k cos μ; u ∝ cos θ, w ∝ sin θ.
+  const double aw = amplitude_ * omega_ * kx_;
+  return {-cos_mu_ * aw * p.decay.ch * p.column.sin_theta, -aw * p.decay.sh * p.column.cos_theta};
 }
 
 inline double RegularWave::DynamicPressure(const Point& p) const {
