@@ -58,26 +58,34 @@ void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* he
 }
 
 BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
-  // The box at its calm-water draft, with the strip model's own added mass and damping.
-  const hydro::StripBody model = hydro::StripBody::Create(s.ship.hull);
+  // The box at its calm-water draft, with the strip model's own section coefficients at ω_e:
+  // a33 in the mass and, in relative-motion form, on the water's acceleration too.
+  hydro::StripBodyDef def = s.ship.hull;
+  def.radiation_frequency_radps = omega_e_radps;
   const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
+  const hydro::StripBody probe = hydro::StripBody::Create(def);
+  const double z_eq = probe.FloatingHeave(s.ship.mass_kg, rho);
+  const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
   const double draft = s.ship.mass_kg / (rho * s.ship.hull.length_m * s.ship.hull.beam_m);
   hydro::PlanarState eq;
-  eq.position_W = {0.0, model.FloatingHeave(s.ship.mass_kg, rho)};
+  eq.position_W = {0.0, z_eq};
   const hydro::AddedMass am = model.AddedMassAt(eq, rho);
+  const hydro::SectionRadiation& section = model.strip_section_radiation().front();
   const double keel_B = s.ship.hull.hull_center_B.y() - 0.5 * s.ship.hull.height_m;
-  return {s.ship.hull.length_m,
-          s.ship.hull.beam_m,
-          draft,
-          -keel_B,
-          s.ship.mass_kg,
-          s.ship.pitch_gyradius_m,
-          am.a33_kg,
-          am.a55_kgm2,
-          hydro::HeaveRadiationDampingPerLength(s.ship.hull.beam_m, draft, omega_e_radps, rho, g),
-          rho,
-          g,
-          std::cos(s.waves.heading_rad)};
+  BoxRaoInput in{s.ship.hull.length_m,
+                 s.ship.hull.beam_m,
+                 draft,
+                 -keel_B,
+                 s.ship.mass_kg,
+                 s.ship.pitch_gyradius_m,
+                 am.a33_kg,
+                 am.a55_kgm2,
+                 section.b33,
+                 rho,
+                 g,
+                 std::cos(s.waves.heading_rad)};
+  in.relative_added_mass_per_length_kgpm = section.a33;
+  return in;
 }
 
 std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<double>& periods_s,

@@ -231,7 +231,7 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   }
   hydro::PlanarState ship0;
   ship0.position_W = {0.0, m.ship_eq_z};
-  const hydro::AddedMass ship_am = m.ship_model->AddedMassAt(ship0, rho);
+  const hydro::AddedMass lewis_am = m.ship_model->AddedMassAt(ship0, rho);
   const bool ship_memory =
       ship_def.radiation_damping &&
       (scene.ship.radiation_frequency == RadiationFrequency::kMemory ||
@@ -245,9 +245,13 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   } else {
     const double wp_area = ship_def.beam_m * ship_def.length_m;
     ship_def.radiation_frequency_radps =
-        std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + ship_am.a33_kg));
+        std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + lewis_am.a33_kg));
   }
-  m.ship_model = std::make_unique<hydro::StripBody>(hydro::StripBody::Create(ship_def));
+  // The piercing strips' sections solved once at the calm draft (hydro/section_radiation.h):
+  // a33 and b33 at that frequency, or a∞ for the memory term; the Bullet mass takes that a33.
+  m.ship_model = std::make_unique<hydro::StripBody>(
+      hydro::StripBody::Create(ship_def).WithSectionRadiation(m.ship_eq_z, rho, g));
+  const hydro::AddedMass ship_am = m.ship_model->AddedMassAt(ship0, rho);
 
   // Vehicle hull, scaled to its displacement if asked.
   const VehicleDef& vd = scene.vehicle;
@@ -352,30 +356,24 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
   m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), m.ship_model.get(), &m.waves,
                                                    &m.clock, ship_split, &m.impulses);
   if (ship_memory) {
-    // One retardation kernel per distinct calm-water section (waterline beam, draft) of the
-    // level ship at its equilibrium; a box has one.
+    // One retardation kernel per distinct calm-water section of the level ship at its
+    // equilibrium (a box has one), from the 2-D solver's b33(ω) (hydro/section_radiation.h).
     hydro::RetardationKernelSettings ks;
     ks.time_step_s = scene.simulation.dt_s;
+    const hydro::CalmPiercingSections sections = m.ship_model->PiercingSectionsAt(m.ship_eq_z);
     std::vector<hydro::RetardationKernel> kernels;
-    std::vector<std::pair<double, double>> sections;
-    std::vector<int> strip_kernel;
-    for (const hydro::Strip& s : m.ship_model->strips()) {
-      const hydro::ImmersedSection im = hydro::Immerse(s.section, -(m.ship_eq_z + s.center_z_B));
-      // A strip dry or fully submerged at rest (a gap in a mesh hull, a bulb) radiates nothing
-      // in the linearised memory: the zero kernel, shared as (0, 0).
-      const bool piercing = im.waterline_beam_m > 0.0 && im.draft_m > 0.0;
-      const std::pair<double, double> key =
-          piercing ? std::pair{im.waterline_beam_m, im.draft_m} : std::pair{0.0, 0.0};
-      size_t k = 0;
-      while (k < sections.size() && sections[k] != key) ++k;
-      if (k == sections.size()) {
-        sections.push_back(key);
-        kernels.push_back(
-            piercing ? hydro::RetardationKernel::ForStripSection(key.first, key.second, rho, g, ks)
-                     : hydro::RetardationKernel::FromDamping([](double) { return 0.0; }, ks));
-      }
-      strip_kernel.push_back(static_cast<int>(k));
+    for (size_t k = 0; k < sections.coarse.size(); ++k) {
+      const hydro::SectionRadiationTable table =
+          hydro::SectionRadiationTable::Create(sections.coarse[k], sections.fine[k], rho, g);
+      kernels.push_back(hydro::RetardationKernel::FromDamping(
+          [&table](double w) { return table.At(w).b33; }, ks));
     }
+    // A strip dry or fully submerged at rest (a gap in a mesh hull, a bulb) radiates nothing
+    // in the linearised memory: the zero kernel.
+    const int zero_kernel = static_cast<int>(kernels.size());
+    kernels.push_back(hydro::RetardationKernel::FromDamping([](double) { return 0.0; }, ks));
+    std::vector<int> strip_kernel;
+    for (int k : sections.strip_section) strip_kernel.push_back(k < 0 ? zero_kernel : k);
     m.ship_hydro->UseRadiationMemory(std::move(kernels), strip_kernel);
   }
   m.vehicle_hydro = std::make_unique<HydroBodyAction>(m.vehicle.get(), m.vehicle_model.get(),

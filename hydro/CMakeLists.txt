@@ -4,6 +4,7 @@ add_library(towsim_hydro
   added_mass.cc
   irregular_waves.cc
   sections.cc
+  section_radiation.cc
   hull_mesh.cc
   strip_body.cc
   lifting_surface.cc

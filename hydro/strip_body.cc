@@ -14,6 +14,24 @@ void Require(bool ok, const std::string& what) {
 
 bool Finite(double v) { return std::isfinite(v); }
 
+// Diffraction inertia of a section in relative-motion form: its added mass a [kg/m] times the
+// rate at which the water's normal velocity changes along the strip's path [m/s²] (N/m).
+double DiffractionInertia(double added_mass_per_length, double water_normal_rate) {
+  return added_mass_per_length * water_normal_rate;
+}
+
+// The water's velocity as it changes along the path of a point moving at world x velocity v_x:
+// ∂u/∂t + v_x ∂u/∂x (linear: the vertical convection is of second order).
+template <class Wave>
+Vec2 WaterRateAlongPath(const Wave& w, const typename Wave::Point& at, double v_x) {
+  return w.Acceleration(at) + v_x * w.VelocityGradientX(at);
+}
+
+bool SameSection(const Section& a, const Section& b) {
+  return a.shape == b.shape && a.beam_m == b.beam_m && a.height_m == b.height_m &&
+         a.breadth_m == b.breadth_m;
+}
+
 }  // namespace
 
 double PlateAddedMass(double area, double span, double rho) {
@@ -189,7 +207,20 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
       // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.
       if (def_.diffraction_inertia) {
         const double a33 = rho * s.submerged_added_mass_per_density_m2;
-        f_n += a33 * w.Acceleration(at_c).dot(n_W);
+        f_n += DiffractionInertia(a33, w.Acceleration(at_c).dot(n_W));
+      }
+    } else if (!strip_pierces_.empty() && strip_pierces_[i]) {
+      // The 2-D solver's section: diffraction inertia a33 Dw_f/Dt, then the radiation damping
+      // on the relative velocity (or the memory model's force, which convolves it).
+      const SectionRadiation& section = strip_radiation_[i];
+      if (def_.diffraction_inertia) {
+        f_n += DiffractionInertia(section.a33, WaterRateAlongPath(w, at_c, v_p.x()).dot(n_W));
+      }
+      if (radiation) {
+        radiation->relative_velocity[i] = w_rel;
+        if (memory) f_n -= radiation->force_per_length[i];
+      } else if (radiating) {
+        f_n -= section.b33 * w_rel;
       }
     } else if (radiation) {
       // The memory model's force, and this step's velocity for its history.
@@ -257,9 +288,13 @@ StripForces StripBody::Forces(const PlanarState& st, const Sea& sea, double t,
 AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {
   AddedMass a;
   const double th = st.pitch_rad;
-  for (const Strip& s : strips_) {
+  for (size_t i = 0; i < strips_.size(); ++i) {
+    const Strip& s = strips_[i];
     const Eigen::Vector2d p = st.position_W + BodyToWorld(th, {s.x_B, s.center_z_B});
-    const double m = HeaveAddedMassPerLength(s.section, -p.y(), rho) * s.length_m;
+    const bool solved = !strip_pierces_.empty() && strip_pierces_[i];
+    const double m =
+        (solved ? strip_radiation_[i].a33 : HeaveAddedMassPerLength(s.section, -p.y(), rho)) *
+        s.length_m;
     a.a33_kg += m;
     a.a35_kgm += m * s.x_B;
     a.a55_kgm2 += m * s.x_B * s.x_B;
@@ -274,6 +309,59 @@ AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {
   }
   a.a11_kg = def_.surge_added_mass_coefficient * rho * Volume();
   return a;
+}
+
+CalmPiercingSections StripBody::PiercingSectionsAt(double heave_z, int panels) const {
+  CalmPiercingSections out;
+  std::vector<std::pair<const Section*, double>> keys;  // distinct (section, waterline ζ)
+  for (const Strip& s : strips_) {
+    const double h = -(heave_z + s.center_z_B);
+    const double half = 0.5 * s.section.height_m;
+    if (!(h > -half && h < half) || s.section.beam_m <= 0.0 || BreadthAt(s.section, h) <= 0.0) {
+      out.strip_section.push_back(-1);
+      continue;
+    }
+    size_t k = 0;
+    while (k < keys.size() && !(keys[k].second == h && SameSection(*keys[k].first, s.section))) {
+      ++k;
+    }
+    if (k == keys.size()) {
+      keys.emplace_back(&s.section, h);
+      out.coarse.push_back(ImmersedHalfContour(s.section, h, panels));
+      out.fine.push_back(ImmersedHalfContour(s.section, h, 2 * panels));
+    }
+    out.strip_section.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
+StripBody StripBody::WithSectionRadiation(double heave_z, double rho, double g) const {
+  Require(Finite(heave_z), "WithSectionRadiation: heave must be finite");
+  Require(Finite(rho) && rho > 0.0 && Finite(g) && g > 0.0,
+          "WithSectionRadiation: density and gravity must be > 0");
+  const CalmPiercingSections sections = PiercingSectionsAt(heave_z);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double w = def_.radiation_frequency_radps > 0.0 ? def_.radiation_frequency_radps : kInf;
+  std::vector<SectionRadiation> at_w, at_inf;
+  for (size_t k = 0; k < sections.coarse.size(); ++k) {
+    at_inf.push_back(
+        ExtrapolatedSectionRadiation(sections.coarse[k], sections.fine[k], kInf, rho, g));
+    at_w.push_back(
+        w == kInf ? at_inf.back()
+                  : ExtrapolatedSectionRadiation(sections.coarse[k], sections.fine[k], w, rho, g));
+  }
+  StripBody b = *this;
+  b.strip_radiation_.assign(strips_.size(), SectionRadiation{});
+  b.strip_radiation_infinite_.assign(strips_.size(), SectionRadiation{});
+  b.strip_pierces_.assign(strips_.size(), 0);
+  for (size_t i = 0; i < strips_.size(); ++i) {
+    const int k = sections.strip_section[i];
+    if (k < 0) continue;
+    b.strip_radiation_[i] = at_w[k];
+    b.strip_radiation_infinite_[i] = at_inf[k];
+    b.strip_pierces_[i] = 1;
+  }
+  return b;
 }
 
 double StripBody::FloatingHeave(double mass_kg, double rho) const {

@@ -1,8 +1,11 @@
 // Strip-theory model of a body in waves: the hull is cut into N strips along x_B; each strip
 // gets the nonlinear hydrostatic + Froude–Krylov pressure force on its part below the
-// instantaneous incident-wave surface, cross-flow drag, radiation damping (surface-piercing
-// strips) or diffraction inertia (fully submerged strips); plus the body's axial resistance and
-// its lifting surfaces. A pure kernel: state in, forces out (frames in hydro/frames.h).
+// instantaneous incident-wave surface, cross-flow drag, and the radiation and diffraction forces
+// of its section: on surface-piercing strips those of the 2-D radiation solver
+// (hydro/section_radiation.h) in relative-motion form, once the body has been given its calm
+// floating pose (WithSectionRadiation); on fully submerged strips the diffraction inertia of the
+// double-body added mass; plus the body's axial resistance and its lifting surfaces. A pure
+// kernel: state in, forces out (frames in hydro/frames.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +17,7 @@
 #include "hydro/irregular_waves.h"
 #include "hydro/lifting_surface.h"
 #include "hydro/sea.h"
+#include "hydro/section_radiation.h"
 #include "hydro/sections.h"
 #include "hydro/waves.h"
 
@@ -47,8 +51,10 @@ struct StripBodyDef {
   double axial_drag_coefficient = 0.0;        ///< C_D on `axial_reference_area_m2`
   double axial_reference_area_m2 = 0.0;       ///< reference area for axial drag (0: max section)
   double surge_added_mass_coefficient = 0.0;  ///< A11 = k1 ρ V (Lamb's k1 for the hull)
-  bool radiation_damping = true;            ///< heave radiation damping on surface-piercing strips
-  double radiation_frequency_radps = 0.0;   ///< ω at which b33 is taken (> 0 to enable)
+  bool radiation_damping = true;  ///< heave radiation damping on surface-piercing strips
+  /// ω at which the piercing strips' a33(ω) and b33(ω) are taken (> 0); 0: the damping is left
+  /// to a memory model (StripRadiationIO) and the added mass is a∞.
+  double radiation_frequency_radps = 0.0;
   bool diffraction_inertia = true;          ///< a33 · fluid acceleration on submerged strips
   std::vector<LiftingSurfaceDef> surfaces;  ///< wings and fins
   double surface_added_mass_factor = 1.0;   ///< scales the plates' normal added mass
@@ -87,7 +93,27 @@ struct StripRadiationIO {
   std::span<double> relative_velocity;       ///< out: w_rel,i [m/s]
 };
 
+/// The distinct sections of a body's strips that pierce the calm surface at a level pose, as
+/// contours for the 2-D radiation solver: `coarse` and `fine` (twice the panels) per distinct
+/// section, and per strip the index of its section (−1: dry or fully submerged at rest).
+struct CalmPiercingSections {
+  std::vector<SectionContour> coarse, fine;
+  std::vector<int> strip_section;
+};
+
 /// A validated strip body. Build with Create(); evaluate with Forces() (no allocation).
+///
+/// Surface-piercing strips have two models. Created alone, a body uses the approximate sections
+/// of hydro/sections.h: Lewis-form a∞ in its mass, Tasai's low-frequency b33 on the velocity
+/// relative to the water, and no diffraction inertia — kept for hosts and tests that use them.
+/// WithSectionRadiation(heave) gives it the 2-D radiation solver's a33(ω) and b33(ω) of each
+/// strip's calm-water section at radiation_frequency_radps (a∞ when that is 0), applied in the
+/// relative-motion form of Salvesen–Tuck–Faltinsen strip theory: the strip's force per length
+/// along z_B is −a33 (ẇ − Dw_f/Dt) − b33 (w − w_f), the water's velocity w_f and its rate of
+/// change Dw_f/Dt taken at the immersed centroid as the strip moves through the wave. The
+/// −a33 ẇ part is the added mass the caller puts into the body's mass (AddedMassAt); the
+/// rest, the diffraction force a33 Dw_f/Dt + b33 w_f with the damping of the body's own motion,
+/// is in Forces().
 class StripBody {
  public:
   /// Validates `def` and cuts the hull into strips. Throws std::invalid_argument naming the field.
@@ -116,6 +142,27 @@ class StripBody {
   /// Throws std::invalid_argument if the hull cannot float that mass.
   double FloatingHeave(double mass_kg, double density_kgpm3) const;
 
+  /// The sections of the strips that pierce the calm surface with the body level and its
+  /// origin at height heave_z_m, as contours of `panels` and 2 × `panels` panels.
+  CalmPiercingSections PiercingSectionsAt(double heave_z_m,
+                                          int panels = kDefaultSectionPanels) const;
+
+  /// This body with the 2-D radiation solver's coefficients for its strips that pierce the calm
+  /// surface at a level pose with the origin at heave_z_m (usually FloatingHeave): each distinct
+  /// section solved once (ExtrapolatedSectionRadiation) at def().radiation_frequency_radps and at
+  /// infinite frequency. The coefficients are those of the calm pose at every pose (linear strip
+  /// theory). Throws std::invalid_argument for ρ or g <= 0.
+  StripBody WithSectionRadiation(double heave_z_m, double density_kgpm3, double gravity_mps2) const;
+  /// True once WithSectionRadiation has given the body its section coefficients.
+  bool has_section_radiation() const { return !strip_radiation_.empty(); }
+  /// Per strip: the coefficients at the radiation frequency (all zero for strips that do not
+  /// pierce the calm surface); empty without WithSectionRadiation.
+  std::span<const SectionRadiation> strip_section_radiation() const { return strip_radiation_; }
+  /// Per strip: the infinite-frequency coefficients; empty without WithSectionRadiation.
+  std::span<const SectionRadiation> strip_section_radiation_infinite() const {
+    return strip_radiation_infinite_;
+  }
+
  private:
   // The kernel, for either wave field type (both instantiated in strip_body.cc).
   template <class Wave>
@@ -124,6 +171,9 @@ class StripBody {
 
   StripBodyDef def_;
   std::vector<Strip> strips_;
+  std::vector<SectionRadiation> strip_radiation_;           // at the radiation frequency
+  std::vector<SectionRadiation> strip_radiation_infinite_;  // at infinite frequency
+  std::vector<char> strip_pierces_;                         // 1: coefficients from the solver
   double axial_area_m2_ = 0.0;
   double volume_m3_ = 0.0;
 };

@@ -19,7 +19,9 @@
 #include "engine/tuning.h"
 #include "hydro/hull_mesh.h"
 #include "hydro/radiation_memory.h"
+#include "hydro/section_radiation.h"
 #include "hydro/sections.h"
+#include "hydro/strip_body.h"
 
 namespace towsim {
 namespace {
@@ -37,30 +39,47 @@ SceneDef LinearShip(const std::vector<Override>& extra) {
   return Reference(o);
 }
 
-// The box ship's heave transfer function at ω (zero speed) with frequency-dependent
-// coefficients: A33 = A∞ + L·ΔA(ω) and b33 = B(ω), both from the retardation kernel of its
-// calm-water section (what the memory term stands for, by Kramers–Kronig).
-std::complex<double> HeaveTransfer(const SceneDef& s, const hydro::RetardationKernel& kernel,
-                                   double omega) {
+// The ship's calm-water section as the memory term sees it: its a∞ per length from the 2-D
+// radiation solver, and the retardation kernel of that solver's b33(ω), built as the engine
+// builds it (engine/simulation.cc).
+struct ShipMemory {
+  double a_inf_per_length = 0.0;
+  hydro::RetardationKernel kernel;
+};
+
+ShipMemory ShipSectionMemory(const SceneDef& s) {
+  const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
+  hydro::StripBodyDef def = s.ship.hull;
+  def.radiation_frequency_radps = 0.0;
+  const hydro::StripBody probe = hydro::StripBody::Create(def);
+  const double z_eq = probe.FloatingHeave(s.ship.mass_kg, rho);
+  const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
+  const hydro::CalmPiercingSections sections = model.PiercingSectionsAt(z_eq);
+  const hydro::SectionRadiationTable table =
+      hydro::SectionRadiationTable::Create(sections.coarse[0], sections.fine[0], rho, g);
+  hydro::RetardationKernelSettings ks;
+  ks.time_step_s = s.simulation.dt_s;
+  return {
+      model.strip_section_radiation_infinite().front().a33,
+      hydro::RetardationKernel::FromDamping([&table](double w) { return table.At(w).b33; }, ks)};
+}
+
+// The box ship's heave transfer function at ω (zero speed) with the coefficients the memory term
+// stands for: A33 = L (a∞ + ΔA(ω)), b33 = B(ω), ΔA and B recovered from the kernel (Kramers–
+// Kronig). Every added-mass part acts on the motion relative to the water (the diffraction
+// inertia takes a∞, the memory convolves the relative velocity), so the water's acceleration
+// excites through all of it. This checks the time integration of the memory, not the physics.
+std::complex<double> HeaveTransfer(const SceneDef& s, const ShipMemory& memory, double omega) {
   BoxRaoInput in = ShipBoxRaoInput(s, omega);
-  // The memory convolves the velocity relative to the water, so A(ω) − A∞ acts on the relative
-  // motion: on the body's acceleration and, as excitation, on the water's.
-  in.a33_kg += kernel.AddedMassChangeAt(omega) * in.length_m;
-  in.relative_added_mass_per_length_kgpm = kernel.AddedMassChangeAt(omega);
-  in.b33_per_length_Nspm2 = kernel.DampingAt(omega);
+  const double a = memory.a_inf_per_length + memory.kernel.AddedMassChangeAt(omega);
+  in.a33_kg = a * in.length_m;
+  in.relative_added_mass_per_length_kgpm = a;
+  in.b33_per_length_Nspm2 = memory.kernel.DampingAt(omega);
   const double k = omega * omega / s.simulation.gravity_mps2;
   double heave = 0, pitch = 0;
   std::complex<double> h;
   BoxRao(in, k, omega, omega, &heave, &pitch, &h);
   return h;
-}
-
-hydro::RetardationKernel ShipKernel(const SceneDef& s) {
-  const BoxRaoInput in = ShipBoxRaoInput(s, 1.0);
-  hydro::RetardationKernelSettings ks;
-  ks.time_step_s = s.simulation.dt_s;
-  return hydro::RetardationKernel::ForStripSection(in.beam_m, in.draft_m, s.water.density_kgpm3,
-                                                   s.simulation.gravity_mps2, ks);
 }
 
 TEST(SeaState, JonswapHeaveIsTheSumOfTheComponentsLinearResponses) {
@@ -76,10 +95,10 @@ TEST(SeaState, JonswapHeaveIsTheSumOfTheComponentsLinearResponses) {
                                  ParseOverride("simulation.duration=300")});
   const hydro::Sea sea = SeaOf(s);
   ASSERT_TRUE(sea.is_irregular());
-  const hydro::RetardationKernel kernel = ShipKernel(s);
+  const ShipMemory memory = ShipSectionMemory(s);
   std::vector<std::complex<double>> h;
   for (const hydro::WaveComponent& c : sea.irregular().components()) {
-    h.push_back(HeaveTransfer(s, kernel, c.omega_radps) * c.amplitude_m);
+    h.push_back(HeaveTransfer(s, memory, c.omega_radps) * c.amplitude_m);
   }
   std::string error;
   const std::vector<Sample> a = SimulateSamples(s, &error);
@@ -115,12 +134,12 @@ TEST(SeaState, RadiationMemoryGivesTheFrequencyDependentHeaveRao) {
   // memory's one-step lag.
   const SceneDef s = LinearShip(
       {ParseOverride("ship.radiation_frequency=memory"), ParseOverride("waves.height=0.05")});
-  const hydro::RetardationKernel kernel = ShipKernel(s);
+  const ShipMemory memory = ShipSectionMemory(s);
   const std::vector<RaoPoint> r = ComputeRaos(s, {2.5, 3.0, 4.0, 6.0}, {});
   for (const RaoPoint& p : r) {
     SCOPED_TRACE("T = " + std::to_string(p.period_s) + " s");
     ASSERT_TRUE(p.ok) << p.message;
-    const double expected = std::abs(HeaveTransfer(s, kernel, 2 * M_PI / p.period_s));
+    const double expected = std::abs(HeaveTransfer(s, memory, 2 * M_PI / p.period_s));
     std::printf("T = %.1f s: heave RAO %.4f, closed form with A(w), B(w) %.4f\n", p.period_s,
                 p.heave_rao, expected);
     EXPECT_NEAR(p.heave_rao, expected, 0.04 * expected);
