@@ -148,6 +148,10 @@ std::string SummaryJson(const SceneDef& scene, const Simulation& sim,
   j += "  \"scene\": " + JsonString(scene.name) + ",\n";
   j += "  \"complete\": " + std::string(complete ? "true" : "false") + ",\n";
   j += "  \"message\": " + JsonString(message) + ",\n";
+  j += "  \"warnings\": [";
+  const std::vector<std::string> warnings = SceneWarnings(scene);
+  for (size_t i = 0; i < warnings.size(); ++i) j += (i ? ", " : "") + JsonString(warnings[i]);
+  j += "],\n";
   j += "  \"simulated_s\": " + JsonNum(t_end) + ",\n";
   j += "  \"duration_s\": " + JsonNum(scene.simulation.duration_s) + ",\n";
   j += "  \"encounter_period_s\": " + JsonNum(enc > 0 ? 2 * 3.14159265358979323846 / enc : 0.0) +

@@ -1,6 +1,46 @@
 #include "engine/scene.h"
 
+#include <cmath>
+#include <cstdio>
+
+#include "hydro/waves.h"
+
 namespace towsim {
+
+std::vector<WaveSteepness> RegularWaveSteepnesses(const SceneDef& s) {
+  std::vector<WaveSteepness> out;
+  const WavesDef& w = s.waves;
+  if (!w.enabled || w.type == WaveType::kNone) return out;
+  const double depth = s.water.depth_m, g = s.simulation.gravity_mps2;
+  const auto length_of = [&](double period) {
+    return 2.0 * hydro::kPi / hydro::WaveNumberFromFrequency(2.0 * hydro::kPi / period, depth, g);
+  };
+  if (w.type == WaveType::kRegular && w.height_m > 0.0 && (w.length_m > 0 || w.period_s > 0)) {
+    const double len = w.length_m > 0.0 ? w.length_m : length_of(w.period_s);
+    out.push_back({"waves", w.height_m / len, len});
+  }
+  for (size_t i = 0; i < w.components.size(); ++i) {
+    const WaveComponentDef& c = w.components[i];
+    if (!(c.height_m > 0.0 && c.period_s > 0.0)) continue;
+    const double len = length_of(c.period_s);
+    out.push_back({"waves.components[" + std::to_string(i) + "]", c.height_m / len, len});
+  }
+  return out;
+}
+
+std::vector<std::string> SceneWarnings(const SceneDef& s) {
+  std::vector<std::string> out;
+  for (const WaveSteepness& w : RegularWaveSteepnesses(s)) {
+    if (w.steepness <= kSteepWaveSteepness) continue;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: a steep wave, H/λ = %.4g at λ = %.4g m (beyond 1/20 the linear wave "
+                  "theory the model uses loses accuracy; waves break at 1/7)",
+                  w.key.c_str(), w.steepness, w.length_m);
+    out.emplace_back(buf);
+  }
+  return out;
+}
 
 double CableWeightPerLength(const CableDef& c, double rho, double g) {
   const double area = hydro::kPi * c.diameter_m * c.diameter_m / 4.0;

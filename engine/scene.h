@@ -152,4 +152,22 @@ double CableWeightPerLength(const CableDef& cable, double water_density_kgpm3, d
 /// Default scene: the paper's Section-5 setup with towsim's default geometry choices.
 SceneDef DefaultScene();
 
+/// Steepness H/λ of one regular wave of the scene: the regular wave itself (`waves`) or a
+/// component (`waves.components[i]`), λ from the dispersion relation at the water's depth.
+struct WaveSteepness {
+  std::string key;         ///< scene key of the wave: "waves" or "waves.components[i]"
+  double steepness = 0.0;  ///< H / λ
+  double length_m = 0.0;   ///< λ
+};
+/// Linear (Airy) theory breaks down as waves steepen: they break beyond H/λ = 1/7 (Michell
+/// 1893), and beyond about 1/20 the second-order (Stokes) terms exceed 10 % of the first-order
+/// ones, so the model's linear kinematics lose accuracy.
+inline constexpr double kBreakingSteepness = 1.0 / 7.0;
+inline constexpr double kSteepWaveSteepness = 1.0 / 20.0;
+/// Every regular wave of the scene that is enabled and has a height (none for a calm sea).
+std::vector<WaveSteepness> RegularWaveSteepnesses(const SceneDef& scene);
+/// Warnings a run of this scene carries (summary.json "warnings", and the CLI's stderr): each
+/// regular wave steeper than kSteepWaveSteepness, with its key and steepness.
+std::vector<std::string> SceneWarnings(const SceneDef& scene);
+
 }  // namespace towsim

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -451,6 +452,14 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   if (waves.enabled && waves.type == WaveType::kRegular && waves.height_m > 0 &&
       waves.length_m <= 0 && waves.period_s <= 0) {
     fail("waves.length", "give waves.length or waves.period (> 0)");
+  }
+  for (const WaveSteepness& w : RegularWaveSteepnesses(scene)) {
+    if (w.steepness <= kBreakingSteepness) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "H/λ = %.4g at λ = %.4g m exceeds the breaking limit 1/7: no such wave exists",
+                  w.steepness, w.length_m);
+    fail(w.key == "waves" ? "waves.height" : "waves.components", buf);
   }
   if (waves.type == WaveType::kJonswap && !(waves.gamma >= 1.0 && waves.gamma <= 20.0)) {
     fail("waves.gamma", "must be in [1, 20]");

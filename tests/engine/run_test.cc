@@ -57,9 +57,20 @@ TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
   const std::string summary = Read(dir / "summary.json");
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
   EXPECT_NE(summary.find("\"stage_1\""), std::string::npos);
+  EXPECT_NE(summary.find("\"warnings\": [],"), std::string::npos);  // the reference wave is gentle
   // The scene as run loads back to the same scene.
   const SceneDef back = LoadSceneFile((dir / "scene.yaml").string());
   EXPECT_EQ(SceneToYaml(back), SceneToYaml(Short(20.0)));
+}
+
+TEST(Run, SummaryCarriesTheSteepWaveWarning) {
+  // H 2.5 m at λ 36 m: H/λ = 1/14.4, beyond the 1/20 where Airy theory loses accuracy.
+  SceneDef s = Short(2.0);
+  s.waves.height_m = 2.5;
+  const fs::path dir = TempDir("steep");
+  ASSERT_TRUE(RunScene(s, {dir.string(), {}, {}}).completed);
+  EXPECT_NE(Read(dir / "summary.json").find("\"warnings\": [\"waves: a steep wave, H/λ = 0.06944"),
+            std::string::npos);
 }
 
 TEST(Run, MotionIsPhysicallySensible) {

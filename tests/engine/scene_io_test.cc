@@ -181,5 +181,30 @@ TEST(SceneIo, MeshPathsAreRelativeToTheSceneFile) {
             s.ship.hull.mesh_path);
 }
 
+TEST(SceneIo, WavesSteeperThanTheBreakingLimitAreRefused) {
+  // Michell's limit H/λ = 1/7 for deep-water waves: H 3 m at λ 20 m (0.15) does not exist.
+  EXPECT_EQ(ErrorOf("waves:\n  height: 3\n  length: 20\n"),
+            "t.yaml:2:11: waves.height: H/λ = 0.15 at λ = 20 m exceeds the breaking limit 1/7: no "
+            "such wave exists");
+  // The wavelength from the period by the dispersion relation: T = 2 s gives λ = 6.243 m in
+  // deep water (g T²/2π, g = 9.80665), so H 1 m is 0.1602.
+  EXPECT_NE(ErrorOf("waves: {height: 1, length: 0, period: 2}\n").find("breaking limit"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("waves:\n  components: [{height: 1, period: 2}]\n")
+                .find("waves.components: H/λ = 0.1602 at λ = 6.243 m"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("waves: {height: 2.8, length: 20}\n"), "");  // 0.14: steep, not breaking
+}
+
+TEST(SceneIo, SteepWavesAreWarnedAbout) {
+  // Beyond 1/20 the linear theory loses accuracy: warned, not refused. The reference wave
+  // (0.5 m at 36 m, 1/72) is not steep.
+  EXPECT_TRUE(SceneWarnings(DefaultScene()).empty());
+  const SceneDef steep = LoadSceneFromString("waves: {height: 2.5, length: 36}\n", "t.yaml");
+  const std::vector<std::string> w = SceneWarnings(steep);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("waves: a steep wave, H/λ = 0.06944 at λ = 36 m", 0), 0u) << w[0];
+}
+
 }  // namespace
 }  // namespace towsim
