@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -309,13 +310,59 @@ std::string Cell(double v) {
 
 }  // namespace
 
+namespace {
+
+// A reference RAO table (`towsim rao --reference`): its periods and the heave and pitch columns
+// for the scene's heading — `heave_rao_head` in head seas, `_beam` in beam seas, else (or when
+// those are missing) plain `heave_rao`; the same for pitch.
+struct ReferenceRaos {
+  std::vector<double> period_s, heave, pitch;
+  int heave_column = 0, pitch_column = 0, period_column = 0;  // 1-based, for gnuplot
+};
+
+ReferenceRaos ReadReferenceRaos(const std::string& path, double heading_rad) {
+  const Timeseries t = ReadTimeseriesCsv(path);
+  const double c = std::cos(heading_rad);
+  const std::string suffix = c < -0.999 ? "_head" : (std::abs(c) < 0.001 ? "_beam" : "");
+  const auto find = [&](const std::string& base) {
+    for (const std::string& name : {base + suffix, base}) {
+      for (size_t i = 0; i < t.names().size(); ++i) {
+        if (t.names()[i] == name) return static_cast<int>(i);
+      }
+    }
+    throw std::invalid_argument(path + ": no column " + base + suffix +
+                                (suffix.empty() ? "" : " or " + base) + " for this heading");
+  };
+  ReferenceRaos r;
+  r.period_column = find("period_s") + 1;
+  r.heave_column = find("heave_rao") + 1;
+  r.pitch_column = find("pitch_rao") + 1;
+  r.period_s = t[t.names()[r.period_column - 1]];
+  r.heave = t[t.names()[r.heave_column - 1]];
+  r.pitch = t[t.names()[r.pitch_column - 1]];
+  return r;
+}
+
+// Linear interpolation of y(x) at x0 inside the table's range (x increasing), NaN outside.
+double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double x0) {
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if (x0 >= x[i] && x0 <= x[i + 1] && x[i + 1] > x[i]) {
+      return y[i] + (y[i + 1] - y[i]) * (x0 - x[i]) / (x[i + 1] - x[i]);
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
                const std::string& body, const std::string& periods, const std::string& out_dir,
-               const std::string& gnuplot) {
+               const std::string& gnuplot, const std::string& reference_path) {
   SceneDef scene;
   std::vector<double> ps;
   RaoSettings settings;
   settings.body = body;
+  ReferenceRaos reference;
   try {
     std::vector<Override> overrides;
     for (const std::string& s : sets) overrides.push_back(ParseOverride(s));
@@ -323,6 +370,9 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
     ps = ParsePeriods(periods);
     if (body != "ship" && body != "vehicle") {
       throw std::invalid_argument("--body: '" + body + "' is not ship or vehicle");
+    }
+    if (!reference_path.empty()) {
+      reference = ReadReferenceRaos(reference_path, scene.waves.heading_rad);
     }
   } catch (const std::exception& e) {
     std::cerr << "towsim rao: " << e.what() << "\n";
@@ -342,26 +392,35 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
     std::cerr << "towsim rao: " << scene_path << ": " << e.what() << "\n";
     return kExitBadInput;
   }
+  const bool has_ref = !reference_path.empty();
   std::string csv =
       "period_s,wavelength_m,encounter_period_s,heave_amplitude_m,pitch_amplitude_deg,heave_rao,"
-      "pitch_rao,heave_rao_closed_form,pitch_rao_closed_form,ok,message\n";
+      "pitch_rao,heave_rao_closed_form,pitch_rao_closed_form,heave_rao_reference,"
+      "pitch_rao_reference,ok,message\n";
   std::string table =
-      "| T [s] | lambda [m] | T_e [s] | heave RAO [m/m] | box closed form | pitch RAO [-] | box "
-      "closed form |\n|---|---|---|---|---|---|---|\n";
+      "| T [s] | lambda [m] | T_e [s] | heave RAO [m/m] | box closed form | reference | pitch RAO "
+      "[-] | box closed form | reference |\n|---|---|---|---|---|---|---|---|---|\n";
   bool all_ok = true;
   for (const RaoPoint& p : raos) {
     all_ok = all_ok && p.ok;
-    for (double v :
-         {p.period_s, p.length_m, p.encounter_period_s, p.heave_amplitude_m, p.pitch_amplitude_deg,
-          p.heave_rao, p.pitch_rao, p.heave_rao_closed_form, p.pitch_rao_closed_form}) {
+    // The reference table interpolated to this period (NaN outside its range or without one).
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double ref_h =
+        has_ref ? Interpolate(reference.period_s, reference.heave, p.period_s) : nan;
+    const double ref_p =
+        has_ref ? Interpolate(reference.period_s, reference.pitch, p.period_s) : nan;
+    for (double v : {p.period_s, p.length_m, p.encounter_period_s, p.heave_amplitude_m,
+                     p.pitch_amplitude_deg, p.heave_rao, p.pitch_rao, p.heave_rao_closed_form,
+                     p.pitch_rao_closed_form, ref_h, ref_p}) {
       csv += Cell(v);
       csv += ',';
     }
     csv += (p.ok ? "1," : "0,") + p.message + "\n";
     char row[256];
-    std::snprintf(row, sizeof row, "| %.2f | %.1f | %.2f | %.3f | %.3f | %.3f | %.3f |\n",
-                  p.period_s, p.length_m, p.encounter_period_s, p.heave_rao,
-                  p.heave_rao_closed_form, p.pitch_rao, p.pitch_rao_closed_form);
+    std::snprintf(row, sizeof row,
+                  "| %.2f | %.1f | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", p.period_s,
+                  p.length_m, p.encounter_period_s, p.heave_rao, p.heave_rao_closed_form, ref_h,
+                  p.pitch_rao, p.pitch_rao_closed_form, ref_p);
     table += row;
   }
   const fs::path csv_path = out / "rao.csv", script = out / "rao.gp";
@@ -376,10 +435,20 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
         " skip 1 using 1:6 with linespoints pt 7 title \"time domain\"";
   if (body == "ship")
     gp += ", \"\" skip 1 using 1:8 with lines dt 2 lw 2 title \"box, linear closed form\"";
+  // The reference table's own points, read from its file ('#' lines are comments to gnuplot).
+  const auto ref_series = [&](int column) {
+    if (!has_ref) return std::string();
+    return ", " + Quoted(fs::absolute(reference_path)) + " every ::1 using " +
+           std::to_string(reference.period_column) + ":" + std::to_string(column) +
+           " with points pt 6 ps 1.5 title \"reference: " +
+           fs::path(reference_path).filename().string() + "\"";
+  };
+  gp += ref_series(reference.heave_column);
   gp += "\nset ylabel \"pitch / wave slope [-]\"\nplot " + Quoted(csv_path) +
         " skip 1 using 1:7 with linespoints pt 7 title \"time domain\"";
   if (body == "ship")
     gp += ", \"\" skip 1 using 1:9 with lines dt 2 lw 2 title \"box, linear closed form\"";
+  gp += ref_series(reference.pitch_column);
   gp += "\nunset multiplot\n";
   try {
     WriteText(csv_path, csv);

@@ -16,9 +16,12 @@ int ReportCommand(const std::string& run_dir, bool check);
 int PlotCommand(const std::string& run_dir, const std::string& gnuplot);
 
 /// `towsim rao`: heave and pitch RAOs of a body from time-domain runs, one per wave period
-/// (`periods` "a:b:step" or "p1,p2,..."), to out_dir/rao.csv and rao.png (gnuplot).
+/// (`periods` "a:b:step" or "p1,p2,..."), to out_dir/rao.csv and rao.png (gnuplot). With a
+/// `reference_path` (a CSV table, '#' comments, columns period_s and heave_rao / pitch_rao, with
+/// _head or _beam chosen by the scene's heading), the table is interpolated into rao.csv and
+/// drawn in the plot.
 int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
                const std::string& body, const std::string& periods, const std::string& out_dir,
-               const std::string& gnuplot);
+               const std::string& gnuplot, const std::string& reference_path = "");
 
 }  // namespace towsim::cli

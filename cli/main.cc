@@ -61,6 +61,9 @@ std::function<void(double, double)> MakeProgress() {
 int RunCommand(const std::string& scene_path, const std::string& out,
                const std::vector<std::string>& sets, bool quiet) {
   const towsim::SceneDef scene = Load(scene_path, sets);
+  for (const std::string& w : towsim::SceneWarnings(scene)) {
+    std::cerr << "towsim: warning: " << w << "\n";
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   towsim::RunOptions opt;
@@ -203,7 +206,7 @@ int main(int argc, char** argv) {
   plot->add_option("run", run_dir, "run folder (from towsim run)")->required();
   plot->add_option("--gnuplot", gnuplot, "the gnuplot program");
 
-  std::string rao_body = "ship", rao_periods = "2:12:0.5";
+  std::string rao_body = "ship", rao_periods = "2:12:0.5", rao_reference;
   CLI::App* rao = app.add_subcommand(
       "rao", "heave and pitch RAOs from time-domain runs in regular waves (CSV and a plot)");
   rao->add_option("scene", scene_path, "scene file (YAML)")->required();
@@ -212,6 +215,9 @@ int main(int argc, char** argv) {
   rao->add_option("--periods", rao_periods, "wave periods [s]: first:last:step or p1,p2,...");
   rao->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
   rao->add_option("--gnuplot", gnuplot, "the gnuplot program");
+  rao->add_option("--reference", rao_reference,
+                  "a reference RAO table (CSV, '#' comments) to compare and plot: columns "
+                  "period_s, heave_rao[_head|_beam], pitch_rao[_head|_beam]");
 
   towsim::cli::TuneOptions tune_opt;
   CLI::App* tune = app.add_subcommand(
@@ -271,6 +277,9 @@ int main(int argc, char** argv) {
         return kExitBadInput;
       }
       if (print_scene) std::cout << towsim::SceneToYaml(scene);
+      for (const std::string& w : towsim::SceneWarnings(scene)) {
+        std::cerr << "towsim: warning: " << w << "\n";
+      }
       std::cerr << scene_path << ": ok\n";
       return 0;
     }
@@ -281,7 +290,8 @@ int main(int argc, char** argv) {
     if (*report) return towsim::cli::ReportCommand(run_dir, check);
     if (*tune) return towsim::cli::TuneCommand(tune_opt);
     if (*rao) {
-      return towsim::cli::RaoCommand(scene_path, sets, rao_body, rao_periods, out_dir, gnuplot);
+      return towsim::cli::RaoCommand(scene_path, sets, rao_body, rao_periods, out_dir, gnuplot,
+                                     rao_reference);
     }
     if (*sweep) return towsim::cli::SweepCommand(sweep_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);

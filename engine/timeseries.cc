@@ -50,13 +50,19 @@ Timeseries ReadTimeseriesCsv(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file, no header");
+  long line_no = 0;
+  // Comment lines (starting with '#') may stand before the header and between rows.
+  do {
+    if (!std::getline(in, line)) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no + 1) + ": no header");
+    }
+    ++line_no;
+  } while (!line.empty() && line[0] == '#');
   std::vector<std::string> names = SplitCommas(line);
   std::vector<std::vector<double>> cols(names.size());
-  long line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> cells = SplitCommas(line);
     const std::string at = path + ":" + std::to_string(line_no) + ": ";
     if (cells.size() != names.size()) {

@@ -25,7 +25,8 @@ class Timeseries {
   std::vector<std::vector<double>> columns_;
 };
 
-/// Reads a CSV written by the runner (a header of column names, then numbers; "nan" allowed).
+/// Reads a CSV written by the runner (a header of column names, then numbers; "nan" allowed), or
+/// any table of that form: lines starting with '#' are comments, before the header and after.
 /// Throws std::runtime_error "path:line: what" for a missing file, a short or non-numeric row.
 Timeseries ReadTimeseriesCsv(const std::string& path);
 
