@@ -353,6 +353,60 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// coefficients.csv and coefficients.gp: the ship's strip sums A33, B33, A55, B55 at each
+// period's encounter frequency, beside a reference table's columns of those names (if it has
+// them, interpolated in period).
+void WriteShipCoefficients(const SceneDef& scene, const std::vector<RaoPoint>& raos,
+                           const fs::path& out, const std::string& reference_path) {
+  const char* names[] = {"A33", "B33", "A55", "B55"};
+  Timeseries ref;
+  if (!reference_path.empty()) ref = ReadTimeseriesCsv(reference_path);
+  const bool has_ref = ref.Has("period_s");
+  std::string csv = "period_s,encounter_frequency_radps,A33_kg,B33_Nspm,A55_kgm2,B55_Nms";
+  for (const char* n : names) csv += std::string(",") + n + "_reference";
+  csv += "\n";
+  for (const RaoPoint& p : raos) {
+    if (!(p.encounter_period_s > 0.0)) continue;
+    const double we = 2.0 * hydro::kPi / p.encounter_period_s;
+    const StripSums sums = ShipStripSums(scene, we);
+    for (double v : {p.period_s, we, sums.a33_kg, sums.b33_Nspm, sums.a55_kgm2, sums.b55_Nms}) {
+      csv += Cell(v) + ",";
+    }
+    for (const char* n : names) {
+      const double v = has_ref && ref.Has(n) ? Interpolate(ref["period_s"], ref[n], p.period_s)
+                                             : std::numeric_limits<double>::quiet_NaN();
+      csv += Cell(v) + (n == names[3] ? "\n" : ",");
+    }
+  }
+  const fs::path data = out / "coefficients.csv";
+  std::string gp =
+      "# Written by `towsim rao`; rerun with `gnuplot coefficients.gp`.\n"
+      "set terminal pngcairo size 1200,900 font \"Sans,11\" noenhanced\n"
+      "set datafile separator \",\"\nset datafile missing \"nan\"\nset grid\n"
+      "set output " +
+      Quoted(out / "coefficients.png") +
+      "\nset multiplot layout 2,2 title \"ship strip sums at the encounter frequency, " +
+      scene.name + "\"\nset xlabel \"wave period [s]\"\n";
+  const char* labels[] = {"A33 [kg]", "B33 [N s/m]", "A55 [kg m^2]", "B55 [N m s]"};
+  for (int i = 0; i < 4; ++i) {
+    gp += "set ylabel \"" + std::string(labels[i]) + "\"\nplot " + Quoted(data) +
+          " skip 1 using 1:" + std::to_string(3 + i) + " with linespoints pt 7 title \"strip sum\"";
+    if (has_ref && ref.Has(names[i])) {
+      int col = 0;
+      while (ref.names()[col] != names[i]) ++col;
+      int pcol = 0;
+      while (ref.names()[pcol] != "period_s") ++pcol;
+      gp += ", " + Quoted(fs::absolute(reference_path)) + " every ::1 using " +
+            std::to_string(pcol + 1) + ":" + std::to_string(col + 1) +
+            " with points pt 6 ps 1.5 title \"reference\"";
+    }
+    gp += "\n";
+  }
+  gp += "unset multiplot\n";
+  WriteText(data, csv);
+  WriteText(out / "coefficients.gp", gp);
+}
+
 }  // namespace
 
 int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
@@ -458,12 +512,29 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
     return kExitOutput;
   }
   std::cout << table;
-  if (Spawn(gnuplot, script.string()) != 0) {
-    std::cerr << "towsim rao: wrote " << csv_path.string() << "; no plot: cannot run '" << gnuplot
-              << "' (Debian: apt-get install gnuplot-nox)\n";
-    return kExitTool;
+  const bool coefficients = body == "ship";
+  if (coefficients) {
+    try {
+      WriteShipCoefficients(scene, raos, out, reference_path);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "towsim rao: " << scene_path << ": " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "towsim rao: " << e.what() << "\n";
+      return kExitOutput;
+    }
   }
-  std::cerr << "towsim rao: wrote " << csv_path.string() << " and rao.png\n";
+  for (const fs::path& gp_file : coefficients
+                                     ? std::vector<fs::path>{script, out / "coefficients.gp"}
+                                     : std::vector<fs::path>{script}) {
+    if (Spawn(gnuplot, gp_file.string()) != 0) {
+      std::cerr << "towsim rao: wrote " << csv_path.string() << "; no plot: cannot run '" << gnuplot
+                << "' (Debian: apt-get install gnuplot-nox)\n";
+      return kExitTool;
+    }
+  }
+  std::cerr << "towsim rao: wrote " << csv_path.string() << " and rao.png"
+            << (coefficients ? ", coefficients.csv and coefficients.png" : "") << "\n";
   return all_ok ? 0 : kExitNumerical;
 }
 

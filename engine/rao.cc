@@ -88,6 +88,26 @@ BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
   return in;
 }
 
+StripSums ShipStripSums(const SceneDef& s, double omega) {
+  hydro::StripBodyDef def = s.ship.hull;
+  def.radiation_frequency_radps = omega;
+  const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
+  const hydro::StripBody probe = hydro::StripBody::Create(def);
+  const hydro::StripBody model =
+      probe.WithSectionRadiation(probe.FloatingHeave(s.ship.mass_kg, rho), rho, g);
+  StripSums sums;
+  const std::span<const hydro::SectionRadiation> c = model.strip_section_radiation();
+  for (size_t i = 0; i < model.strips().size(); ++i) {
+    const hydro::Strip& strip = model.strips()[i];
+    const double x2 = strip.x_B * strip.x_B, dx = strip.length_m;
+    sums.a33_kg += c[i].a33 * dx;
+    sums.b33_Nspm += c[i].b33 * dx;
+    sums.a55_kgm2 += c[i].a33 * x2 * dx;
+    sums.b55_Nms += c[i].b33 * x2 * dx;
+  }
+  return sums;
+}
+
 std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<double>& periods_s,
                                   const RaoSettings& settings) {
   if (settings.body != "ship" && settings.body != "vehicle") {

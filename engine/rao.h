@@ -60,6 +60,16 @@ void BoxRao(const BoxRaoInput& in, double k_radpm, double omega_radps, double om
 /// mass (A33, A55) and b33 at ω_e. Throws std::invalid_argument if the hull cannot float.
 BoxRaoInput ShipBoxRaoInput(const SceneDef& scene, double omega_e_radps);
 
+/// The strip sums of the ship's section coefficients at frequency ω [rad/s], about its centre
+/// of gravity (the body origin), as the time-domain model takes them at that radiation
+/// frequency: A33 = Σ a33 Δx, B33 = Σ b33 Δx, A55 = Σ a33 x² Δx, B55 = Σ b33 x² Δx
+/// (kg, N s/m, kg m², N m s). The 3-D flow around the ends is what strip theory leaves out; a
+/// potential-flow table shows how much (docs/seakeeping.md).
+struct StripSums {
+  double a33_kg = 0.0, b33_Nspm = 0.0, a55_kgm2 = 0.0, b55_Nms = 0.0;
+};
+StripSums ShipStripSums(const SceneDef& scene, double omega_radps);
+
 /// RAO points of `scene`'s `body` at each wave period. Throws std::invalid_argument for an
 /// unknown body or a period <= 0.
 std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<double>& periods_s,
