@@ -38,13 +38,19 @@ struct RValue {
   Complex dr_dt;  // e^t E1(t)
 };
 
+// Where the power series of E1 is used: |t| <= 8, and the sector around the negative real axis
+// (|Im t| < |Re t|, Re t < 0), where its terms share their sign and nothing cancels, while the
+// continued fraction converges slowly there.
+bool UseSeries(Complex t) {
+  return std::abs(t) <= 8.0 || (t.real() < 0.0 && std::abs(t.imag()) < -t.real());
+}
+
 RValue EvaluateR(Complex t) {
-  const double mag = std::abs(t);
-  if (mag <= 8.0) {
+  if (UseSeries(t)) {
     // E1 = −γ − ln t − S, S = Σ_{n>=1} (−t)^n / (n n!):
     // R = (1 − e^t)(γ + ln t) − e^t S.
     Complex term = 1.0, s = 0.0;
-    for (int n = 1; n < 200; ++n) {
+    for (int n = 1; n < 400; ++n) {
       term *= -t / static_cast<double>(n);
       const Complex add = term / static_cast<double>(n);
       s += add;
@@ -168,11 +174,10 @@ SectionContour Finish(std::vector<Eigen::Vector2d> nodes) {
 }  // namespace
 
 Complex ExponentialIntegralE1(Complex t) {
-  const double mag = std::abs(t);
-  Require(mag > 0.0, "ExponentialIntegralE1: t must not be 0");
-  if (mag <= 8.0) {
+  Require(std::abs(t) > 0.0, "ExponentialIntegralE1: t must not be 0");
+  if (UseSeries(t)) {
     Complex term = 1.0, s = 0.0;
-    for (int n = 1; n < 200; ++n) {
+    for (int n = 1; n < 400; ++n) {
       term *= -t / static_cast<double>(n);
       const Complex add = term / static_cast<double>(n);
       s += add;
@@ -181,8 +186,7 @@ Complex ExponentialIntegralE1(Complex t) {
     return -kEulerGamma - std::log(t) - s;
   }
   // Continued fraction E1(t) = e^{−t} / (t + 1 − 1²/(t + 3 − 2²/(t + 5 − …))) by the modified
-  // Lentz method; it converges for |t| > 8 away from the negative real axis within a few hundred
-  // terms, and the negative axis itself (just above the cut) is reached as its limit.
+  // Lentz method, for |t| > 8 at least 45° from the negative real axis: a few hundred terms.
   const double tiny = 1e-300;
   Complex b = t + 1.0;
   Complex c = 1.0 / tiny, d = 1.0 / b, h = d;
@@ -195,10 +199,7 @@ Complex ExponentialIntegralE1(Complex t) {
     h *= del;
     if (std::abs(del - 1.0) < 1e-16) break;
   }
-  Complex e1 = h * std::exp(-t);
-  // On the cut the continued fraction gives the real part; the +0 side adds −iπ.
-  if (t.imag() == 0.0 && t.real() < 0.0) e1 = Complex(e1.real(), -kPi);
-  return e1;
+  return h * std::exp(-t);
 }
 
 SectionContour HalfContourFromPoints(std::span<const Eigen::Vector2d> points, int panels) {

@@ -5,6 +5,8 @@ add_executable(towsim_hydro_tests
   hydro/waves_test.cc
   hydro/irregular_waves_test.cc
   hydro/sections_test.cc
+  hydro/section_radiation_test.cc
+  hydro/section_reference.cc
   hydro/tabulated_section_test.cc
   hydro/hull_mesh_test.cc
   hydro/lifting_surface_test.cc
