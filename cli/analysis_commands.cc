@@ -482,7 +482,7 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
       "# Written by `towsim rao`; rerun with `gnuplot rao.gp`.\n"
       "set terminal pngcairo size 1200,480 font \"Sans,11\" noenhanced\n"
       "set datafile separator \",\"\nset datafile missing \"nan\"\nset grid\n"
-      "set output " +
+      "set key bottom right\nset output " +
       Quoted(out / "rao.png") + "\nset multiplot layout 1,2 title \"" + body + " RAOs, " +
       scene.name + "\"\nset xlabel \"wave period [s]\"\n";
   gp += "set ylabel \"heave / wave amplitude [m/m]\"\nplot " + Quoted(csv_path) +

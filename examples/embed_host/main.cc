@@ -51,9 +51,13 @@ int main() {
   box_def.height_m = 1.0;
   box_def.strips = 16;
   box_def.radiation_frequency_radps = waves.frequency_radps();
-  const hydro::StripBody box_model = hydro::StripBody::Create(box_def);
   const double box_mass = 2000.0, box_inertia = box_mass * 1.0;
-  const double box_z0 = box_model.FloatingHeave(box_mass, rho);  // calm-water equilibrium
+  const hydro::StripBody box_shape = hydro::StripBody::Create(box_def);
+  const double box_z0 = box_shape.FloatingHeave(box_mass, rho);  // calm-water equilibrium
+  // Its sections' added mass, damping and diffraction from the 2-D radiation solver, at the
+  // wave's frequency and the calm draft (without this, the approximate Lewis/Tasai sections).
+  const hydro::StripBody box_model =
+      box_shape.WithSectionRadiation(box_z0, rho, waves.gravity_mps2());
   hydro::PlanarState s0;
   s0.position_W = {0.0, box_z0};
   const AddedMassSplit box_split =
