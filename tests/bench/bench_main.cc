@@ -15,6 +15,7 @@
 #include "engine/scene_io.h"
 #include "engine/simulation.h"
 #include "hydro/catenary.h"
+#include "hydro/section_radiation.h"
 #include "hydro/strip_body.h"
 
 namespace {
@@ -98,7 +99,10 @@ struct Hulls {
     hydro::StripBodyDef d = scene.ship.hull;
     d.strips = strips;
     d.radiation_frequency_radps = towsim::EncounterFrequencyOf(scene);
-    return hydro::StripBody::Create(d);
+    // As the simulation builds it: the sections from the 2-D radiation solver.
+    const hydro::StripBody b = hydro::StripBody::Create(d);
+    const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+    return b.WithSectionRadiation(b.FloatingHeave(scene.ship.mass_kg, rho), rho, g);
   }
   hydro::StripBody Vehicle(int strips) const {
     hydro::StripBodyDef d = scene.vehicle.hull;
@@ -259,6 +263,35 @@ void BM_WorldStepVsBodies(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_WorldStepVsBodies)->RangeMultiplier(2)->Range(1, 64)->Complexity();
+
+// --- Set-up: the 2-D section radiation solver ------------------------------------------------
+
+// One extrapolated solve (24 and 48 panels) of the reference ship's section at its encounter
+// frequency: what each distinct piercing section costs a simulation's set-up.
+void BM_SectionRadiationSolve(benchmark::State& state) {
+  const Hulls h;
+  const hydro::Section section{hydro::SectionShape::kRectangle, 2.0, 2.09};
+  const double waterline = 0.2096 - 1.045;
+  const hydro::SectionContour coarse = hydro::ImmersedHalfContour(section, waterline, 24);
+  const hydro::SectionContour fine = hydro::ImmersedHalfContour(section, waterline, 48);
+  const double w = towsim::EncounterFrequencyOf(h.scene);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(hydro::ExtrapolatedSectionRadiation(coarse, fine, w, 1025.0, 9.80665));
+  }
+}
+BENCHMARK(BM_SectionRadiationSolve)->Unit(benchmark::kMillisecond);
+
+// The memory term's table of that section (32 frequencies and infinity).
+void BM_SectionRadiationTable(benchmark::State& state) {
+  const hydro::Section section{hydro::SectionShape::kRectangle, 2.0, 2.09};
+  const double waterline = 0.2096 - 1.045;
+  const hydro::SectionContour coarse = hydro::ImmersedHalfContour(section, waterline, 24);
+  const hydro::SectionContour fine = hydro::ImmersedHalfContour(section, waterline, 48);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(hydro::SectionRadiationTable::Create(coarse, fine, 1025.0, 9.80665));
+  }
+}
+BENCHMARK(BM_SectionRadiationTable)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // --- The whole scenario ----------------------------------------------------------------------
 
