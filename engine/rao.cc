@@ -89,7 +89,7 @@ BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
 }
 
 StripSums ShipStripSums(const SceneDef& s, double omega) {
-  hydro::StripBodyDef def = s.ship.hull;
+  hydro::StripBodyDef def = WithMeshStrips(s.ship.hull, "ship.hull");
   def.radiation_frequency_radps = omega;
   const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
   const hydro::StripBody probe = hydro::StripBody::Create(def);

@@ -32,8 +32,9 @@ struct RaoPoint {
 /// CG `kg_m` above the keel, pitch gyradius r) at speed U in waves of heading μ, in the strip
 /// theory of relative motion that the time-domain model uses (its damping acts on the velocity
 /// relative to the water, so the water's own motion excites through b33 too):
-///   F3 = (ρ g B + i ω b33) L ζa e^{−kT} sin σ / σ,
-///   F5 = (ρ g B + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k_x²,  σ = k_x L/2, k_x = k |cos μ|
+///   F3 = (ρ g B − ω ω_e Δa + i ω b33) L ζa e^{−kT} sin σ / σ,
+///   F5 = (ρ g B − ω ω_e Δa + i ω b33) 2 ζa e^{−kT} (sin σ − σ cos σ) / k_x²,
+///        σ = k_x L/2, k_x = k |cos μ|, Δa the added mass acting on the relative motion
 ///        + ρ g B k_x ζa L (sin σ/σ) ∫_{−T}^0 (z − z_G) e^{kz} dz  (horizontal Froude–Krylov)
 ///   (Froude–Krylov and the damping part of diffraction, Smith-corrected), C33 = ρ g B L,
 ///   C55 = ρ g V GM_L, GM_L = L²/(12 T) + T/2 − KG; responses
@@ -44,11 +45,12 @@ struct BoxRaoInput {
   double a33_kg, a55_kgm2, b33_per_length_Nspm2;
   double density_kgpm3, gravity_mps2;
   double cos_heading = -1.0;  ///< cos μ of the wave heading (−1: head seas)
-  /// Added mass per length that acts on the motion relative to the water, so that the water's
-  /// acceleration excites through it too: 0 for the constant-b33 model (its A∞ acts on the
-  /// body's acceleration only), A(ω) − A∞ for the memory term, which convolves the relative
-  /// velocity. Adds −ω ω_e ΔA to the per-length excitation (ρ g B + i ω b33): the water's
-  /// velocity at the moving hull has amplitude ω ζa and changes at ω_e.
+  /// Added mass per length Δa that acts on the motion relative to the water, so that the
+  /// water's acceleration excites through it too: the section's a33(ω_e) for the model with the
+  /// 2-D sections (ShipBoxRaoInput), a∞ + (A(ω) − A∞) for the memory term, 0 for the
+  /// approximate sections, which have no diffraction inertia on piercing strips. Adds −ω ω_e ΔA to
+  /// the per-length excitation (ρ g B + i ω b33): the water's velocity at the moving hull has
+  /// amplitude ω ζa and changes at ω_e.
   double relative_added_mass_per_length_kgpm = 0.0;
 };
 /// `heave_transfer`, if given, receives the complex heave per unit wave amplitude, F3/Z3: the

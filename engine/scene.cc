@@ -61,6 +61,7 @@ SceneDef DefaultScene() {
   ship.crossflow_drag_coefficient = 1.0;
   ship.radiation_damping = true;
   ship.diffraction_inertia = true;
+  ship.forward_speed_terms = false;
   s.ship.towpoint_B = {-4.5, -0.69};
 
   // Vehicle: an ellipsoidal body (scaled to its displacement) with a wing and a tail.

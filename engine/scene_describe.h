@@ -54,7 +54,11 @@ void Describe(V& v, hydro::StripBodyDef& d) {
   v.Boolean("radiation_damping", d.radiation_damping,
             "heave radiation damping on surface-piercing strips");
   v.Boolean("diffraction_inertia", d.diffraction_inertia,
-            "added mass times fluid acceleration on fully submerged strips");
+            "added mass times the water's acceleration (submerged strips, and piercing ones "
+            "with the 2-D sections)");
+  v.Boolean("forward_speed_terms", d.forward_speed_terms,
+            "Salvesen-Tuck-Faltinsen's forward-speed terms on surface-piercing strips (no "
+            "transom terms; not verified at speed)");
   v.Number("surface_added_mass_factor", d.surface_added_mass_factor, "-",
            "scales the lifting surfaces' plate added mass", Check::kNonNegative);
   v.List("surfaces", d.surfaces, "lifting surfaces (wings, fins)");

@@ -43,8 +43,8 @@ std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass
   return body;
 }
 
-// A mesh hull's strips, cut from its file (hull.shape: mesh); other hulls unchanged. `key` is
-// the hull's scene key for messages.
+}  // namespace
+
 hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key) {
   if (def.shape != hydro::HullShape::kMesh) return def;
   if (def.mesh_path.empty()) {
@@ -57,8 +57,6 @@ hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& k
   }
   return def;
 }
-
-}  // namespace
 
 struct Simulation::Impl {
   SceneDef scene;
@@ -362,9 +360,9 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
     ks.time_step_s = scene.simulation.dt_s;
     const hydro::CalmPiercingSections sections = m.ship_model->PiercingSectionsAt(m.ship_eq_z);
     std::vector<hydro::RetardationKernel> kernels;
-    for (size_t k = 0; k < sections.coarse.size(); ++k) {
+    for (const hydro::SectionContour& contour : sections.contours) {
       const hydro::SectionRadiationTable table =
-          hydro::SectionRadiationTable::Create(sections.coarse[k], sections.fine[k], rho, g);
+          hydro::SectionRadiationTable::Create(contour, rho, g);
       kernels.push_back(hydro::RetardationKernel::FromDamping(
           [&table](double w) { return table.At(w).b33; }, ks));
     }

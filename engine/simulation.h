@@ -44,6 +44,11 @@ bool IsIrregular(const SceneDef& scene);
 /// The scene's regular wave (calm if waves are off). Throws std::invalid_argument on bad
 /// wave settings, and if the sea is irregular (IsIrregular).
 hydro::RegularWave WavesOf(const SceneDef& scene);
+
+/// `def` with its mesh strips loaded when it is a mesh hull (`hull.shape: mesh`): the hull's
+/// file read (LoadHullMesh) and sliced into def.strips strips; other hulls unchanged. Throws
+/// std::invalid_argument naming `key` (e.g. "ship.hull") and the file.
+hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key);
 /// The scene's sea: calm, the regular wave, or the irregular sea of a spectrum and/or extra
 /// components. Throws std::invalid_argument on bad wave settings.
 hydro::Sea SeaOf(const SceneDef& scene);

@@ -57,7 +57,7 @@ Timeseries ReadTimeseriesCsv(const std::string& path) {
       throw std::runtime_error(path + ":" + std::to_string(line_no + 1) + ": no header");
     }
     ++line_no;
-  } while (!line.empty() && line[0] == '#');
+  } while (line.empty() || line[0] == '#' || line == "\r");
   std::vector<std::string> names = SplitCommas(line);
   std::vector<std::vector<double>> cols(names.size());
   while (std::getline(in, line)) {

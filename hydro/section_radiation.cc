@@ -38,30 +38,70 @@ struct RValue {
   Complex dr_dt;  // e^t E1(t)
 };
 
-// Where the power series of E1 is used: |t| <= 8, and the sector around the negative real axis
-// (|Im t| < |Re t|, Re t < 0), where its terms share their sign and nothing cancels, while the
-// continued fraction converges slowly there.
+// E1 by regions of t. |t| <= 2: the power series E1 = −γ − ln t − S(t),
+// S = Σ_{n>=1} (−t)^n / (n n!). Elsewhere within 135° of the positive real axis, e^t E1 (which
+// neither overflows nor underflows) by the continued fraction
+// e^t E1 = 1/(t + 1 − 1²/(t + 3 − 2²/(t + 5 − …))) (modified Lentz), where the series would
+// cancel. Nearer the negative axis, where the series' terms nearly share their sign, the series
+// up to |t| = 20, beyond it the asymptotic series Σ (−1)^n n!/t^{n+1} cut at its smallest term
+// (its error, about e^{−|t|}, is 2e-9 at |t| = 20; it omits the −iπ e^t that is as small there).
+constexpr double kSeriesRadius = 2.0, kNegativeAxisSeriesRadius = 20.0;
+constexpr double kNegativeAxisAngle = 0.75 * kPi;
+
 bool UseSeries(Complex t) {
-  return std::abs(t) <= 8.0 || (t.real() < 0.0 && std::abs(t.imag()) < -t.real());
+  const double r = std::abs(t);
+  return r <= kSeriesRadius ||
+         (std::abs(std::arg(t)) >= kNegativeAxisAngle && r <= kNegativeAxisSeriesRadius);
+}
+
+Complex SeriesS(Complex t) {
+  Complex term = 1.0, s = 0.0;
+  for (int n = 1; n < 200; ++n) {
+    term *= -t / static_cast<double>(n);
+    const Complex add = term / static_cast<double>(n);
+    s += add;
+    if (std::abs(add) < 1e-17 * std::max(1.0, std::abs(s))) break;
+  }
+  return s;
+}
+
+// e^t E1(t) where the series is not used.
+Complex ScaledE1Far(Complex t) {
+  if (std::abs(std::arg(t)) < kNegativeAxisAngle) {
+    const double tiny = 1e-300;
+    Complex b = t + 1.0;
+    Complex c = 1.0 / tiny, d = 1.0 / b, h = d;
+    for (int i = 1; i < 5000; ++i) {
+      const double an = -static_cast<double>(i) * i;
+      b += 2.0;
+      d = 1.0 / (an * d + b);
+      c = b + an / c;
+      const Complex del = c * d;
+      h *= del;
+      if (std::abs(del - 1.0) < 1e-16) break;
+    }
+    return h;
+  }
+  Complex term = 1.0 / t, sum = term;
+  for (int n = 1; n < 200; ++n) {
+    const Complex next = term * (-static_cast<double>(n) / t);
+    if (std::abs(next) >= std::abs(term)) break;
+    term = next;
+    sum += term;
+    if (std::abs(term) < 1e-17 * std::abs(sum)) break;
+  }
+  return sum;
 }
 
 RValue EvaluateR(Complex t) {
   if (UseSeries(t)) {
-    // E1 = −γ − ln t − S, S = Σ_{n>=1} (−t)^n / (n n!):
-    // R = (1 − e^t)(γ + ln t) − e^t S.
-    Complex term = 1.0, s = 0.0;
-    for (int n = 1; n < 400; ++n) {
-      term *= -t / static_cast<double>(n);
-      const Complex add = term / static_cast<double>(n);
-      s += add;
-      if (std::abs(add) < 1e-17 * std::max(1.0, std::abs(s))) break;
-    }
+    // R = e^t E1 + γ + ln t = (1 − e^t)(γ + ln t) − e^t S: no cancellation as t → 0.
+    const Complex s = SeriesS(t);
     const Complex et = std::exp(t);
     const Complex lg = kEulerGamma + std::log(t);
     return {(1.0 - et) * lg - et * s, et * (-lg - s)};
   }
-  const Complex e1 = ExponentialIntegralE1(t);
-  const Complex ete1 = std::exp(t) * e1;
+  const Complex ete1 = ScaledE1Far(t);
   return {ete1 + kEulerGamma + std::log(t), ete1};
 }
 
@@ -175,31 +215,8 @@ SectionContour Finish(std::vector<Eigen::Vector2d> nodes) {
 
 Complex ExponentialIntegralE1(Complex t) {
   Require(std::abs(t) > 0.0, "ExponentialIntegralE1: t must not be 0");
-  if (UseSeries(t)) {
-    Complex term = 1.0, s = 0.0;
-    for (int n = 1; n < 400; ++n) {
-      term *= -t / static_cast<double>(n);
-      const Complex add = term / static_cast<double>(n);
-      s += add;
-      if (std::abs(add) < 1e-17 * std::max(1.0, std::abs(s))) break;
-    }
-    return -kEulerGamma - std::log(t) - s;
-  }
-  // Continued fraction E1(t) = e^{−t} / (t + 1 − 1²/(t + 3 − 2²/(t + 5 − …))) by the modified
-  // Lentz method, for |t| > 8 at least 45° from the negative real axis: a few hundred terms.
-  const double tiny = 1e-300;
-  Complex b = t + 1.0;
-  Complex c = 1.0 / tiny, d = 1.0 / b, h = d;
-  for (int i = 1; i < 5000; ++i) {
-    const double an = -static_cast<double>(i) * i;
-    b += 2.0;
-    d = 1.0 / (an * d + b);
-    c = b + an / c;
-    const Complex del = c * d;
-    h *= del;
-    if (std::abs(del - 1.0) < 1e-16) break;
-  }
-  return h * std::exp(-t);
+  if (UseSeries(t)) return -kEulerGamma - std::log(t) - SeriesS(t);
+  return ScaledE1Far(t) * std::exp(-t);
 }
 
 SectionContour HalfContourFromPoints(std::span<const Eigen::Vector2d> points, int panels) {
@@ -218,6 +235,11 @@ SectionContour HalfContourFromPoints(std::span<const Eigen::Vector2d> points, in
   }
   Require(perimeter > 0.0, "section contour: zero length");
   for (size_t i = 1; i < points.size(); ++i) {
+    // A piece along the centreline would coincide with its mirror image.
+    Require(points[i].x() > 0.0 || (points[i] - points.front()).norm() == 0.0,
+            "section contour: only the keel point may lie on y = 0");
+    Require(points[i].y() < 0.0 || i + 1 == points.size(),
+            "section contour: only the last point may lie on the waterline z = 0");
     const Eigen::Vector2d d = points[i] - corners.back();
     if (d.norm() <= 1e-12 * perimeter) continue;
     if (corners.size() >= 2) {
@@ -250,10 +272,15 @@ SectionContour HalfContourFromPoints(std::span<const Eigen::Vector2d> points, in
       nodes.push_back(j == m ? corners[i + 1] : corners[i] + (corners[i + 1] - corners[i]) * s);
     }
   }
-  return Finish(std::move(nodes));
+  SectionContour c = Finish(std::move(nodes));
+  c.points.assign(points.begin(), points.end());
+  c.panels = panels;
+  return c;
 }
 
-SectionContour ImmersedHalfContour(const Section& s, double h, int panels) {
+namespace {
+
+SectionContour ContourOfSection(const Section& s, double h, int panels) {
   Require(panels >= 4, "section contour: at least 4 panels");
   const double half_d = 0.5 * s.height_m;
   Require(std::isfinite(h) && h > -half_d && h < half_d && s.beam_m > 0.0,
@@ -279,11 +306,21 @@ SectionContour ImmersedHalfContour(const Section& s, double h, int panels) {
       return Finish(std::move(nodes));
     }
     case SectionShape::kTabulated: {
-      // The breadths below the waterline, then the waterline itself; the keel's flat part first.
-      std::vector<Eigen::Vector2d> corners{{0.0, -draft}};
-      for (int k = 0; k < kTabulatedLevels; ++k) {
+      // The keel where the breadth begins (the last zero-breadth level below the first
+      // positive one), its flat part if any, the breadths below the waterline, then the
+      // waterline itself.
+      int first = 0;
+      while (first < kTabulatedLevels && !(s.breadth_m[first] > 0.0)) ++first;
+      const int keel = std::max(0, first - 1);
+      const double keel_zeta = TabulationLevel(s.height_m, keel);
+      Require(keel_zeta < h, "section contour: the section must pierce the waterline");
+      std::vector<Eigen::Vector2d> corners{{0.0, keel_zeta - h}};
+      for (int k = first; k < kTabulatedLevels; ++k) {
         const double zeta = TabulationLevel(s.height_m, k);
         if (zeta >= h) break;
+        Require(s.breadth_m[k] > 0.0,
+                "section contour: a section that narrows to nothing "
+                "below its waterline (two hulls?) has no single contour");
         corners.emplace_back(0.5 * s.breadth_m[k], zeta - h);
       }
       corners.emplace_back(0.5 * BreadthAt(s, h), 0.0);
@@ -291,6 +328,18 @@ SectionContour ImmersedHalfContour(const Section& s, double h, int panels) {
     }
   }
   throw std::invalid_argument("section contour: unknown shape");
+}
+
+}  // namespace
+
+SectionContour ImmersedHalfContour(const Section& s, double h, int panels) {
+  SectionContour c = ContourOfSection(s, h, panels);
+  c.section = s;
+  c.waterline_zeta_m = h;
+  c.from_section = true;
+  c.points.clear();
+  c.panels = panels;
+  return c;
 }
 
 double FirstIrregularFrequency(const SectionContour& c, double g) {
@@ -374,71 +423,130 @@ SectionRadiation SolveSectionRadiation(const SectionContour& contour, double ome
   return r;
 }
 
-SectionRadiation ExtrapolatedSectionRadiation(const SectionContour& coarse,
-                                              const SectionContour& fine, double omega, double rho,
-                                              double g) {
+SectionContour RefinedContour(const SectionContour& c) {
+  const size_t panels = c.nodes.size() - 1;
+  if (c.from_section || !c.points.empty()) {
+    const SectionContour r = c.from_section
+                                 ? ImmersedHalfContour(c.section, c.waterline_zeta_m, 2 * c.panels)
+                                 : HalfContourFromPoints(c.points, 2 * c.panels);
+    if (r.nodes.size() - 1 >= 2 * panels - 1) return r;
+  }
+  SectionContour b = c;
+  b.from_section = false;
+  b.points.clear();
+  b.nodes.clear();
+  for (size_t i = 0; i < panels; ++i) {
+    b.nodes.push_back(c.nodes[i]);
+    b.nodes.push_back(0.5 * (c.nodes[i] + c.nodes[i + 1]));
+  }
+  b.nodes.push_back(c.nodes.back());
+  b.panels = 2 * c.panels;
+  return b;
+}
+
+namespace {
+
+SectionRadiation Richardson(const SectionContour& coarse, const SectionContour& fine, double omega,
+                            double rho, double g) {
   const SectionRadiation c = SolveSectionRadiation(coarse, omega, rho, g);
   const SectionRadiation f = SolveSectionRadiation(fine, omega, rho, g);
   const auto x = [](double vc, double vf) { return 2.0 * vf - vc; };
-  return {x(c.a22, f.a22), x(c.b22, f.b22), x(c.a33, f.a33), x(c.b33, f.b33),
-          x(c.a44, f.a44), x(c.b44, f.b44), x(c.a24, f.a24), x(c.b24, f.b24)};
+  SectionRadiation r{x(c.a22, f.a22), x(c.b22, f.b22), x(c.a33, f.a33), x(c.b33, f.b33),
+                     x(c.a44, f.a44), x(c.b44, f.b44), x(c.a24, f.a24), x(c.b24, f.b24)};
+  r.b22 = std::max(0.0, r.b22);
+  r.b33 = std::max(0.0, r.b33);
+  r.b44 = std::max(0.0, r.b44);
+  return r;
 }
 
-SectionRadiationTable SectionRadiationTable::Create(const SectionContour& coarse,
-                                                    const SectionContour& fine, double rho,
+// Half-width of the band around the first irregular frequency that is bridged.
+constexpr double kIrregularBand = 0.05;
+
+double MeanDraft(const SectionContour& c) { return c.area_m2 / (2.0 * c.waterline_half_beam_m); }
+
+}  // namespace
+
+SectionRadiation ExtrapolatedSectionRadiation(const SectionContour& contour, double omega,
+                                              double rho, double g) {
+  Require(omega > 0.0 && !std::isnan(omega), "section radiation: ω must be > 0");
+  const SectionContour fine = RefinedContour(contour);
+  // Bridge the band around the first irregular frequency, where the solution spikes (for a
+  // rectangle, whose estimate is exact, within ±2 % of it; a semicircle's lies 2 % below it).
+  const double w_irr = FirstIrregularFrequency(contour, g);
+  const double lo = (1.0 - kIrregularBand) * w_irr, hi = (1.0 + kIrregularBand) * w_irr;
+  if (!std::isfinite(omega) || omega <= lo || omega >= hi) {
+    return Richardson(contour, fine, omega, rho, g);
+  }
+  const SectionRadiation a = Richardson(contour, fine, lo, rho, g);
+  const SectionRadiation b = Richardson(contour, fine, hi, rho, g);
+  const double f = (omega - lo) / (hi - lo);
+  const auto mix = [f](double p, double q) { return p + f * (q - p); };
+  return {mix(a.a22, b.a22), mix(a.b22, b.b22), mix(a.a33, b.a33), mix(a.b33, b.b33),
+          mix(a.a44, b.a44), mix(a.b44, b.b44), mix(a.a24, b.a24), mix(a.b24, b.b24)};
+}
+
+SectionRadiationTable SectionRadiationTable::Create(const SectionContour& contour, double rho,
                                                     double g, const Settings& settings) {
-  const SectionContour& contour = fine;
   Require(settings.frequencies >= 2, "section radiation table: at least 2 frequencies");
   Require(std::isfinite(settings.max_frequency_radps) && settings.max_frequency_radps >= 0.0,
           "section radiation table: max_frequency must be >= 0");
   SectionRadiationTable t;
   t.gravity_ = g;
-  t.mean_draft_m_ = contour.area_m2 / (2.0 * contour.waterline_half_beam_m);
+  t.mean_draft_m_ = MeanDraft(contour);
   const double w_max = settings.max_frequency_radps > 0.0
                            ? settings.max_frequency_radps
                            : std::min(12.0, 0.85 * FirstIrregularFrequency(contour, g));
+  const SectionContour fine = RefinedContour(contour);
   for (int k = 1; k <= settings.frequencies; ++k) {
     const double w = w_max * k / settings.frequencies;
     t.omega_.push_back(w);
-    t.values_.push_back(ExtrapolatedSectionRadiation(coarse, fine, w, rho, g));
+    t.values_.push_back(Richardson(contour, fine, w, rho, g));
   }
-  t.infinite_ =
-      ExtrapolatedSectionRadiation(coarse, fine, std::numeric_limits<double>::infinity(), rho, g);
+  t.infinite_ = Richardson(contour, fine, std::numeric_limits<double>::infinity(), rho, g);
   return t;
+}
+
+SectionRadiation SectionRadiationTable::Tail(const SectionRadiation& at_max,
+                                             const SectionRadiation& inf, double wm, double w,
+                                             double mean_draft, double g) {
+  const auto mix = [](double p, double q, double s) { return p + s * (q - p); };
+  const double s = 1.0 - (wm * wm) / (w * w);
+  const double decay = std::pow(wm / w, 3) * std::exp(-2.0 * (w * w - wm * wm) / g * mean_draft);
+  SectionRadiation r;
+  r.a22 = mix(at_max.a22, inf.a22, s);
+  r.a33 = mix(at_max.a33, inf.a33, s);
+  r.a44 = mix(at_max.a44, inf.a44, s);
+  r.a24 = mix(at_max.a24, inf.a24, s);
+  r.b22 = at_max.b22 * decay;
+  r.b33 = at_max.b33 * decay;
+  r.b44 = at_max.b44 * decay;
+  r.b24 = at_max.b24 * decay;
+  return r;
 }
 
 SectionRadiation SectionRadiationTable::At(double w) const {
   if (!(w < std::numeric_limits<double>::infinity())) return infinite_;
-  if (w <= omega_.front()) return values_.front();
-  const auto mix = [](const SectionRadiation& p, const SectionRadiation& q, double s, double sb) {
-    SectionRadiation r;
-    r.a22 = p.a22 + s * (q.a22 - p.a22);
-    r.a33 = p.a33 + s * (q.a33 - p.a33);
-    r.a44 = p.a44 + s * (q.a44 - p.a44);
-    r.a24 = p.a24 + s * (q.a24 - p.a24);
-    r.b22 = p.b22 + sb * (q.b22 - p.b22);
-    r.b33 = p.b33 + sb * (q.b33 - p.b33);
-    r.b44 = p.b44 + sb * (q.b44 - p.b44);
-    r.b24 = p.b24 + sb * (q.b24 - p.b24);
-    return r;
-  };
   if (w >= omega_.back()) {
-    // Beyond the table: a → a∞ linearly in 1/ω², b decays (the class comment's assumption).
-    const double wm = omega_.back();
-    const double s = 1.0 - (wm * wm) / (w * w);
-    const double decay =
-        std::pow(wm / w, 3) * std::exp(-2.0 * (w * w - wm * wm) / gravity_ * mean_draft_m_);
-    SectionRadiation r = mix(values_.back(), infinite_, s, 0.0);
-    r.b22 = values_.back().b22 * decay;
-    r.b33 = values_.back().b33 * decay;
-    r.b44 = values_.back().b44 * decay;
-    r.b24 = values_.back().b24 * decay;
+    return Tail(values_.back(), infinite_, omega_.back(), w, mean_draft_m_, gravity_);
+  }
+  if (w <= omega_.front()) {
+    // Below the table: a(ω₀) held, the damping falling linearly to 0 at ω = 0.
+    SectionRadiation r = values_.front();
+    const double f = std::max(0.0, w) / omega_.front();
+    r.b22 *= f;
+    r.b33 *= f;
+    r.b44 *= f;
+    r.b24 *= f;
     return r;
   }
   const double dw = omega_[1] - omega_[0];
   const size_t k = std::min(omega_.size() - 2, static_cast<size_t>((w - omega_[0]) / dw));
   const double s = (w - omega_[k]) / (omega_[k + 1] - omega_[k]);
-  return mix(values_[k], values_[k + 1], s, s);
+  const SectionRadiation& p = values_[k];
+  const SectionRadiation& q = values_[k + 1];
+  const auto mix = [s](double a, double b) { return a + s * (b - a); };
+  return {mix(p.a22, q.a22), mix(p.b22, q.b22), mix(p.a33, q.a33), mix(p.b33, q.b33),
+          mix(p.a44, q.a44), mix(p.b44, q.b44), mix(p.a24, q.a24), mix(p.b24, q.b24)};
 }
 
 }  // namespace towsim::hydro

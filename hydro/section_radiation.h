@@ -50,6 +50,13 @@ struct SectionContour {
   double waterline_half_beam_m = 0.0;  ///< y of the last node
   double draft_m = 0.0;                ///< −z of the first node
   double area_m2 = 0.0;                ///< immersed area of the whole section
+  /// How it was made, so that RefinedContour can make it again with twice the panels: the
+  /// section and waterline of ImmersedHalfContour, or the points of HalfContourFromPoints.
+  Section section;
+  double waterline_zeta_m = 0.0;
+  bool from_section = false;
+  std::vector<Eigen::Vector2d> points;
+  int panels = 0;
 };
 
 /// Panels of a contour: about this many on the half contour (at least 4). The method's error
@@ -81,11 +88,25 @@ SectionContour HalfContourFromPoints(std::span<const Eigen::Vector2d> corners,
 SectionRadiation SolveSectionRadiation(const SectionContour& contour, double omega_radps,
                                        double density_kgpm3, double gravity_mps2);
 
-/// Richardson extrapolation of two solves whose error falls like 1/N: 2 R(fine) − R(coarse),
-/// `fine` having twice the panels of `coarse` (to 0.1 % of the converged value where either
-/// alone is within 0.5–2 %: a semicircle, rectangles of B/T 2–10).
-SectionRadiation ExtrapolatedSectionRadiation(const SectionContour& coarse,
-                                              const SectionContour& fine, double omega_radps,
+/// The contour made again with twice the panels (the same spacing rule, so the panels stay
+/// clustered at corners and on curves): the second solve of the extrapolation. Where that does
+/// not double the panels (a tabulated section whose pieces outnumber the panels gets one each),
+/// every panel is cut in two at its midpoint instead.
+SectionContour RefinedContour(const SectionContour& contour);
+
+/// The section's coefficients as the strip model takes them: the Richardson extrapolation
+/// 2 R(refined) − R(contour) of two solves whose error falls like 1/N (to 0.1 % of the
+/// converged value where either alone is within 0.5–2 %: a semicircle, rectangles of B/T
+/// 2–10), with
+/// - the diagonal damping b22, b33, b44 held at >= 0 (the panel error can make it slightly
+///   negative next to the frequencies where a bulbous section's damping vanishes);
+/// - within ±5 % of FirstIrregularFrequency, where the method's solution spikes, the linear
+///   interpolation between the solves at the band's edges (the estimate is exact for
+///   rectangles and 2 % high for a semicircle; higher irregular frequencies, the first of the
+///   antisymmetric problem near 1.8 times it for a semicircle, are not bridged).
+/// ω = +inf gives the infinite-frequency limit. Throws std::invalid_argument as
+/// SolveSectionRadiation.
+SectionRadiation ExtrapolatedSectionRadiation(const SectionContour& contour, double omega_radps,
                                               double density_kgpm3, double gravity_mps2);
 
 /// Estimate of the first irregular frequency [rad/s] of the source method for this section: that
@@ -97,28 +118,35 @@ double FirstIrregularFrequency(const SectionContour& contour, double gravity_mps
 /// value just above the cut for t on the negative real axis (Im t = +0): −Ei(|t|) − iπ.
 std::complex<double> ExponentialIntegralE1(std::complex<double> t);
 
-/// A section's coefficients over frequency: solved at `frequencies` equally spaced frequencies on
-/// (0, ω_max] with ω_max below the first irregular frequency, and at infinity; linear in between.
-/// Below the first frequency the first values hold (in 2-D the heave added mass grows without
-/// bound as ω → 0, like ln ω); above ω_max the added mass tends linearly in 1/ω² to a∞ and the
-/// damping decays as b(ω_max) (ω_max/ω)^3 e^{−2(ν − ν_max) T̄}, the deep-water decay of the
-/// waves a source at the mean draft T̄ makes (an assumption, stated: the method cannot give those
-/// frequencies, and for ship sections they lie far above the wave frequencies). Immutable.
+/// A section's coefficients over frequency: ExtrapolatedSectionRadiation at `frequencies`
+/// equally spaced frequencies on (0, ω_max], ω_max = 0.85 × the first irregular frequency (at
+/// most 12 rad/s), and at infinity; linear in between. Below the first frequency ω₀ the added
+/// mass holds a(ω₀) and the damping falls linearly, b(ω₀) ω/ω₀ (2-D heave damping vanishes like
+/// ρ B² ω as ω → 0). Above ω_max the added mass tends linearly in 1/ω² to a∞ and the damping
+/// decays as b(ω_max) (ω_max/ω)^3 e^{−2(ν − ν_max) T̄}, the deep-water decay of the waves a
+/// source at the mean draft T̄ = area/B makes: an assumption, since the method cannot give those
+/// frequencies (for ship sections they lie far above the wave frequencies). Immutable.
 class SectionRadiationTable {
  public:
   struct Settings {
     int frequencies = 32;            ///< >= 2
     double max_frequency_radps = 0;  ///< ω_max; 0: 0.85 × the first irregular frequency, ≤ 12
   };
-  /// Solves ExtrapolatedSectionRadiation(coarse, fine, …) at each frequency. Throws
+  /// Solves ExtrapolatedSectionRadiation(contour, …) at each frequency. Throws
   /// std::invalid_argument for bad settings or arguments.
-  static SectionRadiationTable Create(const SectionContour& coarse, const SectionContour& fine,
-                                      double density_kgpm3, double gravity_mps2,
-                                      const Settings& settings);
-  static SectionRadiationTable Create(const SectionContour& coarse, const SectionContour& fine,
-                                      double density_kgpm3, double gravity_mps2) {
-    return Create(coarse, fine, density_kgpm3, gravity_mps2, Settings{});
+  static SectionRadiationTable Create(const SectionContour& contour, double density_kgpm3,
+                                      double gravity_mps2, const Settings& settings);
+  static SectionRadiationTable Create(const SectionContour& contour, double density_kgpm3,
+                                      double gravity_mps2) {
+    return Create(contour, density_kgpm3, gravity_mps2, Settings{});
   }
+
+  /// The tail beyond a last solved frequency ω_max (the class comment's assumption): the
+  /// coefficients at ω >= ω_max from those at ω_max and at infinity, for a section of mean
+  /// draft T̄ [m].
+  static SectionRadiation Tail(const SectionRadiation& at_max, const SectionRadiation& infinite,
+                               double max_frequency_radps, double omega_radps, double mean_draft_m,
+                               double gravity_mps2);
 
   /// Coefficients at ω >= 0 (interpolated; ω = inf gives Infinite()).
   SectionRadiation At(double omega_radps) const;

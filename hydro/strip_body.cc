@@ -20,6 +20,15 @@ double DiffractionInertia(double added_mass_per_length, double water_normal_rate
   return added_mass_per_length * water_normal_rate;
 }
 
+// Forward-speed terms of a section moving forward at u through the water (STF's main terms):
+// the force per length U a33 q along z_B, and the nose-up moment per length −U a33 w_r.
+double ForwardSpeedForce(double added_mass_per_length, double u, double pitch_rate) {
+  return u * added_mass_per_length * pitch_rate;
+}
+double ForwardSpeedMoment(double added_mass_per_length, double u, double w_rel) {
+  return -u * added_mass_per_length * w_rel;
+}
+
 // The water's velocity as it changes along the path of a point moving at world x velocity v_x:
 // ∂u/∂t + v_x ∂u/∂x (linear: the vertical convection is of second order).
 template <class Wave>
@@ -204,10 +213,11 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
         im.top_zeta_m >= 0.0 ? s.section.beam_m : BreadthAt(s.section, im.top_zeta_m);
     f_n -= 0.5 * rho * def_.crossflow_drag_coefficient * breadth * std::abs(w_rel) * w_rel;
     if (im.fully_submerged) {
-      // Diffraction inertia: the sectional added mass times the fluid's normal acceleration.
+      // Diffraction inertia: the sectional added mass times the rate at which the water's
+      // normal velocity changes along the strip's path.
       if (def_.diffraction_inertia) {
         const double a33 = rho * s.submerged_added_mass_per_density_m2;
-        f_n += DiffractionInertia(a33, w.Acceleration(at_c).dot(n_W));
+        f_n += DiffractionInertia(a33, WaterRateAlongPath(w, at_c, v_p.x()).dot(n_W));
       }
     } else if (!strip_pierces_.empty() && strip_pierces_[i]) {
       // The 2-D solver's section: diffraction inertia a33 Dw_f/Dt, then the radiation damping
@@ -215,6 +225,11 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
       const SectionRadiation& section = strip_radiation_[i];
       if (def_.diffraction_inertia) {
         f_n += DiffractionInertia(section.a33, WaterRateAlongPath(w, at_c, v_p.x()).dot(n_W));
+      }
+      if (def_.forward_speed_terms) {
+        const double u = v_p.dot(x_W);
+        f_n += ForwardSpeedForce(section.a33, u, st.pitch_rate_radps);
+        out.total.moment_Nm += ForwardSpeedMoment(section.a33, u, w_rel) * s.length_m;
       }
       if (radiation) {
         radiation->relative_velocity[i] = w_rel;
@@ -327,8 +342,7 @@ CalmPiercingSections StripBody::PiercingSectionsAt(double heave_z, int panels) c
     }
     if (k == keys.size()) {
       keys.emplace_back(&s.section, h);
-      out.coarse.push_back(ImmersedHalfContour(s.section, h, panels));
-      out.fine.push_back(ImmersedHalfContour(s.section, h, 2 * panels));
+      out.contours.push_back(ImmersedHalfContour(s.section, h, panels));
     }
     out.strip_section.push_back(static_cast<int>(k));
   }
@@ -343,12 +357,9 @@ StripBody StripBody::WithSectionRadiation(double heave_z, double rho, double g) 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double w = def_.radiation_frequency_radps > 0.0 ? def_.radiation_frequency_radps : kInf;
   std::vector<SectionRadiation> at_w, at_inf;
-  for (size_t k = 0; k < sections.coarse.size(); ++k) {
-    at_inf.push_back(
-        ExtrapolatedSectionRadiation(sections.coarse[k], sections.fine[k], kInf, rho, g));
-    at_w.push_back(
-        w == kInf ? at_inf.back()
-                  : ExtrapolatedSectionRadiation(sections.coarse[k], sections.fine[k], w, rho, g));
+  for (const SectionContour& c : sections.contours) {
+    at_inf.push_back(ExtrapolatedSectionRadiation(c, kInf, rho, g));
+    at_w.push_back(w == kInf ? at_inf.back() : ExtrapolatedSectionRadiation(c, w, rho, g));
   }
   StripBody b = *this;
   b.strip_radiation_.assign(strips_.size(), SectionRadiation{});

@@ -55,7 +55,12 @@ struct StripBodyDef {
   /// ω at which the piercing strips' a33(ω) and b33(ω) are taken (> 0); 0: the damping is left
   /// to a memory model (StripRadiationIO) and the added mass is a∞.
   double radiation_frequency_radps = 0.0;
-  bool diffraction_inertia = true;          ///< a33 · fluid acceleration on submerged strips
+  bool diffraction_inertia = true;  ///< a33 · the water's acceleration (see StripBody)
+  /// The forward-speed terms of Salvesen–Tuck–Faltinsen on surface-piercing strips with the 2-D
+  /// sections (see StripBody): U a33 q along z_B and the moment −U a33 w_r per length. Off by
+  /// default: without STF's transom terms and with no independent forward-speed solution to
+  /// check them against, they are for study (docs/hydrodynamics.md).
+  bool forward_speed_terms = false;
   std::vector<LiftingSurfaceDef> surfaces;  ///< wings and fins
   double surface_added_mass_factor = 1.0;   ///< scales the plates' normal added mass
   /// kMesh: the hull's mesh file (body frame, metres). The hydro layer reads no files: whoever
@@ -94,10 +99,10 @@ struct StripRadiationIO {
 };
 
 /// The distinct sections of a body's strips that pierce the calm surface at a level pose, as
-/// contours for the 2-D radiation solver: `coarse` and `fine` (twice the panels) per distinct
-/// section, and per strip the index of its section (−1: dry or fully submerged at rest).
+/// contours for the 2-D radiation solver (ExtrapolatedSectionRadiation), and per strip the index
+/// of its section (−1: dry or fully submerged at rest).
 struct CalmPiercingSections {
-  std::vector<SectionContour> coarse, fine;
+  std::vector<SectionContour> contours;
   std::vector<int> strip_section;
 };
 
@@ -113,7 +118,12 @@ struct CalmPiercingSections {
 /// change Dw_f/Dt taken at the immersed centroid as the strip moves through the wave. The
 /// −a33 ẇ part is the added mass the caller puts into the body's mass (AddedMassAt); the
 /// rest, the diffraction force a33 Dw_f/Dt + b33 w_f with the damping of the body's own motion,
-/// is in Forces().
+/// is in Forces(). With forward_speed_terms, Forces() adds what the strip's forward speed U
+/// (its velocity along x_B) makes of the operator −(∂/∂t − U ∂/∂x)[a33 w_r] on a section the
+/// water sees pass by, beyond those terms: U a33 q along z_B (q the nose-up pitch rate) and the
+/// nose-up moment −U a33 w_r per length — STF's speed-dependent couplings (B35 = U A33,
+/// B53 = −U A33, the U²/ω² A33 of A55 and the (U/iω) F3 of the pitch excitation), without the
+/// transom terms. In the memory model they take a∞.
 class StripBody {
  public:
   /// Validates `def` and cuts the hull into strips. Throws std::invalid_argument naming the field.
@@ -143,7 +153,7 @@ class StripBody {
   double FloatingHeave(double mass_kg, double density_kgpm3) const;
 
   /// The sections of the strips that pierce the calm surface with the body level and its
-  /// origin at height heave_z_m, as contours of `panels` and 2 × `panels` panels.
+  /// origin at height heave_z_m, as contours of about `panels` panels.
   CalmPiercingSections PiercingSectionsAt(double heave_z_m,
                                           int panels = kDefaultSectionPanels) const;
 
@@ -151,7 +161,8 @@ class StripBody {
   /// surface at a level pose with the origin at heave_z_m (usually FloatingHeave): each distinct
   /// section solved once (ExtrapolatedSectionRadiation) at def().radiation_frequency_radps and at
   /// infinite frequency. The coefficients are those of the calm pose at every pose (linear strip
-  /// theory). Throws std::invalid_argument for ρ or g <= 0.
+  /// theory), and AddedMassAt takes them whatever its pose and density arguments. Throws
+  /// std::invalid_argument for ρ or g <= 0.
   StripBody WithSectionRadiation(double heave_z_m, double density_kgpm3, double gravity_mps2) const;
   /// True once WithSectionRadiation has given the body its section coefficients.
   bool has_section_radiation() const { return !strip_radiation_.empty(); }

@@ -60,8 +60,10 @@ target_link_libraries(towsim_alloc_tests PRIVATE towsim::engine GTest::gtest_mai
 target_compile_definitions(towsim_alloc_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_alloc_tests DISCOVERY_TIMEOUT 60)
 
-# Seakeeping (issue 4): RAOs from time-domain runs against closed forms, label `seakeeping`.
+# Seakeeping: RAOs from time-domain runs against closed forms and a potential-flow table, label
+# `seakeeping`.
 add_executable(towsim_seakeeping_tests engine/rao_test.cc engine/sea_state_test.cc
+  engine/potential_flow_test.cc
   engine/seakeeping_verification_test.cc)
 target_link_libraries(towsim_seakeeping_tests PRIVATE towsim::engine GTest::gtest_main
                       towsim_warnings)

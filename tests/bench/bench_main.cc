@@ -272,11 +272,10 @@ void BM_SectionRadiationSolve(benchmark::State& state) {
   const Hulls h;
   const hydro::Section section{hydro::SectionShape::kRectangle, 2.0, 2.09};
   const double waterline = 0.2096 - 1.045;
-  const hydro::SectionContour coarse = hydro::ImmersedHalfContour(section, waterline, 24);
-  const hydro::SectionContour fine = hydro::ImmersedHalfContour(section, waterline, 48);
+  const hydro::SectionContour contour = hydro::ImmersedHalfContour(section, waterline, 24);
   const double w = towsim::EncounterFrequencyOf(h.scene);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hydro::ExtrapolatedSectionRadiation(coarse, fine, w, 1025.0, 9.80665));
+    benchmark::DoNotOptimize(hydro::ExtrapolatedSectionRadiation(contour, w, 1025.0, 9.80665));
   }
 }
 BENCHMARK(BM_SectionRadiationSolve)->Unit(benchmark::kMillisecond);
@@ -285,10 +284,9 @@ BENCHMARK(BM_SectionRadiationSolve)->Unit(benchmark::kMillisecond);
 void BM_SectionRadiationTable(benchmark::State& state) {
   const hydro::Section section{hydro::SectionShape::kRectangle, 2.0, 2.09};
   const double waterline = 0.2096 - 1.045;
-  const hydro::SectionContour coarse = hydro::ImmersedHalfContour(section, waterline, 24);
-  const hydro::SectionContour fine = hydro::ImmersedHalfContour(section, waterline, 48);
+  const hydro::SectionContour contour = hydro::ImmersedHalfContour(section, waterline, 24);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(hydro::SectionRadiationTable::Create(coarse, fine, 1025.0, 9.80665));
+    benchmark::DoNotOptimize(hydro::SectionRadiationTable::Create(contour, 1025.0, 9.80665));
   }
 }
 BENCHMARK(BM_SectionRadiationTable)->Unit(benchmark::kMillisecond)->Iterations(3);

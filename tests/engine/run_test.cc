@@ -123,7 +123,7 @@ TEST(Run, SameSceneSameBytes) {
   // double-precision build's: single-precision Bullet rounds differently (the runs above must
   // still agree with each other).
 #if TOWSIM_BULLET_DOUBLE
-  EXPECT_EQ(Fnv1a(csv), 0xd60d008ddc70b4a5ull) << std::hex << "hash is 0x" << Fnv1a(csv);
+  EXPECT_EQ(Fnv1a(csv), 0x54bdf787fb497408ull) << std::hex << "hash is 0x" << Fnv1a(csv);
 #endif
 }
 

@@ -56,7 +56,7 @@ ShipMemory ShipSectionMemory(const SceneDef& s) {
   const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
   const hydro::CalmPiercingSections sections = model.PiercingSectionsAt(z_eq);
   const hydro::SectionRadiationTable table =
-      hydro::SectionRadiationTable::Create(sections.coarse[0], sections.fine[0], rho, g);
+      hydro::SectionRadiationTable::Create(sections.contours[0], rho, g);
   hydro::RetardationKernelSettings ks;
   ks.time_step_s = s.simulation.dt_s;
   return {

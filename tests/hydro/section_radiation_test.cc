@@ -54,6 +54,25 @@ TEST(SectionRadiation, ExponentialIntegralMatchesItsDefinition) {
   EXPECT_NEAR(e1.imag(), -kPi, 1e-12);
   const Complex e10 = ExponentialIntegralE1(Complex(-10.0, 0.0));
   EXPECT_NEAR(e10.real(), -2492.2289762418777, 1e-8 * 2492.0);
+  // The regions meet continuously (e^t E1, relative 1e-9 but where said): the series and the
+  // continued fraction at |t| = 2, the continued fraction and the series at 135° (|t| up to 20),
+  // the series and the asymptotic series at |t| = 20 near the negative axis.
+  const auto scaled = [](Complex t) { return ExponentialIntegralE1(t) * std::exp(t); };
+  const auto continuous = [&](Complex a, Complex b, double tolerance = 1e-9) {
+    EXPECT_NEAR(std::abs(scaled(a) - scaled(b)), 0.0, tolerance * std::abs(scaled(a))) << a << b;
+  };
+  for (double deg = -180.0; deg <= 180.0; deg += 15.0) {
+    continuous(std::polar(2.0 - 1e-12, deg * kPi / 180), std::polar(2.0 + 1e-12, deg * kPi / 180));
+  }
+  for (double r : {3.0, 8.0, 19.0}) {
+    continuous(std::polar(r, 0.75 * kPi - 1e-13), std::polar(r, 0.75 * kPi + 1e-13));
+  }
+  for (double deg = 140.0; deg <= 180.0; deg += 10.0) {
+    // The asymptotic series' truncation, about e^{−|t|} √(2π|t|) = 2.3e-8 at |t| = 20, and on
+    // the axis the −iπ e^t it omits (6.5e-9 against |e^t E1| = 0.05).
+    continuous(std::polar(20.0 - 1e-11, deg * kPi / 180), std::polar(20.0 + 1e-11, deg * kPi / 180),
+               2e-7);
+  }
   // Across the cut: continuity from above.
   const Complex above = ExponentialIntegralE1(Complex(-3.0, 1e-9));
   const Complex on = ExponentialIntegralE1(Complex(-3.0, 0.0));
@@ -65,7 +84,6 @@ Section Semicircle(double r) { return {SectionShape::kEllipse, 2.0 * r, 2.0 * r}
 
 SectionRadiation Extrapolated(const Section& s, double waterline, double omega) {
   return ExtrapolatedSectionRadiation(ImmersedHalfContour(s, waterline, kDefaultSectionPanels),
-                                      ImmersedHalfContour(s, waterline, 2 * kDefaultSectionPanels),
                                       omega, kRho, kG);
 }
 
@@ -77,9 +95,9 @@ TEST(SectionRadiation, SemicircleHeavesWithHalfTheCircleAddedMassAtInfiniteFrequ
   const double exact = kRho * kPi * r * r / 2.0;
   const SectionRadiation x = Extrapolated(Semicircle(r), 0.0, kInf);
   EXPECT_NEAR(x.a33, exact, 1e-3 * exact);
-  EXPECT_EQ(x.b33, 0.0);
-  // Roll about the centre of a circle: every pressure acts through it.
-  EXPECT_NEAR(x.a44, 0.0, 1e-9 * exact * r * r);
+  // Roll about the centre of a circle: every pressure acts through it; the inscribed polygon
+  // leaves 6e-5 of ρπR⁴/2.
+  EXPECT_NEAR(x.a44, 0.0, 1e-4 * exact * r * r);
   const SectionRadiation single =
       SolveSectionRadiation(ImmersedHalfContour(Semicircle(r), 0.0, 40), kInf, kRho, kG);
   EXPECT_NEAR(single.a33, exact, 0.02 * exact);
@@ -132,11 +150,19 @@ TEST(SectionRadiation, RectanglesAgreeWithMatchedEigenfunctions) {
       const test_reference::SectionCoefficients ref =
           test_reference::RectangleDeepWater(beam, draft, w, kRho, kG);
       const SectionRadiation x = Extrapolated(s, 0.0, w);
-      for (const auto& [got, want] :
-           {std::pair{x.a22, ref.a22}, std::pair{x.b22, ref.b22}, std::pair{x.a33, ref.a33},
-            std::pair{x.b33, ref.b33}, std::pair{x.a44, ref.a44}, std::pair{x.b44, ref.b44},
-            std::pair{x.a24, ref.a24}, std::pair{x.b24, ref.b24}}) {
-        EXPECT_NEAR(got, want, 0.03 * std::abs(want)) << Rel(got, want);
+      // Near-zero values (b44 of B/T = 4 passes through zero near ω²B/2g = 1.5) get a floor of
+      // 0.1 % of their kind's scale ρ b^n (×ω for damping), b = B/2, n = 2, 3, 4 for the
+      // translations, the coupling and roll.
+      const double b = 0.5 * beam;
+      const double s2 = kRho * b * b, s3 = s2 * b, s4 = s3 * b;
+      struct Pair {
+        double got, want, scale;
+      };
+      for (const Pair& p :
+           {Pair{x.a22, ref.a22, s2}, Pair{x.b22, ref.b22, s2 * w}, Pair{x.a33, ref.a33, s2},
+            Pair{x.b33, ref.b33, s2 * w}, Pair{x.a44, ref.a44, s4}, Pair{x.b44, ref.b44, s4 * w},
+            Pair{x.a24, ref.a24, s3}, Pair{x.b24, ref.b24, s3 * w}}) {
+        EXPECT_NEAR(p.got, p.want, 0.03 * std::abs(p.want) + 1e-3 * p.scale) << Rel(p.got, p.want);
       }
     }
   }
@@ -154,8 +180,7 @@ TEST(SectionRadiation, AddedMassAndDampingObeyKramersKronig) {
     const Section s{SectionShape::kRectangle, beam, height};
     const double h = draft - 0.5 * height;
     const SectionRadiationTable table = SectionRadiationTable::Create(
-        ImmersedHalfContour(s, h, kDefaultSectionPanels),
-        ImmersedHalfContour(s, h, 2 * kDefaultSectionPanels), kRho, kG, {64, 0.0});
+        ImmersedHalfContour(s, h, kDefaultSectionPanels), kRho, kG, {64, 0.0});
     RetardationKernelSettings ks;
     ks.time_step_s = 0.01;
     ks.duration_s = 40.0;

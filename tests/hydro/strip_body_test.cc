@@ -160,6 +160,68 @@ TEST(StripBody, DiffractionInertiaOnSubmergedStrips) {
   EXPECT_NEAR(cyl.Forces(s, w, t).dynamic_force_W.y(), a33 * az, 1e-3 * std::abs(a33 * az));
 }
 
+TEST(StripBody, SectionRadiationInCalmWaterIsTheSolversAddedMassAndDamping) {
+  // A box with the 2-D solver's sections, heaving at w in calm water: AddedMassAt gives
+  // Σ a33(ω) Δx and the dynamic force is −Σ b33(ω) Δx · w, both from
+  // ExtrapolatedSectionRadiation of its one section (the wiring, not the physics, which
+  // section_radiation_test.cc checks against independent solutions).
+  StripBodyDef d = Box(9.0, 2.0, 2.09, 18);
+  d.radiation_damping = true;
+  d.diffraction_inertia = true;
+  d.radiation_frequency_radps = 1.5;
+  const StripBody probe = StripBody::Create(d);
+  const double z0 = probe.FloatingHeave(3867.97, kRho);
+  const StripBody b = probe.WithSectionRadiation(z0, kRho, kG);
+  ASSERT_TRUE(b.has_section_radiation());
+  const Section section{SectionShape::kRectangle, 2.0, 2.09};
+  const double h = -z0;  // the section centre is the body origin
+  const SectionRadiation expected = ExtrapolatedSectionRadiation(
+      ImmersedHalfContour(section, h, kDefaultSectionPanels), 1.5, kRho, kG);
+  PlanarState s;
+  s.position_W = {0.0, z0};
+  EXPECT_NEAR(b.AddedMassAt(s, kRho).a33_kg, expected.a33 * 9.0, 1e-9 * expected.a33 * 9.0);
+  s.velocity_W = {0.0, 0.1};
+  const StripForces f = b.Forces(s, RegularWave::Calm(kRho, kG), 0.0);
+  EXPECT_NEAR(f.dynamic_force_W.y(), -expected.b33 * 9.0 * 0.1, 1e-6 * expected.b33);
+  EXPECT_NEAR(f.total.moment_Nm, 0.0, 1e-6 * expected.b33);  // fore-aft symmetric
+}
+
+TEST(StripBody, ForwardSpeedTermsAreStfsCouplings) {
+  // With forward_speed_terms, a box moving forward at U in calm water with heave velocity ż,
+  // pitch rate q and a small trim θ gets, beyond the terms without them (the hand-integrated
+  // strip sums of U a33 q and −U a33 w_r, w_r = ż + x q − U θ per strip, A35 = 0 by symmetry):
+  //   ΔF_z = U A33 q,  ΔM = −U A33 ż + U² A33 θ − U q Σ a33 x Δx (= 0),
+  // i.e. STF's B35 = U A33, B53 = −U A33 and the U² A33 of A55 (Salvesen, Tuck & Faltinsen
+  // 1970, their Table 1 without the transom terms). To first order in θ.
+  StripBodyDef d = Box(9.0, 2.0, 2.09, 36);
+  d.radiation_damping = false;
+  d.diffraction_inertia = true;
+  d.radiation_frequency_radps = 1.76;
+  const StripBody probe = StripBody::Create(d);
+  const double z0 = probe.FloatingHeave(3867.97, kRho);
+  StripBodyDef with = d;
+  with.forward_speed_terms = true;
+  const StripBody off = probe.WithSectionRadiation(z0, kRho, kG);
+  const StripBody on = StripBody::Create(with).WithSectionRadiation(z0, kRho, kG);
+  const double a33_total = off.AddedMassAt({{0.0, z0}, 0.0, {0, 0}, 0.0}, kRho).a33_kg;
+  const double U = 2.5, zdot = 0.2, q = 0.05, theta = 1e-4;
+  PlanarState s;
+  s.position_W = {0.0, z0};
+  s.pitch_rad = theta;
+  s.velocity_W = {U, zdot};
+  s.pitch_rate_radps = q;
+  const RegularWave calm = RegularWave::Calm(kRho, kG);
+  const StripForces a = on.Forces(s, calm, 0.0), b = off.Forces(s, calm, 0.0);
+  // The force is along z_B (world z to O(θ²)), and the speed u the strips use is their velocity
+  // along x_B, U + ż θ + …: 8e-6 relative here, hence 2e-5.
+  EXPECT_NEAR(a.total.force_W.y() - b.total.force_W.y(), U * a33_total * q,
+              2e-5 * U * a33_total * q);
+  // w_r at each strip uses the exact body-frame velocity, so the moment matches to O(θ², Uq θ).
+  const double dm = a.total.moment_Nm - b.total.moment_Nm;
+  const double expected = -U * a33_total * zdot + U * U * a33_total * theta;
+  EXPECT_NEAR(dm, expected, 1e-3 * std::abs(expected));
+}
+
 TEST(StripBody, PlateAddedMassLimits) {
   // Long plate: the 2-D value ρ π c²/4 per unit span; slender plate: ρ π b² c/4.
   const double c = 0.5;

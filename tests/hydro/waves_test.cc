@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "hydro/frames.h"
+#include "hydro/irregular_waves.h"
 
 namespace towsim::hydro {
 namespace {
@@ -110,6 +113,33 @@ TEST(Waves, RejectsBadSettings) {
   s.length_m = 0.0;
   s.period_s = 0.0;
   EXPECT_THROW(RegularWave::Create(s), std::invalid_argument);
+}
+
+TEST(Waves, VelocityGradientAlongXIsTheFiniteDifference) {
+  // ∂u/∂x against the central difference of the velocity in x (h = 1e-4 m), regular and
+  // irregular, deep and finite depth, several headings. The difference also carries the x
+  // derivative of Wheeler's stretching, e^{k(z − η(x))}, which is of second order in the wave
+  // (k ζ relative: 1e-3 for these 2 mm waves), hence 2e-3 of |∂u/∂x|.
+  for (double depth : {std::numeric_limits<double>::infinity(), 8.0}) {
+    for (double heading : {0.0, 1.0, 2.5, kPi}) {
+      RegularWaveSettings rs;
+      rs.height_m = 0.002;
+      rs.period_s = 4.0;
+      rs.depth_m = depth;
+      rs.heading_rad = heading;
+      const RegularWave w = RegularWave::Create(rs);
+      const std::vector<WaveComponent> comps = {{0.001, 1.3, 0.3, heading},
+                                                {0.0005, 2.1, 1.1, heading + 0.4}};
+      const IrregularWave iw = IrregularWave::Create(comps, depth, 1025.0, 9.80665);
+      const double x = 1.7, z = -0.8, t = 3.3, h = 1e-4;
+      const Vec2 fd = (w.Velocity(x + h, z, t) - w.Velocity(x - h, z, t)) / (2 * h);
+      const Vec2 g = w.VelocityGradientX(w.PointAt(w.ColumnAt(x, t), z));
+      EXPECT_NEAR((g - fd).norm(), 0.0, 2e-3 * fd.norm()) << depth << " " << heading;
+      const Vec2 ifd = (iw.Velocity(x + h, z, t) - iw.Velocity(x - h, z, t)) / (2 * h);
+      const Vec2 ig = iw.VelocityGradientX(iw.PointAt(iw.ColumnAt(x, t), z));
+      EXPECT_NEAR((ig - ifd).norm(), 0.0, 2e-3 * ifd.norm()) << depth << " " << heading;
+    }
+  }
 }
 
 }  // namespace
