@@ -358,11 +358,14 @@ Simulation::Simulation(const SceneDef& scene) : impl_(std::make_unique<Impl>()) 
     // equilibrium (a box has one), from the 2-D solver's b33(ω) (hydro/section_radiation.h).
     hydro::RetardationKernelSettings ks;
     ks.time_step_s = scene.simulation.dt_s;
-    const hydro::CalmPiercingSections sections = m.ship_model->PiercingSectionsAt(m.ship_eq_z);
+    // The tables at half the panels and 24 frequencies (0.5 % in b33, a fifth of the cost:
+    // a mesh hull has a table per distinct section; docs/performance.md).
+    const hydro::CalmPiercingSections sections =
+        m.ship_model->PiercingSectionsAt(m.ship_eq_z, kMemoryTablePanels);
     std::vector<hydro::RetardationKernel> kernels;
     for (const hydro::SectionContour& contour : sections.contours) {
       const hydro::SectionRadiationTable table =
-          hydro::SectionRadiationTable::Create(contour, rho, g);
+          hydro::SectionRadiationTable::Create(contour, rho, g, {kMemoryTableFrequencies, 0.0});
       kernels.push_back(hydro::RetardationKernel::FromDamping(
           [&table](double w) { return table.At(w).b33; }, ks));
     }

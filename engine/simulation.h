@@ -45,6 +45,11 @@ bool IsIrregular(const SceneDef& scene);
 /// wave settings, and if the sea is irregular (IsIrregular).
 hydro::RegularWave WavesOf(const SceneDef& scene);
 
+/// The memory term's section tables (SectionRadiationTable) are built from contours of this
+/// many panels (and twice as many) at this many frequencies.
+inline constexpr int kMemoryTablePanels = 12;
+inline constexpr int kMemoryTableFrequencies = 24;
+
 /// `def` with its mesh strips loaded when it is a mesh hull (`hull.shape: mesh`): the hull's
 /// file read (LoadHullMesh) and sliced into def.strips strips; other hulls unchanged. Throws
 /// std::invalid_argument naming `key` (e.g. "ship.hull") and the file.

@@ -54,9 +54,9 @@ ShipMemory ShipSectionMemory(const SceneDef& s) {
   const hydro::StripBody probe = hydro::StripBody::Create(def);
   const double z_eq = probe.FloatingHeave(s.ship.mass_kg, rho);
   const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
-  const hydro::CalmPiercingSections sections = model.PiercingSectionsAt(z_eq);
-  const hydro::SectionRadiationTable table =
-      hydro::SectionRadiationTable::Create(sections.contours[0], rho, g);
+  const hydro::CalmPiercingSections sections = model.PiercingSectionsAt(z_eq, kMemoryTablePanels);
+  const hydro::SectionRadiationTable table = hydro::SectionRadiationTable::Create(
+      sections.contours[0], rho, g, {kMemoryTableFrequencies, 0.0});
   hydro::RetardationKernelSettings ks;
   ks.time_step_s = s.simulation.dt_s;
   return {
