@@ -160,18 +160,27 @@ TEST(StripBody, DiffractionInertiaOnSubmergedStrips) {
   EXPECT_NEAR(cyl.Forces(s, w, t).dynamic_force_W.y(), a33 * az, 1e-3 * std::abs(a33 * az));
 }
 
+// The reference ship's box (9 × 2 × 2.09 m, 3867.97 kg) of `strips` strips at radiation
+// frequency ω, floating, with the 2-D solver's sections; its floating heave in *z0.
+StripBody ShipBoxWithSections(int strips, double omega, bool radiation_damping,
+                              bool forward_speed_terms, double* z0) {
+  StripBodyDef d = Box(9.0, 2.0, 2.09, strips);
+  d.radiation_damping = radiation_damping;
+  d.diffraction_inertia = true;
+  d.radiation_frequency_radps = omega;
+  d.forward_speed_terms = forward_speed_terms;
+  const StripBody probe = StripBody::Create(d);
+  *z0 = probe.FloatingHeave(3867.97, kRho);
+  return probe.WithSectionRadiation(*z0, kRho, kG);
+}
+
 TEST(StripBody, SectionRadiationInCalmWaterIsTheSolversAddedMassAndDamping) {
   // A box with the 2-D solver's sections, heaving at w in calm water: AddedMassAt gives
   // Σ a33(ω) Δx and the dynamic force is −Σ b33(ω) Δx · w, both from
   // ExtrapolatedSectionRadiation of its one section (the wiring, not the physics, which
   // section_radiation_test.cc checks against independent solutions).
-  StripBodyDef d = Box(9.0, 2.0, 2.09, 18);
-  d.radiation_damping = true;
-  d.diffraction_inertia = true;
-  d.radiation_frequency_radps = 1.5;
-  const StripBody probe = StripBody::Create(d);
-  const double z0 = probe.FloatingHeave(3867.97, kRho);
-  const StripBody b = probe.WithSectionRadiation(z0, kRho, kG);
+  double z0 = 0.0;
+  const StripBody b = ShipBoxWithSections(18, 1.5, true, false, &z0);
   ASSERT_TRUE(b.has_section_radiation());
   const Section section{SectionShape::kRectangle, 2.0, 2.09};
   const double h = -z0;  // the section centre is the body origin
@@ -193,16 +202,9 @@ TEST(StripBody, ForwardSpeedTermsAreStfsCouplings) {
   //   ΔF_z = U A33 q,  ΔM = −U A33 ż + U² A33 θ − U q Σ a33 x Δx (= 0),
   // i.e. STF's B35 = U A33, B53 = −U A33 and the U² A33 of A55 (Salvesen, Tuck & Faltinsen
   // 1970, their Table 1 without the transom terms). To first order in θ.
-  StripBodyDef d = Box(9.0, 2.0, 2.09, 36);
-  d.radiation_damping = false;
-  d.diffraction_inertia = true;
-  d.radiation_frequency_radps = 1.76;
-  const StripBody probe = StripBody::Create(d);
-  const double z0 = probe.FloatingHeave(3867.97, kRho);
-  StripBodyDef with = d;
-  with.forward_speed_terms = true;
-  const StripBody off = probe.WithSectionRadiation(z0, kRho, kG);
-  const StripBody on = StripBody::Create(with).WithSectionRadiation(z0, kRho, kG);
+  double z0 = 0.0;
+  const StripBody off = ShipBoxWithSections(36, 1.76, false, false, &z0);
+  const StripBody on = ShipBoxWithSections(36, 1.76, false, true, &z0);
   const double a33_total = off.AddedMassAt({{0.0, z0}, 0.0, {0, 0}, 0.0}, kRho).a33_kg;
   const double U = 2.5, zdot = 0.2, q = 0.05, theta = 1e-4;
   PlanarState s;
