@@ -26,7 +26,6 @@ add_library(towsim_warnings INTERFACE)
 target_compile_options(towsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${TOWSIM_WERROR}>:-Werror>)
 
-find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -47,12 +46,39 @@ else()
   message(FATAL_ERROR "TOWSIM_BULLET_PRECISION must be double or single, got "
                       "'${TOWSIM_BULLET_PRECISION}'")
 endif()
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET ${TOWSIM_BULLET_PC})
-# NLopt's C++ interface: the derivative-free optimisers of `towsim tune`.
-pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+include(cmake/towsimDependencies.cmake)
+towsim_pkg_config_target(towsim::bullet ${TOWSIM_BULLET_PC} REQUIRED)
 
+# Every header is included as "towsim/<layer>/<file>.h", in towsim's own source as in a host's,
+# so that a host's own engine/ or scene/ folder cannot shadow ours. The build tree's
+# include/towsim/<layer> are links to the source folders; the installed tree has the headers
+# there.
+set(TOWSIM_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+set(TOWSIM_LAYERS hydro engine scene meshio sim study render cli)
+file(MAKE_DIRECTORY ${TOWSIM_BUILD_INCLUDE_DIR}/towsim)
+foreach(layer IN LISTS TOWSIM_LAYERS)
+  if(NOT IS_SYMLINK ${TOWSIM_BUILD_INCLUDE_DIR}/towsim/${layer})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${layer} ${TOWSIM_BUILD_INCLUDE_DIR}/towsim/${layer}
+         SYMBOLIC)
+  endif()
+endforeach()
+# towsim_layer_includes(<target>): the include root of a towsim library target.
+function(towsim_layer_includes target)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${TOWSIM_BUILD_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
+include(GNUInstallDirs)
+
+# The layers, each a folder and a target, dependencies pointing down (docs/architecture.md):
+#   hydro (Eigen) <- engine (Bullet) <- scene (yaml-cpp), meshio (assimp) <- sim <- study (NLopt)
+#   <- render (OSMesa) <- cli (CLI11).
 add_subdirectory(hydro)
 add_subdirectory(engine)
+add_subdirectory(scene)
+add_subdirectory(meshio)
+add_subdirectory(sim)
+add_subdirectory(study)
 add_subdirectory(render)
 add_subdirectory(cli)
 
@@ -61,18 +87,23 @@ if(TOWSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installation: headers under include/towsim/, the libraries, a CMake package
-# (find_package(towsim) gives towsim::hydro and towsim::engine) and a pkg-config file.
-include(GNUInstallDirs)
+# Installation: headers under include/towsim/<layer>/, the libraries, a CMake package and
+# pkg-config files. find_package(towsim) gives towsim::hydro and towsim::engine, which need
+# Bullet and Eigen only; the components `scene` (scene files, yaml-cpp) and `meshio` (hull
+# meshes, assimp) are opted into with find_package(towsim COMPONENTS scene meshio).
 include(CMakePackageConfigHelpers)
 set(TOWSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/towsim)
-install(DIRECTORY hydro engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/towsim
+install(DIRECTORY hydro engine scene meshio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/towsim
         FILES_MATCHING PATTERN "*.h")
-install(TARGETS towsim_hydro towsim_engine towsim_warnings EXPORT towsimTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/towsim)
+install(TARGETS towsim_hydro towsim_engine EXPORT towsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT towsimTargets NAMESPACE towsim:: DESTINATION ${TOWSIM_CMAKE_DIR})
+install(TARGETS towsim_scene EXPORT towsimSceneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT towsimSceneTargets NAMESPACE towsim:: DESTINATION ${TOWSIM_CMAKE_DIR})
+install(TARGETS towsim_meshio EXPORT towsimMeshioTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT towsimMeshioTargets NAMESPACE towsim:: DESTINATION ${TOWSIM_CMAKE_DIR})
+install(FILES cmake/towsimDependencies.cmake DESTINATION ${TOWSIM_CMAKE_DIR})
 configure_package_config_file(cmake/towsimConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/towsimConfig.cmake INSTALL_DESTINATION ${TOWSIM_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/towsimConfigVersion.cmake
@@ -80,5 +111,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/towsimConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/towsimConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/towsimConfigVersion.cmake
         DESTINATION ${TOWSIM_CMAKE_DIR})
-configure_file(cmake/towsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/towsim.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/towsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(pc towsim towsim-scene towsim-meshio)
+  configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

@@ -1,4 +1,4 @@
-#include "cli/analysis_commands.h"
+#include "towsim/cli/analysis_commands.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,14 +13,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/exit_codes.h"
-#include "engine/rao.h"
-#include "engine/reproduction.h"
-#include "engine/runner.h"
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
-#include "engine/stats.h"
-#include "engine/timeseries.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/sim/timeseries.h"
+#include "towsim/study/rao.h"
+#include "towsim/study/reproduction.h"
+#include "towsim/study/runner.h"
+#include "towsim/study/stats.h"
 
 extern char** environ;
 
@@ -43,7 +43,7 @@ RunFolder ReadRun(const fs::path& dir) {
   if (!fs::exists(scene)) throw std::runtime_error(scene.string() + ": missing (run the scene)");
   if (!fs::exists(csv)) throw std::runtime_error(csv.string() + ": missing (run the scene)");
   RunFolder r{LoadSceneFile(scene.string()), ReadTimeseriesCsv(csv.string())};
-  for (const std::string& c : TimeseriesColumns()) {
+  for (const std::string& c : SampleColumnNames()) {
     if (!r.ts.Has(c)) throw std::runtime_error(csv.string() + ":1: no column '" + c + "'");
   }
   if (r.ts.rows() < 2) throw std::runtime_error(csv.string() + ": fewer than two rows");
@@ -58,7 +58,7 @@ void WriteText(const fs::path& path, const std::string& text) {
 
 // gnuplot's 1-based index of a timeseries.csv column.
 int Col(const std::string& name) {
-  const std::vector<std::string>& cols = TimeseriesColumns();
+  const std::vector<std::string>& cols = SampleColumnNames();
   for (size_t i = 0; i < cols.size(); ++i) {
     if (cols[i] == name) return static_cast<int>(i) + 1;
   }
@@ -102,7 +102,7 @@ std::string StageMeansData(const RunFolder& run) {
   for (const Stage& st : StagesOf(run.scene)) {
     if (t.back() < st.window_start_s) break;
     const auto mean = [&](const char* c) {
-      return ComputeWindowStats(t, run.ts[c], st.window_start_s, st.t_end_s).mean;
+      return study::ComputeWindowStats(t, run.ts[c], st.window_start_s, st.t_end_s).mean;
     };
     char line[400];
     std::snprintf(line, sizeof line, "%s %.3f %.3f %.6g %s %.6g %.6g %.6g %.6g %.6g %.6g\n",
@@ -203,17 +203,18 @@ int Spawn(const std::string& program, const std::string& script) {
 
 int ReportCommand(const std::string& run_dir, bool check) {
   RunFolder run;
-  Reproduction r;
+  study::Reproduction r;
   try {
     run = ReadRun(run_dir);
     const double enc = EncounterFrequencyOf(run.scene);
-    r = EvaluateReproduction(run.ts, enc > 0 ? 2 * kPi / enc : 0.0);
+    r = study::EvaluateReproduction(run.ts, enc > 0 ? 2 * kPi / enc : 0.0);
   } catch (const std::exception& e) {
     std::cerr << "towsim report: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::string md = "# Reproduction of Yang et al. (2021), Section 5: " + run.scene.name +
-                         "\n\n" + ReproductionMarkdown(r);
+  const std::string md =
+      "# study::Reproduction of Yang et al. (2021), Section 5: " + run.scene.name + "\n\n" +
+      study::ReproductionMarkdown(r);
   std::cout << md;
   try {
     WriteText(fs::path(run_dir) / "reproduction.md", md);
@@ -356,7 +357,7 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 // coefficients.csv and coefficients.gp: the ship's strip sums A33, B33, A55, B55 at each
 // period's encounter frequency, beside a reference table's columns of those names (if it has
 // them, interpolated in period).
-void WriteShipCoefficients(const SceneDef& scene, const std::vector<RaoPoint>& raos,
+void WriteShipCoefficients(const SceneDef& scene, const std::vector<study::RaoPoint>& raos,
                            const fs::path& out, const std::string& reference_path) {
   const char* names[] = {"A33", "B33", "A55", "B55"};
   Timeseries ref;
@@ -365,10 +366,10 @@ void WriteShipCoefficients(const SceneDef& scene, const std::vector<RaoPoint>& r
   std::string csv = "period_s,encounter_frequency_radps,A33_kg,B33_Nspm,A55_kgm2,B55_Nms";
   for (const char* n : names) csv += std::string(",") + n + "_reference";
   csv += "\n";
-  for (const RaoPoint& p : raos) {
+  for (const study::RaoPoint& p : raos) {
     if (!(p.encounter_period_s > 0.0)) continue;
     const double we = 2.0 * hydro::kPi / p.encounter_period_s;
-    const StripSums sums = ShipStripSums(scene, we);
+    const study::StripSums sums = study::ShipStripSums(scene, we);
     for (double v : {p.period_s, we, sums.a33_kg, sums.b33_Nspm, sums.a55_kgm2, sums.b55_Nms}) {
       csv += Cell(v) + ",";
     }
@@ -414,7 +415,7 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
                const std::string& gnuplot, const std::string& reference_path) {
   SceneDef scene;
   std::vector<double> ps;
-  RaoSettings settings;
+  study::RaoSettings settings;
   settings.body = body;
   ReferenceRaos reference;
   try {
@@ -439,9 +440,9 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
     std::cerr << "towsim rao: " << out.string() << ": cannot create output folder\n";
     return kExitOutput;
   }
-  std::vector<RaoPoint> raos;
+  std::vector<study::RaoPoint> raos;
   try {
-    raos = ComputeRaos(scene, ps, settings);
+    raos = study::ComputeRaos(scene, ps, settings);
   } catch (const std::invalid_argument& e) {
     std::cerr << "towsim rao: " << scene_path << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -455,7 +456,7 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
       "| T [s] | lambda [m] | T_e [s] | heave RAO [m/m] | box closed form | reference | pitch RAO "
       "[-] | box closed form | reference |\n|---|---|---|---|---|---|---|---|---|\n";
   bool all_ok = true;
-  for (const RaoPoint& p : raos) {
+  for (const study::RaoPoint& p : raos) {
     all_ok = all_ok && p.ok;
     // The reference table interpolated to this period (NaN outside its range or without one).
     const double nan = std::numeric_limits<double>::quiet_NaN();

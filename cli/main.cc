@@ -15,14 +15,14 @@
 #include <iostream>
 #include <vector>
 
-#include "cli/analysis_commands.h"
-#include "cli/exit_codes.h"
-#include "cli/sweep_command.h"
-#include "cli/tune_command.h"
-#include "engine/runner.h"
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
-#include "hydro/catenary.h"
+#include "towsim/cli/analysis_commands.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/cli/sweep_command.h"
+#include "towsim/cli/tune_command.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/study/runner.h"
 
 namespace {
 
@@ -66,13 +66,13 @@ int RunCommand(const std::string& scene_path, const std::string& out,
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  towsim::RunOptions opt;
+  towsim::study::RunOptions opt;
   opt.out_dir = out;
   if (!quiet) opt.progress = MakeProgress();
   opt.should_stop = [] { return g_stop.load(); };
-  towsim::RunResult r;
+  towsim::study::RunResult r;
   try {
-    r = towsim::RunScene(scene, opt);
+    r = towsim::study::RunScene(scene, opt);
   } catch (const std::invalid_argument& e) {
     std::cerr << "towsim: " << scene_path << ": " << e.what() << "\n";
     return kExitBadInput;

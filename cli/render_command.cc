@@ -1,4 +1,4 @@
-#include "cli/render_command.h"
+#include "towsim/cli/render_command.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -15,13 +15,13 @@
 #include <memory>
 #include <optional>
 
-#include "cli/exit_codes.h"
-#include "engine/scene_io.h"
-#include "render/image.h"
-#include "render/mesh_io.h"
-#include "render/osmesa_renderer.h"
-#include "render/scene_builder.h"
-#include "render/timeline.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/render/image.h"
+#include "towsim/render/mesh_io.h"
+#include "towsim/render/osmesa_renderer.h"
+#include "towsim/render/scene_builder.h"
+#include "towsim/render/timeline.h"
+#include "towsim/scene/scene_io.h"
 
 extern char** environ;
 

@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "cli/exit_codes.h"
-#include "cli/render_command.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/cli/render_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"towsim: simulator of underwater towed systems (the render command)", "towsim"};

@@ -1,4 +1,4 @@
-#include "cli/sweep_command.h"
+#include "towsim/cli/sweep_command.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -19,10 +19,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "cli/exit_codes.h"
-#include "engine/metrics.h"
-#include "engine/scene_io.h"
-#include "engine/timeseries.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/timeseries.h"
+#include "towsim/study/metrics.h"
 
 extern char** environ;
 
@@ -404,7 +404,7 @@ RunTally RunCases(const fs::path& dir, const CaseList& cl, int jobs, bool quiet)
 size_t Collect(const fs::path& dir, bool quiet) {
   const CaseList cl = ReadCaseList(dir / "case_list.csv");
   const SceneDef base = LoadSceneFile((dir / "base_scene.yaml").string());
-  const std::vector<std::string> metric_cols = MetricColumns(base);
+  const std::vector<std::string> metric_cols = study::MetricColumns(base);
   size_t n_stages = 0;
   for (const Stage& st : StagesOf(base)) n_stages += st.has_target ? 1 : 0;
   std::string csv = "case,status";
@@ -433,8 +433,9 @@ size_t Collect(const fs::path& dir, bool quiet) {
     if (fs::exists(cd / "timeseries.csv") && fs::exists(cd / "scene.yaml")) {
       try {
         const SceneDef s = LoadSceneFile((cd / "scene.yaml").string());
-        values = MetricValues(
-            ComputeRunMetrics(s, ReadTimeseriesCsv((cd / "timeseries.csv").string())), n_stages);
+        values = study::MetricValues(
+            study::ComputeRunMetrics(s, ReadTimeseriesCsv((cd / "timeseries.csv").string())),
+            n_stages);
       } catch (const std::exception& e) {
         status = "unreadable";
         message = e.what();

@@ -1,4 +1,4 @@
-#include "cli/tune_command.h"
+#include "towsim/cli/tune_command.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "cli/exit_codes.h"
-#include "engine/scene_io.h"
-#include "engine/tuning.h"
+#include "towsim/cli/exit_codes.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/study/tuning.h"
 
 namespace towsim::cli {
 namespace {
@@ -39,15 +39,15 @@ void Write(const fs::path& p, const std::string& text) {
 // One column of the report: a set of gains and what they achieved.
 struct Column {
   std::string title;
-  PidGains g;
+  study::PidGains g;
   double value;
-  RunMetrics m;
+  study::RunMetrics m;
 };
 
-std::string Report(const SceneDef& scene, const TuneResult& r, const std::vector<Column>& cols,
-                   Objective objective) {
+std::string Report(const SceneDef& scene, const study::TuneResult& r,
+                   const std::vector<Column>& cols, study::Objective objective) {
   std::string md = "# PID tuning of " + scene.name + "\n\n";
-  md += "Objective " + ToString(objective) + ", " + std::to_string(r.history.size()) +
+  md += "study::Objective " + ToString(objective) + ", " + std::to_string(r.history.size()) +
         " simulations, stopped: " + r.stop_reason + ".\n\n| | ";
   std::string rule = "|---|";
   for (const Column& c : cols) {
@@ -69,7 +69,7 @@ std::string Report(const SceneDef& scene, const TuneResult& r, const std::vector
   row("max deviation [%]", [](const Column& c) { return Short(c.m.max_deviation_pct, "%.3g"); });
   for (size_t i = 0; i < cols.front().m.stages.size(); ++i) {
     const std::string st = cols.front().m.stages[i].name;
-    const auto stage = [&](const Column& c) -> const StageMetrics* {
+    const auto stage = [&](const Column& c) -> const study::StageMetrics* {
       return i < c.m.stages.size() ? &c.m.stages[i] : nullptr;
     };
     row(st + " max deviation [%]", [&](const Column& c) {
@@ -95,7 +95,7 @@ std::string Report(const SceneDef& scene, const TuneResult& r, const std::vector
 
 int TuneCommand(const TuneOptions& o) {
   SceneDef scene;
-  TuneSettings ts;
+  study::TuneSettings ts;
   try {
     std::vector<Override> overrides;
     for (const std::string& s : o.sets) overrides.push_back(ParseOverride(s));
@@ -104,7 +104,7 @@ int TuneCommand(const TuneOptions& o) {
     std::cerr << "towsim: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (!ParseObjective(o.objective, &ts.objective)) {
+  if (!study::ParseObjective(o.objective, &ts.objective)) {
     std::cerr << "towsim tune: --objective: '" << o.objective
               << "' is not one of iae, itae, max-dev\n";
     return kExitBadInput;
@@ -120,15 +120,15 @@ int TuneCommand(const TuneOptions& o) {
   }
   double best = INFINITY;
   if (!o.quiet) {
-    ts.on_evaluation = [&](int n, const PidGains& g, double v) {
+    ts.on_evaluation = [&](int n, const study::PidGains& g, double v) {
       best = std::min(best, v);
       std::fprintf(stderr, "tune: %3d/%d  %s = %-10.5g best %-10.5g  kp %.4g ki %.4g kd %.4g\n", n,
                    o.budget, ToString(ts.objective).c_str(), v, best, g.kp, g.ki, g.kd);
     };
   }
-  TuneResult r;
+  study::TuneResult r;
   try {
-    r = TuneGains(scene, ts);
+    r = study::TuneGains(scene, ts);
   } catch (const std::invalid_argument& e) {
     std::cerr << "towsim tune: " << o.scene_path << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -144,7 +144,8 @@ int TuneCommand(const TuneOptions& o) {
     p.controller.kp = paper.kp;
     p.controller.ki = paper.ki;
     p.controller.kd = paper.kd;
-    const RunMetrics pm = ComputeRunMetrics(p, TimeseriesFromSamples(SimulateSamples(p)));
+    const study::RunMetrics pm =
+        study::ComputeRunMetrics(p, TimeseriesFromSamples(SimulateSamples(p)));
     cols.push_back({"paper", {paper.kp, paper.ki, paper.kd}, pm.Value(ts.objective), pm});
     cols.push_back({"start", r.start, r.start_value, r.start_metrics});
   }
@@ -156,14 +157,14 @@ int TuneCommand(const TuneOptions& o) {
   tuned.controller.ki = r.best.ki;
   tuned.controller.kd = r.best.kd;
   std::string hist = "evaluation,kp,ki,kd,objective,ok";
-  for (const std::string& c : MetricColumns(scene)) hist += "," + c;
+  for (const std::string& c : study::MetricColumns(scene)) hist += "," + c;
   hist += "\n";
   const size_t n_stages = r.start_metrics.stages.size();
   for (size_t i = 0; i < r.history.size(); ++i) {
-    const TuneEvaluation& e = r.history[i];
+    const study::TuneEvaluation& e = r.history[i];
     hist += std::to_string(i + 1) + "," + Num(e.gains.kp) + "," + Num(e.gains.ki) + "," +
             Num(e.gains.kd) + "," + Num(e.value) + "," + (e.ok ? "1" : "0");
-    for (double v : MetricValues(e.metrics, n_stages)) {
+    for (double v : study::MetricValues(e.metrics, n_stages)) {
       hist += ',';
       hist += Num(v);
     }

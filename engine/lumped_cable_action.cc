@@ -1,11 +1,11 @@
-#include "engine/lumped_cable_action.h"
+#include "towsim/engine/lumped_cable_action.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "hydro/catenary.h"
-#include "hydro/frames.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim {
 namespace {
@@ -27,22 +27,6 @@ Eigen::Vector2d PointVelocity(const btRigidBody& body, const btVector3& p_W) {
 }
 
 }  // namespace
-
-hydro::LumpedCableParams LumpedCableParamsOf(const CableDef& c, double rho, double g) {
-  hydro::LumpedCableParams p;
-  p.unstretched_length_m = c.length_m;
-  p.segments = c.segments;
-  p.axial_stiffness_N = c.stiffness_Npm * c.length_m;
-  p.mass_per_length_kgpm = c.mass_per_length_kgpm;
-  p.weight_per_length_N_per_m = CableWeightPerLength(c, rho, g);
-  p.diameter_m = c.diameter_m;
-  p.water_density_kgpm3 = rho;
-  p.normal_drag_coefficient = c.normal_drag_coefficient;
-  p.tangential_drag_coefficient = c.tangential_drag_coefficient;
-  p.added_mass_coefficient = c.added_mass_coefficient;
-  p.internal_damping_Ns = c.internal_damping_Ns;
-  return p;
-}
 
 Eigen::Vector2d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector2d& p_W,
                                                          double t_s) const {

@@ -1,13 +1,14 @@
 // The dynamic lumped-mass cable (hydro/lumped_cable.h) as a Bullet adapter: the same two
 // attachment points as the catenary adapter, the cable's own nodes sub-stepped inside each world
 // step, the end forces applied to the two bodies through the ImpulseBuffer. The water moves
-// with the scene's regular wave (orbital velocity at each node).
+// with the sea (orbital velocity at each node).
 //
-// Step-order contract (as for every adapter in engine/bullet_adapters.h): Bullet calls
+// Step-order contract (as for every adapter, engine/adapters.h): Bullet calls
 // updateAction after it has integrated the bodies; the cable then advances from the previous
 // step's time to the clock's time with its ends moving linearly to the bodies' new attachment
 // points, and its end forces act over the next step. Called when the clock has not advanced (the
-// Simulation's set-up call at t = 0), it applies the forces of its current shape without moving.
+// set-up call at t = 0 that primes the forces), it applies the forces of its current shape without
+// moving.
 #pragma once
 
 #include <BulletDynamics/Dynamics/btActionInterface.h>
@@ -15,16 +16,13 @@
 
 #include <string>
 
-#include "engine/bullet_adapters.h"
-#include "hydro/lumped_cable.h"
-#include "hydro/sea.h"
+#include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
+#include "towsim/engine/clock.h"
+#include "towsim/engine/impulse_buffer.h"
+#include "towsim/hydro/lumped_cable.h"
+#include "towsim/hydro/sea.h"
 
 namespace towsim {
-
-/// The scene's cable as lumped-cable parameters: EA = k L, weight dry (m0 g) or submerged
-/// (m0 g − ρ g π d²/4), drag, added mass and damping from the cable section, water density.
-hydro::LumpedCableParams LumpedCableParamsOf(const CableDef& cable, double water_density_kgpm3,
-                                             double gravity_mps2);
 
 /// A lumped-mass cable between a point on a top body (the towing point) and a point on a bottom
 /// body (the vehicle's attachment). Starts on the elastic catenary through the two points

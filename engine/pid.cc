@@ -1,4 +1,4 @@
-#include "engine/pid.h"
+#include "towsim/engine/pid.h"
 
 namespace towsim {
 

@@ -4,9 +4,13 @@
 
 #include <vector>
 
-#include "engine/scene.h"
-
 namespace towsim {
+
+/// One depth target from time t on.
+struct ScheduleEntry {
+  double t_s = 0.0;
+  double z_m = 0.0;  ///< target z of the vehicle origin (z up: negative below the surface)
+};
 
 /// Discrete PID of eq. (10): v_n = Kp e_n + Ki Σ_{i<=n} e_i + Kd (e_n − e_{n−1}), e = z − z_target
 /// (z up; with L positive aft the paper's negative gains work as printed). Beyond ±soft_limit

@@ -1,4 +1,4 @@
-# towsim::hydro — waves, strip hydrodynamics, lifting surfaces, catenary. Eigen only.
+# towsim::hydro — waves, strip hydrodynamics, lifting surfaces, cable kernels. Eigen only.
 add_library(towsim_hydro
   waves.cc
   added_mass.cc
@@ -13,8 +13,6 @@ add_library(towsim_hydro
   radiation_memory.cc
 )
 add_library(towsim::hydro ALIAS towsim_hydro)
-target_include_directories(towsim_hydro PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/towsim>)
-target_link_libraries(towsim_hydro PUBLIC Eigen3::Eigen PRIVATE towsim_warnings)
+towsim_layer_includes(towsim_hydro)
+target_link_libraries(towsim_hydro PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:towsim_warnings>)
 set_target_properties(towsim_hydro PROPERTIES EXPORT_NAME hydro)

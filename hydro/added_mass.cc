@@ -1,4 +1,4 @@
-#include "hydro/added_mass.h"
+#include "towsim/hydro/added_mass.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "hydro/catenary.h"
+#include "towsim/hydro/catenary.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "hydro/hull_mesh.h"
+#include "towsim/hydro/hull_mesh.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

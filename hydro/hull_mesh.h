@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hydro/strip_body.h"
+#include "towsim/hydro/strip_body.h"
 
 namespace towsim::hydro {
 

@@ -1,4 +1,4 @@
-#include "hydro/irregular_waves.h"
+#include "towsim/hydro/irregular_waves.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 #include <limits>
 #include <vector>
 
-#include "hydro/waves.h"
+#include "towsim/hydro/waves.h"
 
 namespace towsim::hydro {
 

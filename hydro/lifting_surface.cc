@@ -1,9 +1,9 @@
-#include "hydro/lifting_surface.h"
+#include "towsim/hydro/lifting_surface.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 

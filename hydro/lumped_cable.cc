@@ -1,4 +1,4 @@
-#include "hydro/lumped_cable.h"
+#include "towsim/hydro/lumped_cable.h"
 
 #include <algorithm>
 #include <cmath>

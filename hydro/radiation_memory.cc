@@ -1,4 +1,4 @@
-#include "hydro/radiation_memory.h"
+#include "towsim/hydro/radiation_memory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "hydro/frames.h"
-#include "hydro/sections.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 namespace {

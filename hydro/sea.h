@@ -6,8 +6,8 @@
 #include <optional>
 #include <utility>
 
-#include "hydro/irregular_waves.h"
-#include "hydro/waves.h"
+#include "towsim/hydro/irregular_waves.h"
+#include "towsim/hydro/waves.h"
 
 namespace towsim::hydro {
 

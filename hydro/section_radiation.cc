@@ -1,4 +1,4 @@
-#include "hydro/section_radiation.h"
+#include "towsim/hydro/section_radiation.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

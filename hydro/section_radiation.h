@@ -28,7 +28,7 @@
 #include <span>
 #include <vector>
 
-#include "hydro/sections.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 

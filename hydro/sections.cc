@@ -1,11 +1,11 @@
-#include "hydro/sections.h"
+#include "towsim/hydro/sections.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,4 +1,4 @@
-#include "hydro/strip_body.h"
+#include "towsim/hydro/strip_body.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "hydro/frames.h"
-#include "hydro/irregular_waves.h"
-#include "hydro/lifting_surface.h"
-#include "hydro/sea.h"
-#include "hydro/section_radiation.h"
-#include "hydro/sections.h"
-#include "hydro/waves.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/irregular_waves.h"
+#include "towsim/hydro/lifting_surface.h"
+#include "towsim/hydro/sea.h"
+#include "towsim/hydro/section_radiation.h"
+#include "towsim/hydro/sections.h"
+#include "towsim/hydro/waves.h"
 
 namespace towsim::hydro {
 

@@ -1,9 +1,9 @@
-#include "hydro/waves.h"
+#include "towsim/hydro/waves.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

@@ -15,7 +15,7 @@
 #include <limits>
 #include <string>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 

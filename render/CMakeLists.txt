@@ -3,8 +3,7 @@
 #     PNG); no GL anywhere in it.
 #   towsim_render: the OSMesa backend on top of it; the only code that includes GL.
 # OSMesa is linked alone: with libGL linked as well, drawing silently does nothing.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+towsim_pkg_config_target(towsim::osmesa osmesa REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 
 add_library(towsim_render_scene
@@ -16,21 +15,19 @@ add_library(towsim_render_scene
   timeline.cc
 )
 add_library(towsim::render_scene ALIAS towsim_render_scene)
-target_include_directories(towsim_render_scene PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/towsim>)
+towsim_layer_includes(towsim_render_scene)
 target_include_directories(towsim_render_scene SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(towsim_render_scene PRIVATE
   TOWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(towsim_render_scene
-  PUBLIC towsim::engine
-  PRIVATE PkgConfig::ASSIMP towsim_warnings)
+  PUBLIC towsim::sim towsim::meshio
+  PRIVATE towsim_warnings)
 
 add_library(towsim_render osmesa_renderer.cc)
 add_library(towsim::render ALIAS towsim_render)
 target_link_libraries(towsim_render
   PUBLIC towsim::render_scene
-  PRIVATE PkgConfig::OSMESA towsim_warnings)
+  PRIVATE towsim::osmesa towsim_warnings)
 
 # Writes models/*.obj from a scene: towsim_make_models scenes/paper_head_waves.yaml models
 add_executable(towsim_make_models make_models.cc)

@@ -1,4 +1,4 @@
-#include "render/image.h"
+#include "towsim/render/image.h"
 
 #include <charconv>
 #include <stdexcept>

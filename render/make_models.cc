@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "engine/scene_io.h"
-#include "render/mesh_io.h"
-#include "render/models.h"
+#include "towsim/render/mesh_io.h"
+#include "towsim/render/models.h"
+#include "towsim/scene/scene_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   try {
     const towsim::SceneDef scene = towsim::LoadSceneFile(argv[1]);
     const towsim::render::SystemModels m = towsim::render::MakeSystemModels(scene);
-    const std::shared_ptr<const towsim::render::TriangleMesh> meshes[] = {
+    const std::shared_ptr<const towsim::render::VisualMesh> meshes[] = {
         m.ship_hull, m.ship_deckhouse, m.vehicle_hull, m.vehicle_wings, m.weight};
     for (std::size_t i = 0; i < std::size(meshes); ++i) {
       const std::string path = std::string(argv[2]) + "/" + towsim::render::kModelFiles[i];

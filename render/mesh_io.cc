@@ -1,62 +1,30 @@
-#include "render/mesh_io.h"
+#include "towsim/render/mesh_io.h"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
-#include <assimp/Importer.hpp>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "towsim/meshio/mesh_file.h"
+
 namespace towsim::render {
-namespace {
 
-void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-                TriangleMesh* out) {
-  const aiMatrix4x4 transform = parent * node.mTransformation;
-  aiMatrix3x3 normal_transform(transform);
-  normal_transform.Inverse().Transpose();
-  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
-    const auto base = static_cast<std::uint32_t>(out->positions.size());
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh.mVertices[v];
-      aiVector3D n = mesh.HasNormals() ? normal_transform * mesh.mNormals[v] : aiVector3D(0, 0, 1);
-      n.Normalize();
-      out->positions.emplace_back(p.x, p.y, p.z);
-      out->normals.emplace_back(n.x, n.y, n.z);
-    }
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left after triangulation
-      for (unsigned k = 0; k < 3; ++k) out->indices.push_back(base + face.mIndices[k]);
-    }
-  }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    AppendNode(scene, *node.mChildren[c], transform, out);
-  }
-}
-
-}  // namespace
-
-std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path) {
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_GenNormals | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr ||
-      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw std::runtime_error(path + ": cannot load mesh: " + importer.GetErrorString());
-  }
-  auto mesh = std::make_shared<TriangleMesh>();
+std::shared_ptr<const VisualMesh> LoadMesh(const std::string& path) {
+  meshio::MeshReadOptions options;
+  options.normals = true;
+  const meshio::MeshFile file = meshio::ReadMeshFile(path, options);
+  auto mesh = std::make_shared<VisualMesh>();
   mesh->name = path;
-  AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh.get());
-  if (mesh->indices.empty()) {
-    throw std::runtime_error(path + ": cannot load mesh: the file holds no triangles");
+  mesh->positions.reserve(file.positions.size());
+  mesh->normals.reserve(file.normals.size());
+  for (const Eigen::Vector3d& p : file.positions) mesh->positions.push_back(p.cast<float>());
+  for (const Eigen::Vector3d& n : file.normals) mesh->normals.push_back(n.cast<float>());
+  mesh->indices.reserve(3 * file.triangles.size());
+  for (const std::array<int, 3>& t : file.triangles) {
+    for (int k : t) mesh->indices.push_back(static_cast<std::uint32_t>(k));
   }
   return mesh;
 }
-
-std::string ObjText(const TriangleMesh& mesh, const std::string& header) {
+std::string ObjText(const VisualMesh& mesh, const std::string& header) {
   std::ostringstream os;
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";

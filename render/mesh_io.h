@@ -1,22 +1,22 @@
 // Mesh files: loading any format assimp reads (towsim ships Wavefront OBJ in models/) into a
-// TriangleMesh, and writing a TriangleMesh as OBJ text. No GL.
+// VisualMesh, and writing a VisualMesh as OBJ text. No GL.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "render/visual_scene.h"
+#include "towsim/render/visual_scene.h"
 
 namespace towsim::render {
 
-/// Loads a mesh file as one TriangleMesh: all its meshes merged with their node transforms,
+/// Loads a mesh file as one VisualMesh: all its meshes merged with their node transforms,
 /// polygons triangulated, normals computed where the file has none; `name` is the path. Throws
 /// std::runtime_error "PATH: cannot load mesh: <assimp's message>" if the file is missing,
 /// unreadable, or holds no triangles.
-std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path);
+std::shared_ptr<const VisualMesh> LoadMesh(const std::string& path);
 
 /// Wavefront OBJ text of the mesh (one `o` object, `v`/`vn` lines with 6 significant digits, `f`
 /// with 1-based v//vn indices), after `#`-prefixed comment lines `header` (may be empty).
-std::string ObjText(const TriangleMesh& mesh, const std::string& header);
+std::string ObjText(const VisualMesh& mesh, const std::string& header);
 
 }  // namespace towsim::render

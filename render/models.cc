@@ -1,10 +1,10 @@
-#include "render/models.h"
+#include "towsim/render/models.h"
 
 #include <cmath>
 
-#include "engine/simulation.h"
-#include "hydro/strip_body.h"
-#include "render/mesh_io.h"
+#include "towsim/hydro/strip_body.h"
+#include "towsim/render/mesh_io.h"
+#include "towsim/sim/model.h"
 
 namespace towsim::render {
 namespace {
@@ -13,9 +13,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSteelDensity = 7850.0;  // [kg/m³]
 
 // An axis-aligned box with flat-shaded faces, centred at c, sizes (sx, sy, sz).
-std::shared_ptr<TriangleMesh> Box(const std::string& name, const Eigen::Vector3d& c,
-                                  const Eigen::Vector3d& size) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> Box(const std::string& name, const Eigen::Vector3d& c,
+                                const Eigen::Vector3d& size) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = name;
   const Eigen::Vector3d h = size / 2.0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -39,9 +39,9 @@ std::shared_ptr<TriangleMesh> Box(const std::string& name, const Eigen::Vector3d
 }
 
 // An ellipsoid of semi-axes (a, b, c) along x, y, z centred at c0, smooth normals.
-std::shared_ptr<TriangleMesh> Ellipsoid(const std::string& name, const Eigen::Vector3d& c0,
-                                        const Eigen::Vector3d& semi, int rings, int segments) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> Ellipsoid(const std::string& name, const Eigen::Vector3d& c0,
+                                      const Eigen::Vector3d& semi, int rings, int segments) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = name;
   for (int i = 0; i <= rings; ++i) {
     const double u = kPi * i / rings;  // from the nose (x = +a) to the tail
@@ -66,8 +66,7 @@ std::shared_ptr<TriangleMesh> Ellipsoid(const std::string& name, const Eigen::Ve
 }
 
 // Appends `part` to `into`, rotated by pitch θ about y (nose up positive) about `pivot`.
-void Append(TriangleMesh* into, const TriangleMesh& part, const Eigen::Vector3d& pivot,
-            double theta) {
+void Append(VisualMesh* into, const VisualMesh& part, const Eigen::Vector3d& pivot, double theta) {
   const Eigen::Matrix3d r = Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const auto base = static_cast<std::uint32_t>(into->positions.size());
   for (std::size_t i = 0; i < part.positions.size(); ++i) {
@@ -93,8 +92,8 @@ SystemModels MakeSystemModels(const SceneDef& scene) {
 
   // Vehicle hull: the ellipsoid with the simulation's displacement scaling of beam and height.
   const hydro::StripBodyDef& vh = scene.vehicle.hull;
-  const Simulation sim(scene);
-  const double scale = std::sqrt(sim.vehicle_volume_m3() / hydro::StripBody::Create(vh).Volume());
+  const double scale = std::sqrt(BuildSystemModel(scene)->vehicle_hull->Volume() /
+                                 hydro::StripBody::Create(vh).Volume());
   const Eigen::Vector3d semi(vh.length_m / 2.0, scale * vh.beam_m / 2.0, scale * vh.height_m / 2.0);
   const Eigen::Vector3d veh_c(vh.hull_center_B.x(), 0.0, vh.hull_center_B.y());
   models.vehicle_hull = vh.shape == hydro::HullShape::kBox
@@ -102,7 +101,7 @@ SystemModels MakeSystemModels(const SceneDef& scene) {
                             : Ellipsoid("vehicle_hull", veh_c, semi, 24, 32);
 
   // Wings and fins: plates with their aerodynamic centre at quarter chord.
-  auto wings = std::make_shared<TriangleMesh>();
+  auto wings = std::make_shared<VisualMesh>();
   wings->name = "vehicle_wings";
   for (const hydro::LiftingSurfaceDef& s : vh.surfaces) {
     const double chord = s.area_m2 / s.span_m;

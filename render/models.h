@@ -6,19 +6,19 @@
 #include <memory>
 #include <string>
 
-#include "engine/scene.h"
-#include "render/visual_scene.h"
+#include "towsim/render/visual_scene.h"
+#include "towsim/scene/scene.h"
 
 namespace towsim::render {
 
 /// Body-frame meshes [m]: ship parts in the ship frame (origin at its CG), vehicle parts in the
 /// vehicle frame (origin O_2), the weight about its own centre.
 struct SystemModels {
-  std::shared_ptr<const TriangleMesh> ship_hull;       ///< the hydro box
-  std::shared_ptr<const TriangleMesh> ship_deckhouse;  ///< visual only, on the deck; may be null
-  std::shared_ptr<const TriangleMesh> vehicle_hull;    ///< the hydro ellipsoid as matched
-  std::shared_ptr<const TriangleMesh> vehicle_wings;   ///< one plate per lifting surface
-  std::shared_ptr<const TriangleMesh> weight;          ///< the shifting weight (steel block)
+  std::shared_ptr<const VisualMesh> ship_hull;       ///< the hydro box
+  std::shared_ptr<const VisualMesh> ship_deckhouse;  ///< visual only, on the deck; may be null
+  std::shared_ptr<const VisualMesh> vehicle_hull;    ///< the hydro ellipsoid as matched
+  std::shared_ptr<const VisualMesh> vehicle_wings;   ///< one plate per lifting surface
+  std::shared_ptr<const VisualMesh> weight;          ///< the shifting weight (steel block)
 };
 
 /// File names of the models in a models folder, in SystemModels order.

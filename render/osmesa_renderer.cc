@@ -1,4 +1,4 @@
-#include "render/osmesa_renderer.h"
+#include "towsim/render/osmesa_renderer.h"
 
 // Core-profile prototypes resolve against libOSMesa itself, which exports the whole GL API;
 // libGL must not be linked as well (with both, drawing silently does nothing).
@@ -91,10 +91,10 @@ struct Vertex {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei count = 0;
-  std::shared_ptr<const TriangleMesh> keep;  // holds the key's address stable
+  std::shared_ptr<const VisualMesh> keep;  // holds the key's address stable
 };
 
-void Upload(const TriangleMesh& m, GpuMesh* g, GLenum usage, std::vector<Vertex>* scratch) {
+void Upload(const VisualMesh& m, GpuMesh* g, GLenum usage, std::vector<Vertex>* scratch) {
   scratch->resize(m.positions.size());
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     Vertex& v = (*scratch)[i];
@@ -169,7 +169,7 @@ struct OsMesaRenderer::Impl {
     glUniform4fv(u_shallow, 1, t->shallow_color.data());
     glUniform4fv(u_deep, 1, t->deep_color.data());
   }
-  std::unordered_map<const TriangleMesh*, GpuMesh> persistent;
+  std::unordered_map<const VisualMesh*, GpuMesh> persistent;
   GpuMesh stream;  // per-frame geometry
   std::vector<Vertex> scratch;
 
@@ -323,7 +323,7 @@ void OsMesaRenderer::Render(const DrawList& list, Image* out) {
   // Sky: a screen-sized gradient (zenith at the top) at the far plane, drawn after the opaque
   // geometry so the depth test spares the pixels already covered (most of them, by water).
   {
-    auto sky = std::make_shared<TriangleMesh>();
+    auto sky = std::make_shared<VisualMesh>();
     const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
     sky->positions = {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};
     sky->normals.assign(4, Eigen::Vector3f::UnitZ());
@@ -354,7 +354,7 @@ void OsMesaRenderer::Render(const DrawList& list, Image* out) {
   m.SetWater(nullptr);
   if (!list.overlay.indices.empty()) {
     DrawItem item;
-    item.mesh = std::shared_ptr<const TriangleMesh>(&list.overlay, [](const TriangleMesh*) {});
+    item.mesh = std::shared_ptr<const VisualMesh>(&list.overlay, [](const VisualMesh*) {});
     item.lit = false;
     item.persistent = false;
     m.Draw(item, pixels);

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "render/image.h"
-#include "render/visual_scene.h"
+#include "towsim/render/image.h"
+#include "towsim/render/visual_scene.h"
 
 namespace towsim::render {
 

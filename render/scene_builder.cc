@@ -1,10 +1,11 @@
-#include "render/scene_builder.h"
+#include "towsim/render/scene_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::render {
 namespace {
@@ -30,31 +31,31 @@ double FitDistance(double half_width, double half_height, double aspect) {
 
 }  // namespace
 
-SystemView::SystemView(const SceneDef& scene) : scene_(scene) {
-  // The wave field and the cable exactly as towsim::Simulation builds them.
-  waves_ = SeaOf(scene);
-  cable_ = CatenaryParamsOf(scene);
-  ship_eq_z_ = Simulation(scene).ship_equilibrium_z_m();
-}
+SystemView::SystemView(const SceneDef& scene) : SystemView(BuildSystemModel(scene)) {}
+
+SystemView::SystemView(std::shared_ptr<const SystemModel> model) : model_(std::move(model)) {}
 
 SystemPose SystemView::PoseOf(const Sample& s) const {
   SystemPose p;
   p.sample = s;
-  p.ship_W = {scene_.ship.speed_mps * s.t_s, ship_eq_z_ + s.ship_heave_m};
+  p.ship_W = {model_->scene.ship.speed_mps * s.t_s, model_->ship_equilibrium_z_m + s.ship_heave_m};
   p.ship_pitch_rad = s.ship_pitch_deg * kDegToRad;
-  p.towpoint_W = p.ship_W + hydro::BodyToWorld(p.ship_pitch_rad, scene_.ship.towpoint_B);
+  p.towpoint_W = p.ship_W + hydro::BodyToWorld(p.ship_pitch_rad, model_->scene.ship.towpoint_B);
   p.vehicle_W = {p.towpoint_W.x() + s.vehicle_x_m, s.vehicle_z_m};
   p.vehicle_pitch_rad = s.vehicle_pitch_deg * kDegToRad;
-  p.attach_W = p.vehicle_W + hydro::BodyToWorld(p.vehicle_pitch_rad, scene_.vehicle.attach_B);
-  p.weight_W = p.vehicle_W + hydro::BodyToWorld(p.vehicle_pitch_rad,
-                                                {-s.weight_pos_m, scene_.vehicle.weight.z_B_m});
+  p.attach_W =
+      p.vehicle_W + hydro::BodyToWorld(p.vehicle_pitch_rad, model_->scene.vehicle.attach_B);
+  p.weight_W =
+      p.vehicle_W + hydro::BodyToWorld(p.vehicle_pitch_rad,
+                                       {-s.weight_pos_m, model_->scene.vehicle.weight.z_B_m});
   return p;
 }
 
 std::vector<Eigen::Vector3d> SystemView::CableShape(const SystemPose& pose, int n) const {
   n = std::max(n, 2);
   const Eigen::Vector2d span = pose.towpoint_W - pose.attach_W;  // bottom end at P_t
-  const hydro::CatenarySolution sol = hydro::SolveCatenary(cable_, span.x(), span.y(), nullptr);
+  const hydro::CatenarySolution sol =
+      hydro::SolveCatenary(model_->catenary, span.x(), span.y(), nullptr);
   std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(n));
   if (sol.status != hydro::CatenaryStatus::kOk) {
     for (int i = 0; i < n; ++i) {
@@ -64,7 +65,7 @@ std::vector<Eigen::Vector3d> SystemView::CableShape(const SystemPose& pose, int 
     return out;
   }
   std::vector<Eigen::Vector2d> pts(static_cast<std::size_t>(n));
-  hydro::CatenaryShape(cable_, sol, span.x(), n, pts.data());
+  hydro::CatenaryShape(model_->catenary, sol, span.x(), n, pts.data());
   for (int i = 0; i < n; ++i) {  // reversed: from the towing point down
     out[static_cast<std::size_t>(i)] =
         OnPlane(pose.attach_W + pts[static_cast<std::size_t>(n - 1 - i)]);
@@ -73,18 +74,18 @@ std::vector<Eigen::Vector3d> SystemView::CableShape(const SystemPose& pose, int 
 }
 
 Eigen::AlignedBox2d SystemView::SystemBoxRelativeToShip() const {
-  const hydro::StripBodyDef& sh = scene_.ship.hull;
-  double z_deep = scene_.vehicle.initial_depth_m;
-  for (const ScheduleEntry& e : scene_.controller.schedule) z_deep = std::min(z_deep, e.z_m);
-  const double ship_top = ship_eq_z_ + sh.hull_center_B.y() + sh.height_m / 2.0 +
+  const hydro::StripBodyDef& sh = model_->scene.ship.hull;
+  double z_deep = model_->scene.vehicle.initial_depth_m;
+  for (const ScheduleEntry& e : model_->scene.controller.schedule) z_deep = std::min(z_deep, e.z_m);
+  const double ship_top = model_->ship_equilibrium_z_m + sh.hull_center_B.y() + sh.height_m / 2.0 +
                           0.55 * sh.height_m;  // the deckhouse (render/models.h)
-  const Eigen::Vector2d tp = scene_.ship.towpoint_B;
-  const Eigen::Vector2d at = scene_.vehicle.attach_B;
-  const double dz = (ship_eq_z_ + tp.y()) - (z_deep + at.y());
-  const double dx =
-      std::sqrt(std::max(scene_.cable.length_m * scene_.cable.length_m - dz * dz, 0.0));
+  const Eigen::Vector2d tp = model_->scene.ship.towpoint_B;
+  const Eigen::Vector2d at = model_->scene.vehicle.attach_B;
+  const double dz = (model_->ship_equilibrium_z_m + tp.y()) - (z_deep + at.y());
+  const double dx = std::sqrt(
+      std::max(model_->scene.cable.length_m * model_->scene.cable.length_m - dz * dz, 0.0));
   const double vehicle_x = tp.x() - dx - at.x();
-  const double half_vehicle = scene_.vehicle.hull.length_m / 2.0;
+  const double half_vehicle = model_->scene.vehicle.hull.length_m / 2.0;
   return Eigen::AlignedBox2d(
       Eigen::Vector2d(vehicle_x - half_vehicle - 2.5, z_deep - 1.5),
       Eigen::Vector2d(sh.hull_center_B.x() + sh.length_m / 2.0 + 2.5, ship_top + 1.0));

@@ -4,15 +4,17 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "engine/scene.h"
-#include "engine/simulation.h"
-#include "hydro/catenary.h"
-#include "hydro/sea.h"
-#include "render/models.h"
-#include "render/visual_scene.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/sea.h"
+#include "towsim/render/models.h"
+#include "towsim/render/visual_scene.h"
+#include "towsim/scene/scene.h"
+#include "towsim/sim/model.h"
+#include "towsim/sim/sample.h"
 
 namespace towsim::render {
 
@@ -32,13 +34,15 @@ struct SystemPose {
 /// ship's calm-water equilibrium, and a framing of the whole system. Immutable.
 class SystemView {
  public:
-  /// Builds what the scene implies (as towsim::Simulation does). Throws std::invalid_argument
-  /// if the scene cannot be built.
+  /// The view of a scene's model (BuildSystemModel, which throws std::invalid_argument if the
+  /// scene cannot be built).
   explicit SystemView(const SceneDef& scene);
+  explicit SystemView(std::shared_ptr<const SystemModel> model);
 
-  const SceneDef& scene() const { return scene_; }
-  const hydro::Sea& waves() const { return waves_; }
-  double ship_equilibrium_z_m() const { return ship_eq_z_; }
+  const SystemModel& model() const { return *model_; }
+  const SceneDef& scene() const { return model_->scene; }
+  const hydro::Sea& waves() const { return model_->sea; }
+  double ship_equilibrium_z_m() const { return model_->ship_equilibrium_z_m; }
 
   /// Absolute poses for a sample: the ship's CG at x = speed · t (it starts at x = 0 and surges
   /// at the constant scene speed), z = equilibrium + heave; the vehicle at the towing point's x
@@ -56,10 +60,7 @@ class SystemView {
   Eigen::AlignedBox2d SystemBoxRelativeToShip() const;
 
  private:
-  SceneDef scene_;
-  hydro::Sea waves_;
-  hydro::CatenaryParams cable_;
-  double ship_eq_z_ = 0.0;
+  std::shared_ptr<const SystemModel> model_;
 };
 
 /// The camera kinds of `towsim render --camera`.

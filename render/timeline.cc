@@ -1,23 +1,22 @@
-#include "render/timeline.h"
+#include "towsim/render/timeline.h"
 
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
-#include "engine/timeseries.h"
-#include "hydro/waves.h"
+#include "towsim/hydro/waves.h"
+#include "towsim/sim/step_loop.h"
+#include "towsim/sim/timeseries.h"
 
 namespace towsim::render {
 
 std::vector<Sample> ReadRunSamples(const std::string& path) {
   const Timeseries ts = ReadTimeseriesCsv(path);
-  const std::vector<std::string>& names = TimeseriesColumns();
-  const std::vector<double Sample::*>& fields = TimeseriesFields();
   std::vector<Sample> rows(ts.rows());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!ts.Has(names[i])) throw std::runtime_error(path + ":1: no column '" + names[i] + "'");
-    const std::vector<double>& column = ts[names[i]];
-    for (std::size_t r = 0; r < rows.size(); ++r) rows[r].*fields[i] = column[r];
+  for (const SampleColumn& c : SampleColumns()) {
+    if (!ts.Has(c.name)) throw std::runtime_error(path + ":1: no column '" + c.name + "'");
+    const std::vector<double>& column = ts[c.name];
+    for (std::size_t r = 0; r < rows.size(); ++r) rows[r].*c.field = column[r];
   }
   if (rows.empty()) throw std::runtime_error(path + ": no rows");
   return rows;
@@ -35,7 +34,8 @@ Sample InterpolateSample(const std::vector<Sample>& rows, double t_s) {
   const Sample& b = rows[hi];
   const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
   Sample s;
-  for (double Sample::*field : TimeseriesFields()) s.*field = a.*field + f * (b.*field - a.*field);
+  for (const SampleColumn& c : SampleColumns())
+    s.*c.field = a.*c.field + f * (b.*c.field - a.*c.field);
   s.t_s = t_s;
   s.target_z_m = a.target_z_m;
   return s;
@@ -43,18 +43,21 @@ Sample InterpolateSample(const std::vector<Sample>& rows, double t_s) {
 
 std::vector<Sample> SimulateAt(const SceneDef& scene, const std::vector<double>& times_s) {
   Simulation sim(scene);
-  const double dt = scene.simulation.dt_s;
+  StepLoopOptions loop;
+  for (double t : times_s) loop.sample_steps.push_back(std::lround(t / scene.simulation.dt_s));
+  if (loop.sample_steps.empty()) return {};
+  loop.steps = loop.sample_steps.back();
   std::vector<Sample> out;
   out.reserve(times_s.size());
-  long step = 0;
-  for (double t : times_s) {
-    const long target = std::lround(t / dt);
-    for (; step < target; ++step) {
-      const StepStatus st = sim.Step();
-      if (!st.ok) throw std::runtime_error("the run stopped: " + st.message);
+  // One sample per time, also where two times round to the same step.
+  std::size_t next = 0;
+  const StepLoopResult r = RunSteps(sim, loop, [&](const Sample& s) {
+    const long step = std::lround(s.t_s / scene.simulation.dt_s);
+    for (; next < loop.sample_steps.size() && loop.sample_steps[next] <= step; ++next) {
+      out.push_back(s);
     }
-    out.push_back(sim.CurrentSample());
-  }
+  });
+  if (!r.completed) throw std::runtime_error("the run stopped: " + r.message);
   return out;
 }
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/runner.h"
-#include "engine/scene.h"
-#include "engine/simulation.h"
-#include "render/scene_builder.h"
+#include "towsim/render/scene_builder.h"
+#include "towsim/scene/scene.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/study/runner.h"
 
 namespace towsim::render {
 

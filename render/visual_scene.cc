@@ -1,4 +1,4 @@
-#include "render/visual_scene.h"
+#include "towsim/render/visual_scene.h"
 
 #include <stb/stb_easy_font.h>
 
@@ -15,7 +15,7 @@ Eigen::Vector3f Local(const Eigen::Vector3d& p_W, const Eigen::Vector3d& origin_
 }
 
 // Appends a quad of corners p[0..3] in order around it (backends draw both sides).
-void AddQuad(TriangleMesh& m, const std::array<Eigen::Vector3f, 4>& p, const std::array<Rgba, 4>& c,
+void AddQuad(VisualMesh& m, const std::array<Eigen::Vector3f, 4>& p, const std::array<Rgba, 4>& c,
              const Eigen::Vector3f& normal) {
   const auto base = static_cast<std::uint32_t>(m.positions.size());
   for (int i = 0; i < 4; ++i) {
@@ -34,9 +34,9 @@ Rgba WallColor(const WaterVolume& w, double z) {
 }
 
 // A vertical wall along x at y = y_wall, from the floor to the wave profile.
-std::shared_ptr<TriangleMesh> LongWall(const WaterVolume& w, double y_wall, double side,
-                                       const Eigen::Vector3d& origin) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> LongWall(const WaterVolume& w, double y_wall, double side,
+                                     const Eigen::Vector3d& origin) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = "water wall";
   const Eigen::Vector3f n(0.0f, static_cast<float>(side), 0.0f);
   for (std::size_t i = 0; i + 1 < w.profile.size(); ++i) {
@@ -51,9 +51,9 @@ std::shared_ptr<TriangleMesh> LongWall(const WaterVolume& w, double y_wall, doub
 }
 
 // A vertical wall across y at the box's end x = profile end.
-std::shared_ptr<TriangleMesh> EndWall(const WaterVolume& w, bool at_max_x,
-                                      const Eigen::Vector3d& origin) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> EndWall(const WaterVolume& w, bool at_max_x,
+                                    const Eigen::Vector3d& origin) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = "water wall";
   const Eigen::Vector2d e = at_max_x ? w.profile.back() : w.profile.front();
   const double s = at_max_x ? 1.0 : -1.0, hw = w.half_width_m;
@@ -65,8 +65,8 @@ std::shared_ptr<TriangleMesh> EndWall(const WaterVolume& w, bool at_max_x,
   return m;
 }
 
-std::shared_ptr<TriangleMesh> Floor(const WaterVolume& w, const Eigen::Vector3d& origin) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> Floor(const WaterVolume& w, const Eigen::Vector3d& origin) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = "water floor";
   const double x0 = w.profile.front().x(), x1 = w.profile.back().x(), hw = w.half_width_m;
   const double z = w.bottom_z_m;
@@ -79,8 +79,8 @@ std::shared_ptr<TriangleMesh> Floor(const WaterVolume& w, const Eigen::Vector3d&
 }
 
 // The wave surface: the profile extruded over the box's width, normals from the slope.
-std::shared_ptr<TriangleMesh> Surface(const WaterVolume& w, const Eigen::Vector3d& origin) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> Surface(const WaterVolume& w, const Eigen::Vector3d& origin) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = "water surface";
   const std::size_t n = w.profile.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -102,8 +102,8 @@ std::shared_ptr<TriangleMesh> Surface(const WaterVolume& w, const Eigen::Vector3
 }
 
 // A tube of `sides` facets around the polyline.
-std::shared_ptr<TriangleMesh> Tube(const Polyline& line, const Eigen::Vector3d& origin, int sides) {
-  auto m = std::make_shared<TriangleMesh>();
+std::shared_ptr<VisualMesh> Tube(const Polyline& line, const Eigen::Vector3d& origin, int sides) {
+  auto m = std::make_shared<VisualMesh>();
   m->name = "cable";
   const std::size_t n = line.points.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -132,7 +132,7 @@ std::shared_ptr<TriangleMesh> Tube(const Polyline& line, const Eigen::Vector3d& 
 }
 
 // Text through stb_easy_font's quads, on a translucent dark box.
-void AddText(TriangleMesh& overlay, const TextLine& line) {
+void AddText(VisualMesh& overlay, const TextLine& line) {
   std::vector<char> text(line.text.begin(), line.text.end());
   text.push_back('\0');
   const float pad = 2.0f * line.scale;
@@ -227,7 +227,7 @@ DrawList BuildDrawList(const VisualScene& scene) {
   const WaterVolume& w = scene.water;
   if (w.profile.size() >= 2) {
     const double hw = w.half_width_m;
-    auto backdrop = [&](std::shared_ptr<TriangleMesh> mesh, bool faces_eye) {
+    auto backdrop = [&](std::shared_ptr<VisualMesh> mesh, bool faces_eye) {
       if (faces_eye) return;
       DrawItem item;
       item.lit = false;

@@ -19,7 +19,7 @@ using Rgba = Eigen::Vector4f;
 
 /// A triangle mesh in its own frame [m]. For body meshes that is the body frame B (x forward,
 /// y to port, z up, origin at the body's reference point).
-struct TriangleMesh {
+struct VisualMesh {
   std::string name;  ///< file or part name, for messages
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  ///< one unit normal per position
@@ -29,7 +29,7 @@ struct TriangleMesh {
 
 /// A mesh placed in the world.
 struct MeshInstance {
-  std::shared_ptr<const TriangleMesh> mesh;  ///< shared, never modified: backends may cache it
+  std::shared_ptr<const VisualMesh> mesh;  ///< shared, never modified: backends may cache it
   Eigen::Isometry3d pose_W = Eigen::Isometry3d::Identity();  ///< mesh frame → world
   Rgba color = Rgba(1, 1, 1, 1);                             ///< multiplies the vertex colours
 };
@@ -103,7 +103,7 @@ std::optional<Eigen::Vector2d> ProjectToPixel(const VisualScene& scene, const Ei
 
 /// A mesh to draw with its model matrix (relative to DrawList::origin_W).
 struct DrawItem {
-  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const VisualMesh> mesh;
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
   Rgba color = Rgba(1, 1, 1, 1);
   bool lit = true;         ///< diffuse lighting from light_dir, else the colour as is
@@ -137,7 +137,7 @@ struct DrawList {
   std::vector<DrawItem> opaque;       ///< depth-tested and written
   std::vector<DrawItem> translucent;  ///< after opaque, far to near, depth-tested, not written
   UnderwaterTint underwater;          ///< applied to the 3-D items marked tinted
-  TriangleMesh overlay;               ///< 2-D, positions in pixels from the top-left, z = 0
+  VisualMesh overlay;                 ///< 2-D, positions in pixels from the top-left, z = 0
 };
 
 /// Tessellates the scene: the water's walls facing away from the eye and its floor (opaque,

@@ -20,52 +20,54 @@ add_executable(towsim_hydro_tests
 target_link_libraries(towsim_hydro_tests PRIVATE towsim::hydro GTest::gtest_main towsim_warnings)
 gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
 
+# The layers above hydro, each folder mirroring its source folder.
 add_executable(towsim_engine_tests
   engine/pid_test.cc
-  engine/scene_io_test.cc
-  engine/hull_mesh_io_test.cc
-  engine/stats_test.cc
   engine/bullet_test.cc
-  engine/run_test.cc
-  engine/metrics_test.cc
   engine/host_frame_test.cc
   engine/planar_solver_test.cc
   engine/lumped_cable_action_test.cc
+  scene/scene_io_test.cc
+  meshio/hull_mesh_io_test.cc
+  study/stats_test.cc
+  study/run_test.cc
+  study/metrics_test.cc
 )
-target_link_libraries(towsim_engine_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
+target_link_libraries(towsim_engine_tests PRIVATE towsim::study towsim::meshio GTest::gtest_main
+                      towsim_warnings)
 target_compile_definitions(towsim_engine_tests PRIVATE
   TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_engine_tests DISCOVERY_TIMEOUT 60)
 
-# The reference paper's Section 5 (issue 3): full runs, label `reproduction`.
-add_executable(towsim_reproduction_tests engine/reproduction_test.cc)
-target_link_libraries(towsim_reproduction_tests PRIVATE towsim::engine GTest::gtest_main
+# The reference paper's Section 5: full runs, label `reproduction`.
+add_executable(towsim_reproduction_tests study/reproduction_test.cc)
+target_link_libraries(towsim_reproduction_tests PRIVATE towsim::study GTest::gtest_main
                       towsim_warnings)
 target_compile_definitions(towsim_reproduction_tests PRIVATE
   TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_reproduction_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS reproduction)
 
-# PID tuning on the reference schedule (issue 10): tens of full runs, label `tuning`.
-add_executable(towsim_tuning_tests engine/tuning_test.cc)
-target_link_libraries(towsim_tuning_tests PRIVATE towsim::engine GTest::gtest_main
+# PID tuning on the reference schedule: tens of full runs, label `tuning`.
+add_executable(towsim_tuning_tests study/tuning_test.cc)
+target_link_libraries(towsim_tuning_tests PRIVATE towsim::study GTest::gtest_main
                       towsim_warnings)
 target_compile_definitions(towsim_tuning_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_tuning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tuning)
 
-# No heap allocation in the step loop (issue 9). Its own executable: it replaces the global
-# operator new/delete, which must not reach the other tests.
+# No heap allocation in the step loop. Its own executable: it replaces the global operator
+# new/delete, which must not reach the other tests.
 add_executable(towsim_alloc_tests perf/alloc_test.cc)
-target_link_libraries(towsim_alloc_tests PRIVATE towsim::engine GTest::gtest_main towsim_warnings)
+target_link_libraries(towsim_alloc_tests PRIVATE towsim::sim GTest::gtest_main towsim_warnings)
 target_compile_definitions(towsim_alloc_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(towsim_alloc_tests DISCOVERY_TIMEOUT 60)
 
 # Seakeeping: RAOs from time-domain runs against closed forms and a potential-flow table, label
 # `seakeeping`.
-add_executable(towsim_seakeeping_tests engine/rao_test.cc engine/sea_state_test.cc
-  engine/potential_flow_test.cc
+add_executable(towsim_seakeeping_tests study/rao_test.cc sim/sea_state_test.cc
+  study/potential_flow_test.cc
   engine/seakeeping_verification_test.cc)
-target_link_libraries(towsim_seakeeping_tests PRIVATE towsim::engine GTest::gtest_main
+target_link_libraries(towsim_seakeeping_tests PRIVATE towsim::study towsim::meshio GTest::gtest_main
                       towsim_warnings)
 target_compile_definitions(towsim_seakeeping_tests PRIVATE
   TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

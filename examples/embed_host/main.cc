@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/bullet_adapters.h"
+#include "towsim/engine/adapters.h"
 
 using namespace towsim;
 

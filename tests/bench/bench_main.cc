@@ -10,13 +10,13 @@
 #include <memory>
 #include <vector>
 
-#include "engine/bullet_adapters.h"
-#include "engine/runner.h"
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
-#include "hydro/catenary.h"
-#include "hydro/section_radiation.h"
-#include "hydro/strip_body.h"
+#include "towsim/engine/adapters.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/section_radiation.h"
+#include "towsim/hydro/strip_body.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/study/runner.h"
 
 namespace {
 
@@ -299,7 +299,7 @@ void BM_ReferenceScenario(benchmark::State& state) {
   const std::string out =
       (std::filesystem::temp_directory_path() / "towsim_bench_reference").string();
   for (auto _ : state) {
-    const towsim::RunResult r = towsim::RunScene(ReferenceScene(), {out, {}, {}});
+    const towsim::study::RunResult r = towsim::study::RunScene(ReferenceScene(), {out, {}, {}});
     if (!r.completed) state.SkipWithError(r.message.c_str());
   }
   std::filesystem::remove_all(out);

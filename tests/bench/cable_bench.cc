@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
-#include "hydro/catenary.h"
-#include "hydro/lumped_cable.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/lumped_cable.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
 
 namespace {
 

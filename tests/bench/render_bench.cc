@@ -5,12 +5,12 @@
 
 #include <filesystem>
 
-#include "engine/scene.h"
-#include "render/image.h"
-#include "render/models.h"
-#include "render/osmesa_renderer.h"
-#include "render/scene_builder.h"
-#include "render/timeline.h"
+#include "towsim/render/image.h"
+#include "towsim/render/models.h"
+#include "towsim/render/osmesa_renderer.h"
+#include "towsim/render/scene_builder.h"
+#include "towsim/render/timeline.h"
+#include "towsim/scene/scene.h"
 
 namespace {
 

@@ -6,6 +6,6 @@
 #else
 #define BT_USE_DOUBLE_PRECISION
 #endif
-#include "engine/bullet_adapters.h"
+#include "towsim/engine/adapters.h"
 
 int main() { return 0; }

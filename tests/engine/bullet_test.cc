@@ -6,8 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "engine/bullet_adapters.h"
-#include "engine/simulation.h"
+#include "towsim/engine/adapters.h"
+#include "towsim/sim/simulation.h"
 
 namespace towsim {
 namespace {
@@ -170,7 +170,7 @@ TEST(BulletAdapters, WeightStaysWithinItsLimitsAndMovesAftOnPositiveCommand) {
   Simulation sim(ShortScene());
   double max_abs = 0.0, first_cmd = 0.0, first_pos = 0.0, last_moment = 0.0;
   for (int i = 0; i < 3000; ++i) {
-    ASSERT_TRUE(sim.Step().ok);
+    ASSERT_TRUE(sim.Step().ok());
     const Sample s = sim.CurrentSample();
     max_abs = std::max(max_abs, std::abs(s.weight_pos_m));
     if (s.t_s > 2.0 && s.t_s < 2.2 && first_cmd == 0.0) {

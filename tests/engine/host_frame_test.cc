@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "engine/bullet_adapters.h"
+#include "towsim/engine/adapters.h"
 
 namespace towsim {
 namespace {

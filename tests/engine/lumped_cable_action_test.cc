@@ -1,6 +1,6 @@
 // The cable models in the world: the scene keys that select and tune them, the submerged cable
 // weight, and the lumped cable against the catenary where they must agree (drag off, calm water).
-#include "engine/lumped_cable_action.h"
+#include "towsim/engine/lumped_cable_action.h"
 
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
 
 namespace towsim {
 namespace {
@@ -96,7 +96,7 @@ Tensions CalmTow(const std::vector<std::string>& sets, double duration, double w
   const long steps = std::lround(duration / dt), from = std::lround((duration - window) / dt);
   Tensions t;
   for (long i = 0; i < steps; ++i) {
-    EXPECT_TRUE(sim.Step().ok);
+    EXPECT_TRUE(sim.Step().ok());
     if (i >= from) {
       const Sample s = sim.CurrentSample();
       t.top += s.tension_towpoint_N / (steps - from);
@@ -184,7 +184,7 @@ struct TowedPair {
 
 TEST(LumpedCableAction, SteadyTowCarriesWeightAndMorisonDrag) {
   const SceneDef scene = Load({"cable.model=lumped"});
-  const hydro::LumpedCableParams p = LumpedCableParamsOf(scene.cable, 1025.0, 9.80665);
+  const hydro::LumpedCableParams p = LumpedCableParamsOf(scene);
   const double len = p.unstretched_length_m, u = 2.572;
   const double theta = 36.0 * hydro::kPi / 180.0;
   const Eigen::Vector2d dir(std::cos(theta), std::sin(theta));

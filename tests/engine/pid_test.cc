@@ -1,5 +1,5 @@
 // The discrete PID against eq. (10) of the reference paper, evaluated by hand.
-#include "engine/pid.h"
+#include "towsim/engine/pid.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "engine/bullet_adapters.h"
+#include "towsim/engine/adapters.h"
 
 namespace towsim {
 namespace {

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/bullet_adapters.h"
-#include "hydro/sections.h"
+#include "towsim/engine/adapters.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim {
 namespace {

@@ -2,7 +2,7 @@
 # corpus and of the regressions the fuzzer found. With TOWSIM_FUZZ and clang: the libFuzzer
 # target towsim_scene_fuzz (scripts/fuzz.sh).
 add_library(towsim_scene_fuzz_property STATIC scene_fuzz.cc)
-target_link_libraries(towsim_scene_fuzz_property PUBLIC towsim::engine PRIVATE towsim_warnings)
+target_link_libraries(towsim_scene_fuzz_property PUBLIC towsim::sim PRIVATE towsim_warnings)
 
 add_executable(towsim_scene_fuzz_replay replay_main.cc)
 target_link_libraries(towsim_scene_fuzz_replay PRIVATE towsim_scene_fuzz_property towsim_warnings)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/fuzz/scene_fuzz.h"
+#include "scene_fuzz.h"
 
 int main(int argc, char** argv) {
   long n = 0;

@@ -1,11 +1,11 @@
-#include "tests/fuzz/scene_fuzz.h"
+#include "scene_fuzz.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
-#include "engine/scene_io.h"
+#include "towsim/scene/scene_io.h"
 
 namespace towsim::fuzz {
 

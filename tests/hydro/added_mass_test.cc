@@ -1,6 +1,6 @@
 // Lamb's added-mass coefficients of a prolate spheroid against his table, the integrals that
 // define them (by quadrature) and their sphere and slender limits.
-#include "hydro/added_mass.h"
+#include "towsim/hydro/added_mass.h"
 
 #include <gtest/gtest.h>
 

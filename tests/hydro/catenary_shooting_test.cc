@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "hydro/catenary.h"
+#include "towsim/hydro/catenary.h"
 
 namespace towsim::hydro {
 namespace {

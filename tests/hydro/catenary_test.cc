@@ -1,6 +1,6 @@
 // Tests of the elastic catenary solver against independent answers: the classic inextensible
 // catenary, the straight elastic spring, RK4 shooting of the cable ODE, and random geometries.
-#include "hydro/catenary.h"
+#include "towsim/hydro/catenary.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Hull meshes: the closedness check, the divergence-theorem volume and the strips sliced from a
 // mesh, against prisms whose sections are known in closed form and a faceted ellipsoid whose
 // volume and sections are known in closed form too.
-#include "hydro/hull_mesh.h"
+#include "towsim/hydro/hull_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,7 +1,7 @@
 // Irregular seas and wave headings: spectra against their closed forms, the discretisation's
 // statistics, reproducibility and non-repetition, and the summed field against one regular
 // wave and against linear theory.
-#include "hydro/irregular_waves.h"
+#include "towsim/hydro/irregular_waves.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <limits>
 #include <vector>
 
-#include "hydro/strip_body.h"
-#include "hydro/waves.h"
+#include "towsim/hydro/strip_body.h"
+#include "towsim/hydro/waves.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,11 +1,11 @@
 // Lifting surfaces against Helmbold's formula and thin-wing limits.
-#include "hydro/lifting_surface.h"
+#include "towsim/hydro/lifting_surface.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

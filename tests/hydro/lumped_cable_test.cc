@@ -2,7 +2,7 @@
 // a shooting solution of the steady cable equations with drag written here (uniform current),
 // the axial wave speed sqrt(EA/m), and the snap load of a mass on a cable that goes slack and
 // tightens again (a one-degree-of-freedom Kelvin-Voigt oscillator integrated here).
-#include "hydro/lumped_cable.h"
+#include "towsim/hydro/lumped_cable.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hydro/catenary.h"
+#include "towsim/hydro/catenary.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,6 +1,6 @@
 // Retardation kernels and the memory convolution against closed forms and independent
 // frequency-domain computations.
-#include "hydro/radiation_memory.h"
+#include "towsim/hydro/radiation_memory.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "hydro/frames.h"
-#include "hydro/sections.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 namespace {

@@ -2,7 +2,7 @@
 // code with: the exponential integral's definition, the semicircle's exact infinite-frequency
 // added mass, causality (Kramers–Kronig between its own a(ω) and b(ω)), and the independent
 // multipole and eigenfunction solutions of tests/hydro/section_reference.h.
-#include "hydro/section_radiation.h"
+#include "towsim/hydro/section_radiation.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "hydro/frames.h"
-#include "hydro/radiation_memory.h"
-#include "hydro/sections.h"
 #include "section_reference.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/radiation_memory.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,4 +1,4 @@
-#include "tests/hydro/section_reference.h"
+#include "section_reference.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

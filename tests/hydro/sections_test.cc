@@ -1,11 +1,11 @@
 // Section geometry and sectional hydrodynamic coefficients against closed forms.
-#include "hydro/sections.h"
+#include "towsim/hydro/sections.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "hydro/frames.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,5 +1,5 @@
 // The strip model against closed-form hydrostatics, Froude–Krylov and drag.
-#include "hydro/strip_body.h"
+#include "towsim/hydro/strip_body.h"
 
 #include <gtest/gtest.h>
 

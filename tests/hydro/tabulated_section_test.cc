@@ -7,8 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "hydro/frames.h"
-#include "hydro/sections.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 namespace {

@@ -1,5 +1,5 @@
 // Airy wave kinematics against closed-form linear wave theory.
-#include "hydro/waves.h"
+#include "towsim/hydro/waves.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "hydro/frames.h"
-#include "hydro/irregular_waves.h"
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/irregular_waves.h"
 
 namespace towsim::hydro {
 namespace {

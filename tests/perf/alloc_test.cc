@@ -10,8 +10,8 @@
 #include <new>
 #include <vector>
 
-#include "engine/scene_io.h"
-#include "engine/simulation.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
 
 namespace {
 
@@ -109,13 +109,13 @@ void ExpectNoAllocationWhileStepping(const SceneDef& scene, double until_s) {
   const long warm_up = std::lround(1.0 / scene.simulation.dt_s);
   double sum = 0.0;  // keeps the samples from being optimised away
   for (long i = 0; i < warm_up; ++i) {
-    ASSERT_TRUE(sim.Step().ok);
+    ASSERT_TRUE(sim.Step().ok());
     sum += sim.CurrentSample().vehicle_z_m + sim.CurrentSample().tension_towpoint_N;
   }
   const AllocationCounter count;
   long failed = 0;
   for (long i = warm_up; i < steps; ++i) {
-    if (!sim.Step().ok) ++failed;
+    if (!sim.Step().ok()) ++failed;
     sum += sim.CurrentSample().vehicle_z_m + sim.CurrentSample().tension_towpoint_N;
   }
   const long news = count.news(), bullet = count.bullet();

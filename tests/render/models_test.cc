@@ -1,7 +1,7 @@
 // The shipped OBJ models: they are what towsim_make_models makes from the reference scene, and
 // their geometry is the hydro geometry of that scene (checked against the scene's numbers and
 // the paper's masses, not against the generator's own formulas).
-#include "render/models.h"
+#include "towsim/render/models.h"
 
 #include <gtest/gtest.h>
 
@@ -10,22 +10,22 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/scene_io.h"
-#include "render/mesh_io.h"
+#include "towsim/render/mesh_io.h"
+#include "towsim/scene/scene_io.h"
 
 namespace towsim::render {
 namespace {
 
 const std::string kScene = std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml";
 
-Eigen::AlignedBox3d Bounds(const TriangleMesh& m) {
+Eigen::AlignedBox3d Bounds(const VisualMesh& m) {
   Eigen::AlignedBox3d b;
   for (const Eigen::Vector3f& p : m.positions) b.extend(p.cast<double>());
   return b;
 }
 
 // Area of the triangles whose normal points up (n_z > 0.9).
-double UpwardArea(const TriangleMesh& m) {
+double UpwardArea(const VisualMesh& m) {
   double a = 0.0;
   for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
     const Eigen::Vector3d p0 = m.positions[m.indices[i]].cast<double>();
@@ -47,8 +47,8 @@ std::string ReadFile(const std::string& path) {
 TEST(Models, ShippedFilesAreTheGeneratorsOutputForTheReferenceScene) {
   const SceneDef scene = LoadSceneFile(kScene);
   const SystemModels m = MakeSystemModels(scene);
-  const std::shared_ptr<const TriangleMesh> made[] = {m.ship_hull, m.ship_deckhouse, m.vehicle_hull,
-                                                      m.vehicle_wings, m.weight};
+  const std::shared_ptr<const VisualMesh> made[] = {m.ship_hull, m.ship_deckhouse, m.vehicle_hull,
+                                                    m.vehicle_wings, m.weight};
   for (std::size_t i = 0; i < std::size(made); ++i) {
     const std::string path = DefaultModelsDir() + "/" + kModelFiles[i];
     EXPECT_EQ(ReadFile(path), ObjText(*made[i], ModelHeader(scene.name)))

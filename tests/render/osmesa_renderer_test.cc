@@ -1,6 +1,6 @@
 // The OSMesa backend on small images: the water, the ship and the vehicle show where their
 // projected positions say; the same state gives the same bytes; a PNG written decodes.
-#include "render/osmesa_renderer.h"
+#include "towsim/render/osmesa_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 
 #include <filesystem>
 
-#include "engine/scene_io.h"
-#include "render/models.h"
-#include "render/scene_builder.h"
+#include "towsim/render/models.h"
+#include "towsim/render/scene_builder.h"
+#include "towsim/scene/scene_io.h"
 
 namespace towsim::render {
 namespace {

@@ -2,16 +2,16 @@
 // with what the simulation itself reports (towing point z, wave at the ship), the cable follows
 // its catenary between the right ends, the Figure-13 instants are the wave phases they name,
 // and a run's CSV reads back.
-#include "render/scene_builder.h"
+#include "towsim/render/scene_builder.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "engine/runner.h"
-#include "engine/scene_io.h"
-#include "render/timeline.h"
+#include "towsim/render/timeline.h"
+#include "towsim/scene/scene_io.h"
+#include "towsim/study/runner.h"
 
 namespace towsim::render {
 namespace {
@@ -24,7 +24,7 @@ TEST(SystemView, PoseAgreesWithTheSimulation) {
   const SceneDef scene = Reference();
   const SystemView view(scene);
   Simulation sim(scene);
-  for (int i = 0; i < 1234; ++i) ASSERT_TRUE(sim.Step().ok);
+  for (int i = 0; i < 1234; ++i) ASSERT_TRUE(sim.Step().ok());
   const Sample s = sim.CurrentSample();
   const SystemPose p = view.PoseOf(s);
   // The towing point is computed from the ship's Bullet pose in the simulation and from the
@@ -44,7 +44,7 @@ TEST(SystemView, CableHangsBelowItsChordBetweenItsEnds) {
   const SceneDef scene = Reference();
   const SystemView view(scene);
   Simulation sim(scene);
-  for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step().ok);
+  for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step().ok());
   const SystemPose p = view.PoseOf(sim.CurrentSample());
   const std::vector<Eigen::Vector3d> c = view.CableShape(p, 32);
   ASSERT_EQ(c.size(), 32u);
@@ -98,9 +98,9 @@ TEST(ReadRunSamples, ReadsBackARunAndInterpolates) {
   scene.simulation.duration_s = 2.0;
   const std::string dir =
       (std::filesystem::temp_directory_path() / "towsim_render_read_run").string();
-  RunOptions opt;
+  study::RunOptions opt;
   opt.out_dir = dir;
-  ASSERT_TRUE(RunScene(scene, opt).completed);
+  ASSERT_TRUE(study::RunScene(scene, opt).completed);
   const std::vector<Sample> rows = ReadRunSamples(dir + "/timeseries.csv");
   const std::vector<Sample> direct = SimulateAt(scene, {0.0, 1.0, 2.0});
   ASSERT_EQ(rows.size(), 21u);  // 0 to 2 s every 0.1 s

@@ -1,6 +1,6 @@
 // The neutral visual scene without GL: camera projection, the water box's tessellation and the
 // profile, overlay text.
-#include "render/visual_scene.h"
+#include "towsim/render/visual_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -95,7 +95,7 @@ TEST(BuildDrawList, CableTubeAroundThePolyline) {
   line.radius_m = 0.1;
   s.lines.push_back(line);
   const DrawList d = BuildDrawList(s);
-  const TriangleMesh& tube = *d.opaque.back().mesh;
+  const VisualMesh& tube = *d.opaque.back().mesh;
   ASSERT_EQ(tube.name, "cable");
   ASSERT_EQ(tube.positions.size(), 3u * 8u);  // 8 facets per point
   // Every vertex is one radius from its point (float vertices: 1e-5 m).

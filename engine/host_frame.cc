@@ -1,0 +1,50 @@
+#include "towsim/engine/host_frame.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace towsim {
+
+HostFrame HostFrame::YUp() {
+  return HostFrame(btMatrix3x3(1, 0, 0,    // towsim x = host x
+                               0, 0, -1,   // towsim y = −host z
+                               0, 1, 0));  // towsim z = host y
+}
+
+HostFrame::HostFrame(const btMatrix3x3& host_to_towsim) : r_(host_to_towsim), identity_(false) {
+  const btMatrix3x3 should_be_identity = r_.transposeTimes(r_);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (std::abs(should_be_identity[i][j] - (i == j ? 1.0 : 0.0)) > 1e-6 ||
+          !(r_.determinant() > 0)) {
+        throw std::invalid_argument("HostFrame: host_to_towsim must be a rotation");
+      }
+    }
+  }
+}
+
+hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& frame) {
+  const btTransform& tf = body.getCenterOfMassTransform();
+  // The body's forward axis and its state in towsim's world (the body's local x is forward in
+  // every host convention HostFrame covers).
+  const btVector3 x_axis = frame.ToTowsim(tf.getBasis().getColumn(0));
+  const btVector3 origin = frame.ToTowsim(tf.getOrigin());
+  const btVector3 v = frame.ToTowsim(body.getLinearVelocity());
+  const btVector3 w = frame.ToTowsim(body.getAngularVelocity());
+  hydro::PlanarState s;
+  s.position_W = {origin.x(), origin.z()};
+  s.pitch_rad = std::atan2(x_axis.z(), x_axis.x());
+  s.velocity_W = {v.x(), v.z()};
+  // Nose up is a negative rotation about +y.
+  s.pitch_rate_radps = -w.y();
+  return s;
+}
+
+btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                           const HostFrame& frame) {
+  // (x_B, z_B) is a point of towsim's body frame; the host's body frame has it at ToHost(...).
+  return frame.ToTowsim(body.getCenterOfMassTransform() *
+                        frame.ToHost(btVector3(p_B.x(), 0.0, p_B.y())));
+}
+
+}  // namespace towsim

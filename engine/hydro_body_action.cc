@@ -1,0 +1,67 @@
+#include "towsim/engine/hydro_body_action.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace towsim {
+
+HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
+                                 const hydro::RegularWave* waves, const SimClock* clock,
+                                 const AddedMassSplit& split, ImpulseBuffer* buffer)
+    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {}
+
+HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
+                                 const hydro::Sea* sea, const SimClock* clock,
+                                 const AddedMassSplit& split, ImpulseBuffer* buffer)
+    : body_(body), model_(model), sea_(sea), clock_(clock), split_(split), buffer_(buffer) {}
+
+void HydroBodyAction::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
+                                         const std::vector<int>& strip_kernel) {
+  const size_t n = model_->strips().size();
+  if (!sea_) throw std::invalid_argument("radiation memory needs the Sea constructor");
+  if (strip_kernel.size() != n || kernels.empty()) {
+    throw std::invalid_argument("radiation memory: one kernel index per strip");
+  }
+  kernels_ = std::move(kernels);
+  strip_kernels_.clear();
+  for (int k : strip_kernel) {
+    if (k < 0 || static_cast<size_t>(k) >= kernels_.size() ||
+        kernels_[k].size() != kernels_[0].size()) {
+      throw std::invalid_argument("radiation memory: bad kernel index or length");
+    }
+    strip_kernels_.push_back(&kernels_[k]);
+  }
+  memory_ =
+      std::make_unique<hydro::RadiationMemory>(n, kernels_[0].size(), kernels_[0].time_step_s());
+  memory_force_.assign(n, 0.0);
+  relative_velocity_.assign(n, 0.0);
+}
+
+void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
+  const hydro::PlanarState s = ReadPlanarState(*body_, buffer_->frame());
+  if (memory_) {
+    memory_->Forces(strip_kernels_, memory_force_);
+    hydro::StripRadiationIO io{memory_force_, relative_velocity_};
+    last_ = model_->Forces(s, *sea_, clock_->t_s, &io);
+    memory_->Push(relative_velocity_);
+  } else {
+    last_ = sea_ ? model_->Forces(s, *sea_, clock_->t_s) : model_->Forces(s, *waves_, clock_->t_s);
+  }
+  Eigen::Vector2d force = last_.total.force_W;
+  double moment = last_.total.moment_Nm;
+  // Explicit added-mass remainder from the acceleration over the last step.
+  if (has_prev_ && dt > 0) {
+    const Eigen::Vector2d a_W = (s.velocity_W - prev_.velocity_W) / dt;
+    const double qdot = (s.pitch_rate_radps - prev_.pitch_rate_radps) / dt;
+    const Eigen::Vector2d a_B = hydro::WorldToBody(s.pitch_rad, a_W);
+    const Eigen::Vector2d f_B(-split_.surge_remainder_kg * a_B.x(),
+                              -split_.heave_remainder_kg * a_B.y() - split_.coupling_kgm * qdot);
+    force += hydro::BodyToWorld(s.pitch_rad, f_B);
+    moment += -split_.coupling_kgm * a_B.y();
+  }
+  prev_ = s;
+  has_prev_ = true;
+  buffer_->AddWrench(body_, force, moment, dt);
+}
+
+}  // namespace towsim

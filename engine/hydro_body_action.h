@@ -1,0 +1,62 @@
+// Strip-theory hydrodynamics of one body (hydro/strip_body.h) as a Bullet adapter, with the
+// explicit added-mass remainder and, optionally, the radiation memory.
+#pragma once
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <memory>
+#include <vector>
+
+#include "towsim/engine/added_mass_split.h"
+#include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
+#include "towsim/engine/clock.h"
+#include "towsim/engine/impulse_buffer.h"
+#include "towsim/hydro/radiation_memory.h"
+#include "towsim/hydro/sea.h"
+#include "towsim/hydro/strip_body.h"
+
+namespace towsim {
+
+/// Strip-theory hydrodynamics on one body, plus the explicit added-mass remainder.
+class HydroBodyAction : public btActionInterface {
+ public:
+  /// `model`, `waves` and `clock` must outlive the action.
+  HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::RegularWave* waves,
+                  const SimClock* clock, const AddedMassSplit& split, ImpulseBuffer* buffer);
+  /// The same in any sea (regular, irregular or calm); `sea` must outlive the action.
+  HydroBodyAction(btRigidBody* body, const hydro::StripBody* model, const hydro::Sea* sea,
+                  const SimClock* clock, const AddedMassSplit& split, ImpulseBuffer* buffer);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Forces of the last update (for outputs).
+  const hydro::StripForces& last_forces() const { return last_; }
+
+  /// Radiates the surface-piercing strips by the Cummins memory term instead of the model's
+  /// constant b33 (give the model radiation_frequency_radps = 0): `kernels[strip_kernel[i]]` is
+  /// strip i's retardation kernel, sampled at the world's fixed step. Each update convolves the
+  /// strips' relative velocities up to the previous step (an explicit, one-step lag) and adds
+  /// this step's. Needs the Sea constructor. Throws std::invalid_argument on a size mismatch.
+  void UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
+                          const std::vector<int>& strip_kernel);
+
+ private:
+  btRigidBody* body_;
+  const hydro::StripBody* model_;
+  const hydro::RegularWave* waves_ = nullptr;  // one of waves_ and sea_ is set
+  const hydro::Sea* sea_ = nullptr;
+  const SimClock* clock_;
+  AddedMassSplit split_;
+  ImpulseBuffer* buffer_;
+  hydro::PlanarState prev_;
+  bool has_prev_ = false;
+  hydro::StripForces last_;
+  // Radiation memory (UseRadiationMemory): kernels, each strip's, history and buffers.
+  std::vector<hydro::RetardationKernel> kernels_;
+  std::vector<const hydro::RetardationKernel*> strip_kernels_;
+  std::unique_ptr<hydro::RadiationMemory> memory_;
+  std::vector<double> memory_force_, relative_velocity_;
+};
+
+}  // namespace towsim

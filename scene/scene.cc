@@ -1,0 +1,102 @@
+#include "towsim/scene/scene.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "towsim/hydro/waves.h"
+
+namespace towsim {
+
+std::vector<WaveSteepness> RegularWaveSteepnesses(const SceneDef& s) {
+  std::vector<WaveSteepness> out;
+  const WavesDef& w = s.waves;
+  if (!w.enabled || w.type == WaveType::kNone) return out;
+  const double depth = s.water.depth_m, g = s.simulation.gravity_mps2;
+  const auto length_of = [&](double period) {
+    return 2.0 * hydro::kPi / hydro::WaveNumberFromFrequency(2.0 * hydro::kPi / period, depth, g);
+  };
+  if (w.type == WaveType::kRegular && w.height_m > 0.0 && (w.length_m > 0 || w.period_s > 0)) {
+    const double len = w.length_m > 0.0 ? w.length_m : length_of(w.period_s);
+    out.push_back({"waves", w.height_m / len, len});
+  }
+  for (size_t i = 0; i < w.components.size(); ++i) {
+    const WaveComponentDef& c = w.components[i];
+    if (!(c.height_m > 0.0 && c.period_s > 0.0)) continue;
+    const double len = length_of(c.period_s);
+    out.push_back({"waves.components[" + std::to_string(i) + "]", c.height_m / len, len});
+  }
+  return out;
+}
+
+std::vector<std::string> SceneWarnings(const SceneDef& s) {
+  std::vector<std::string> out;
+  for (const WaveSteepness& w : RegularWaveSteepnesses(s)) {
+    if (w.steepness <= kSteepWaveSteepness) continue;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: a steep wave, H/λ = %.4g at λ = %.4g m (beyond 1/20 the linear wave "
+                  "theory the model uses loses accuracy; waves break at 1/7)",
+                  w.key.c_str(), w.steepness, w.length_m);
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
+double CableWeightPerLength(const CableDef& c, double rho, double g) {
+  const double area = hydro::kPi * c.diameter_m * c.diameter_m / 4.0;
+  return c.mass_per_length_kgpm * g - (c.weight == CableWeight::kSubmerged ? rho * g * area : 0.0);
+}
+
+SceneDef DefaultScene() {
+  SceneDef s;
+  s.name = "default";
+  // Ship: a 9 × 2 × 2.09 m box; CG 0.8 m above the keel, so the hull centre is 0.245 m above it.
+  hydro::StripBodyDef& ship = s.ship.hull;
+  ship.shape = hydro::HullShape::kBox;
+  ship.length_m = 9.0;
+  ship.beam_m = 2.0;
+  ship.height_m = 2.09;
+  ship.hull_center_B = {0.0, 0.245};
+  ship.strips = 36;
+  ship.crossflow_drag_coefficient = 1.0;
+  ship.radiation_damping = true;
+  ship.diffraction_inertia = true;
+  ship.forward_speed_terms = false;
+  s.ship.towpoint_B = {-4.5, -0.69};
+
+  // Vehicle: an ellipsoidal body (scaled to its displacement) with a wing and a tail.
+  hydro::StripBodyDef& veh = s.vehicle.hull;
+  veh.shape = hydro::HullShape::kEllipsoid;
+  veh.length_m = 1.971;
+  veh.beam_m = 0.42;
+  veh.height_m = 0.42;
+  veh.hull_center_B = {0.0, 0.1};
+  veh.strips = 20;
+  veh.crossflow_drag_coefficient = 1.2;
+  veh.axial_drag_coefficient = 0.6;
+  veh.axial_reference_area_m2 = 0.3;
+  veh.surge_added_mass_coefficient = 0.06;
+  veh.radiation_damping = true;
+  veh.diffraction_inertia = true;
+  hydro::LiftingSurfaceDef wing;
+  wing.area_m2 = 1.2;
+  wing.span_m = 1.24;
+  wing.center_B = {-0.05, 0.0};
+  wing.incidence_rad = -0.3 * hydro::kPi / 180.0;
+  wing.zero_lift_drag = 0.02;
+  wing.stall_angle_rad = 20.0 * hydro::kPi / 180.0;
+  hydro::LiftingSurfaceDef tail;
+  tail.area_m2 = 0.1;
+  tail.span_m = 1.24;
+  tail.center_B = {-0.85, 0.0};
+  tail.zero_lift_drag = 0.02;
+  tail.stall_angle_rad = 20.0 * hydro::kPi / 180.0;
+  veh.surfaces = {wing, tail};
+  s.vehicle.attach_B = {0.2, 0.4};
+  s.vehicle.weight.z_B_m = -0.1;
+
+  s.controller.schedule = {{100.0, -14.5}, {200.0, -17.0}, {300.0, -18.0}};
+  return s;
+}
+
+}  // namespace towsim

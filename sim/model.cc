@@ -1,0 +1,310 @@
+#include "towsim/sim/model.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/hull_mesh.h"
+#include "towsim/hydro/section_radiation.h"
+#include "towsim/meshio/hull_mesh_io.h"
+
+namespace towsim {
+namespace {
+
+bool WavesOff(const WavesDef& w) { return !w.enabled || w.type == WaveType::kNone; }
+bool IsSpectrum(const WavesDef& w) {
+  return w.type == WaveType::kJonswap || w.type == WaveType::kPiersonMoskowitz;
+}
+
+hydro::SpectrumSettings SpectrumOf(const WavesDef& w) {
+  hydro::SpectrumSettings s;
+  s.type = w.type == WaveType::kJonswap ? hydro::SpectrumType::kJonswap
+                                        : hydro::SpectrumType::kPiersonMoskowitz;
+  s.hs_m = w.hs_m;
+  s.tp_s = w.tp_s;
+  s.gamma = w.gamma;
+  s.components = w.spectrum_components;
+  s.seed = static_cast<std::uint64_t>(w.seed);
+  s.heading_rad = w.heading_rad;
+  return s;
+}
+
+SceneDef SceneWithoutComponents(SceneDef scene) {
+  scene.waves.components.clear();
+  return scene;
+}
+
+// Whether the ship's piercing strips radiate by the memory term: asked for, or in irregular
+// seas, where there is no one encounter frequency.
+bool ShipUsesMemory(const SceneDef& scene) {
+  return scene.ship.hull.radiation_damping &&
+         (scene.ship.radiation_frequency == RadiationFrequency::kMemory ||
+          (scene.ship.radiation_frequency == RadiationFrequency::kEncounter && IsIrregular(scene)));
+}
+
+// One retardation kernel per distinct calm-water section of the level ship at its equilibrium
+// (a box has one), from the 2-D solver's b33(ω) (hydro/section_radiation.h), at the tables'
+// reduced panels and frequencies (0.5 % in b33, a fifth of the cost: a mesh hull has a table per
+// distinct section; docs/performance.md).
+RadiationKernels ShipKernels(const hydro::StripBody& hull, double heave_z, double rho, double g,
+                             double dt) {
+  hydro::RetardationKernelSettings ks;
+  ks.time_step_s = dt;
+  const hydro::CalmPiercingSections sections = hull.PiercingSectionsAt(heave_z, kMemoryTablePanels);
+  RadiationKernels out;
+  for (const hydro::SectionContour& contour : sections.contours) {
+    const hydro::SectionRadiationTable table =
+        hydro::SectionRadiationTable::Create(contour, rho, g, {kMemoryTableFrequencies, 0.0});
+    out.kernels.push_back(
+        hydro::RetardationKernel::FromDamping([&table](double w) { return table.At(w).b33; }, ks));
+  }
+  // A strip dry or fully submerged at rest (a gap in a mesh hull, a bulb) radiates nothing in
+  // the linearised memory: the zero kernel.
+  const int zero_kernel = static_cast<int>(out.kernels.size());
+  out.kernels.push_back(hydro::RetardationKernel::FromDamping([](double) { return 0.0; }, ks));
+  for (int k : sections.strip_section) out.strip_kernel.push_back(k < 0 ? zero_kernel : k);
+  return out;
+}
+
+// What a numerical blow-up most likely means: the stiffest oscillator is the cable's axial
+// spring k on the vehicle's Bullet mass (with added mass); it needs ~50 steps a period.
+std::string BlowupAdvice(const SceneDef& scene, double vehicle_bullet_mass_kg) {
+  const double k = scene.cable.stiffness_Npm, dt = scene.simulation.dt_s;
+  const double period = 2.0 * hydro::kPi * std::sqrt(vehicle_bullet_mass_kg / k);
+  if (period / dt >= 50.0) return "try a smaller simulation.dt";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "the cable's axial spring (cable.stiffness = %.6g N/m on the vehicle's %.4g kg "
+                "with added mass) oscillates with a %.3g s period, which simulation.dt = %.3g s "
+                "resolves with %.0f steps; try simulation.dt <= %.3g s",
+                k, vehicle_bullet_mass_kg, period, dt, period / dt, period / 50.0);
+  return buf;
+}
+
+WeightDriveSettings DriveSettingsOf(const ControllerDef& c, const WeightDef& w) {
+  WeightDriveSettings d;
+  d.enabled = c.enabled;
+  d.kp = c.kp;
+  d.ki = c.ki;
+  d.kd = c.kd;
+  d.period_s = c.period_s;
+  d.soft_limit_m = c.soft_limit_m;
+  d.schedule = c.schedule;
+  d.travel_limit_m = w.travel_limit_m;
+  d.max_force_N = w.max_force_N;
+  d.max_speed_mps = w.max_speed_mps;
+  return d;
+}
+
+}  // namespace
+
+bool IsIrregular(const SceneDef& scene) {
+  const WavesDef& w = scene.waves;
+  return !WavesOff(w) && (IsSpectrum(w) || !w.components.empty());
+}
+
+hydro::RegularWave WavesOf(const SceneDef& scene) {
+  if (IsIrregular(scene)) {
+    throw std::invalid_argument(
+        "waves.type: this needs one regular wave (waves.type: regular, no waves.components)");
+  }
+  hydro::RegularWaveSettings ws;
+  ws.enabled = !WavesOff(scene.waves);
+  ws.height_m = scene.waves.height_m;
+  ws.length_m = scene.waves.length_m;
+  ws.period_s = scene.waves.period_s;
+  ws.depth_m = scene.water.depth_m;
+  ws.phase_rad = scene.waves.phase_rad;
+  ws.heading_rad = scene.waves.heading_rad;
+  ws.gravity_mps2 = scene.simulation.gravity_mps2;
+  ws.density_kgpm3 = scene.water.density_kgpm3;
+  return hydro::RegularWave::Create(ws);
+}
+
+hydro::Sea SeaOf(const SceneDef& scene) {
+  if (!IsIrregular(scene)) return hydro::Sea(WavesOf(scene));
+  const WavesDef& w = scene.waves;
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  std::vector<hydro::WaveComponent> all;
+  if (IsSpectrum(w)) {
+    all = hydro::DiscretiseSpectrum(SpectrumOf(w));
+  } else {
+    // The regular wave of height/length/period, as one component among the extra ones.
+    const hydro::RegularWave r = WavesOf(SceneWithoutComponents(scene));
+    if (r.amplitude_m() > 0.0) {
+      all.push_back({r.amplitude_m(), r.frequency_radps(), w.phase_rad, w.heading_rad});
+    }
+  }
+  for (const WaveComponentDef& c : w.components) {
+    all.push_back({0.5 * c.height_m, 2.0 * hydro::kPi / c.period_s, c.phase_rad, c.heading_rad});
+  }
+  return hydro::Sea(hydro::IrregularWave::Create(all, scene.water.depth_m, rho, g));
+}
+
+double EncounterFrequencyOf(const SceneDef& scene) {
+  const WavesDef& w = scene.waves;
+  if (WavesOff(w)) return 0.0;
+  const double U = scene.ship.speed_mps;
+  if (IsSpectrum(w)) {
+    // The spectral peak's encounter frequency.
+    const double wp = 2.0 * hydro::kPi / w.tp_s;
+    const double k =
+        hydro::WaveNumberFromFrequency(wp, scene.water.depth_m, scene.simulation.gravity_mps2);
+    return std::abs(wp - k * U * std::cos(w.heading_rad));
+  }
+  if (!w.components.empty()) {
+    // The largest component's (the regular wave's if it is the largest).
+    const hydro::Sea sea = SeaOf(scene);
+    const hydro::IrregularWave& iw = sea.irregular();
+    int best = 0;
+    for (int i = 1; i < iw.size(); ++i) {
+      if (iw.components()[i].amplitude_m > iw.components()[best].amplitude_m) best = i;
+    }
+    const hydro::WaveComponent& c = iw.components()[best];
+    return std::abs(c.omega_radps - iw.wave_number_radpm(best) * U * std::cos(c.heading_rad));
+  }
+  const hydro::RegularWave r = WavesOf(scene);
+  return r.amplitude_m() == 0.0 ? 0.0 : r.encounter_frequency_radps(U);
+}
+
+hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key) {
+  if (def.shape != hydro::HullShape::kMesh) return def;
+  if (def.mesh_path.empty()) {
+    throw std::invalid_argument(key + ".mesh: hull.shape mesh needs the hull's mesh file");
+  }
+  try {
+    def.mesh_strips = hydro::StripsFromMesh(meshio::LoadHullMesh(def.mesh_path), def.strips);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(key + ".mesh: " + e.what());
+  }
+  return def;
+}
+
+hydro::CatenaryParams CatenaryParamsOf(const SceneDef& scene) {
+  hydro::CatenaryParams cp;
+  cp.unstretched_length_m = scene.cable.length_m;
+  cp.axial_stiffness_N = scene.cable.stiffness_Npm * scene.cable.length_m;
+  cp.weight_per_length_N_per_m =
+      CableWeightPerLength(scene.cable, scene.water.density_kgpm3, scene.simulation.gravity_mps2);
+  return cp;
+}
+
+hydro::LumpedCableParams LumpedCableParamsOf(const SceneDef& scene) {
+  const CableDef& c = scene.cable;
+  const hydro::CatenaryParams cp = CatenaryParamsOf(scene);
+  hydro::LumpedCableParams p;
+  p.unstretched_length_m = cp.unstretched_length_m;
+  p.segments = c.segments;
+  p.axial_stiffness_N = cp.axial_stiffness_N;
+  p.mass_per_length_kgpm = c.mass_per_length_kgpm;
+  p.weight_per_length_N_per_m = cp.weight_per_length_N_per_m;
+  p.diameter_m = c.diameter_m;
+  p.water_density_kgpm3 = scene.water.density_kgpm3;
+  p.normal_drag_coefficient = c.normal_drag_coefficient;
+  p.tangential_drag_coefficient = c.tangential_drag_coefficient;
+  p.added_mass_coefficient = c.added_mass_coefficient;
+  p.internal_damping_Ns = c.internal_damping_Ns;
+  return p;
+}
+
+std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
+  auto m = std::make_shared<SystemModel>();
+  m->scene = scene;
+  const double g = scene.simulation.gravity_mps2;
+  const double rho = scene.water.density_kgpm3;
+
+  // Sea.
+  m->sea = SeaOf(scene);
+  m->encounter_frequency_radps = EncounterFrequencyOf(scene);
+
+  // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave
+  // frequency in calm water, or fixed), or the memory term instead.
+  hydro::StripBodyDef ship_def = WithMeshStrips(scene.ship.hull, "ship.hull");
+  const hydro::StripBody bare_ship = hydro::StripBody::Create(ship_def);
+  try {
+    m->ship_equilibrium_z_m = bare_ship.FloatingHeave(scene.ship.mass_kg, rho);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("ship.mass: the ship hull cannot float " +
+                                std::to_string(scene.ship.mass_kg) + " kg");
+  }
+  hydro::PlanarState ship0;
+  ship0.position_W = {0.0, m->ship_equilibrium_z_m};
+  const bool memory = ShipUsesMemory(scene);
+  if (memory) {
+    ship_def.radiation_frequency_radps = 0.0;  // no constant b33: the memory term radiates
+  } else if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
+    ship_def.radiation_frequency_radps = scene.ship.radiation_frequency_radps;
+  } else if (m->encounter_frequency_radps > 0.0) {
+    ship_def.radiation_frequency_radps = m->encounter_frequency_radps;
+  } else {
+    const double a33 = bare_ship.AddedMassAt(ship0, rho).a33_kg;
+    const double wp_area = ship_def.beam_m * ship_def.length_m;
+    ship_def.radiation_frequency_radps = std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + a33));
+  }
+  // The piercing strips' sections solved once at the calm draft (hydro/section_radiation.h):
+  // a33 and b33 at that frequency, or a∞ for the memory term; the Bullet mass takes that a33.
+  m->ship_hull = std::make_unique<const hydro::StripBody>(
+      hydro::StripBody::Create(ship_def).WithSectionRadiation(m->ship_equilibrium_z_m, rho, g));
+  m->ship_pitch_inertia_kgm2 = scene.ship.mass_kg * std::pow(scene.ship.pitch_gyradius_m, 2);
+  m->ship_split = SplitAddedMass(scene.ship.mass_kg, m->ship_pitch_inertia_kgm2,
+                                 m->ship_hull->AddedMassAt(ship0, rho), false);
+  if (memory) {
+    m->ship_memory = std::make_unique<const RadiationKernels>(
+        ShipKernels(*m->ship_hull, m->ship_equilibrium_z_m, rho, g, scene.simulation.dt_s));
+  }
+
+  // Vehicle hull, scaled to its displacement if asked.
+  const VehicleDef& vd = scene.vehicle;
+  hydro::StripBodyDef veh_def = WithMeshStrips(vd.hull, "vehicle.hull");
+  if (vd.match_displacement && veh_def.shape == hydro::HullShape::kMesh) {
+    throw std::invalid_argument(
+        "vehicle.match_displacement: scales a parametric hull's beam and height; set it false "
+        "for a mesh hull (vehicle.hull.shape: mesh), whose file fixes its volume");
+  }
+  if (vd.match_displacement) {
+    const double target_volume = (vd.mass_in_air_kg - vd.mass_in_water_kg) / rho;
+    const double f = std::sqrt(target_volume / hydro::StripBody::Create(veh_def).Volume());
+    veh_def.beam_m *= f;
+    veh_def.height_m *= f;
+  }
+  m->vehicle_hull = std::make_unique<const hydro::StripBody>(hydro::StripBody::Create(veh_def));
+  m->vehicle_body_mass_kg = vd.mass_in_air_kg - vd.weight.mass_kg;
+  m->vehicle_pitch_inertia_kgm2 =
+      m->vehicle_body_mass_kg * vd.pitch_gyradius_m * vd.pitch_gyradius_m;
+  hydro::PlanarState veh0;
+  veh0.position_W = {0.0, vd.initial_depth_m};
+  veh0.pitch_rad = vd.initial_pitch_rad;
+  try {
+    m->vehicle_split = SplitAddedMass(m->vehicle_body_mass_kg, m->vehicle_pitch_inertia_kgm2,
+                                      m->vehicle_hull->AddedMassAt(veh0, rho), true);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("vehicle.hull: ") + e.what());
+  }
+  m->blowup_advice = BlowupAdvice(scene, m->vehicle_split.bullet_mass_kg);
+
+  // Vehicle start: the cable just short of taut, behind and below the towing point.
+  const Eigen::Vector2d p_s = Eigen::Vector2d(0.0, m->ship_equilibrium_z_m) + scene.ship.towpoint_B;
+  const Eigen::Vector2d attach_W = hydro::BodyToWorld(vd.initial_pitch_rad, vd.attach_B);
+  const double chord = vd.initial_chord_ratio * scene.cable.length_m;
+  const double dz = p_s.y() - (vd.initial_depth_m + attach_W.y());
+  if (!(std::abs(dz) < chord)) {
+    throw std::invalid_argument(
+        "vehicle.initial_depth: the cable (cable.length × vehicle.initial_chord_ratio = " +
+        std::to_string(chord) + " m) cannot reach that depth");
+  }
+  const double x_t = p_s.x() - std::sqrt(chord * chord - dz * dz);
+  m->vehicle_start_W = {x_t - attach_W.x(), vd.initial_depth_m};
+  m->weight_neutral_B = {0.0, vd.weight.z_B_m};
+  m->drive = DriveSettingsOf(scene.controller, vd.weight);
+
+  // Cable.
+  m->catenary = CatenaryParamsOf(scene);
+  m->lumped = LumpedCableParamsOf(scene);
+  return m;
+}
+
+}  // namespace towsim

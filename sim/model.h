@@ -1,0 +1,101 @@
+// The towed system's model: everything a scene implies, derived once and const while any number
+// of worlds step it (MuJoCo's mjModel beside its mjData). The sea, the two hulls' strip models
+// and their derived values (the ship's floating heave and section radiation, the vehicle's
+// displacement scaling, both added-mass splits, the radiation kernels), the cable's parameters
+// and the weight drive's settings. The world (sim/simulation.h) is built from it and holds only
+// what changes; the renderer, the RAO study and the reports read it without building a world.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "towsim/engine/added_mass_split.h"
+#include "towsim/engine/weight_drive_action.h"
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/lumped_cable.h"
+#include "towsim/hydro/radiation_memory.h"
+#include "towsim/hydro/sea.h"
+#include "towsim/hydro/strip_body.h"
+#include "towsim/hydro/waves.h"
+#include "towsim/scene/scene.h"
+
+namespace towsim {
+
+/// The memory term's section tables (SectionRadiationTable) are built from contours of this
+/// many panels (and twice as many) at this many frequencies.
+inline constexpr int kMemoryTablePanels = 12;
+inline constexpr int kMemoryTableFrequencies = 24;
+
+/// The ship's radiation memory: one retardation kernel per distinct calm-water section (and a
+/// zero kernel for strips dry or submerged at rest), and each strip's kernel.
+struct RadiationKernels {
+  std::vector<hydro::RetardationKernel> kernels;
+  std::vector<int> strip_kernel;  ///< per strip: an index into kernels
+};
+
+/// What one scene implies, derived once. Built by BuildSystemModel; never modified after.
+struct SystemModel {
+  SceneDef scene;  ///< the scene as given
+  hydro::Sea sea;  ///< calm, the regular wave, or the irregular sea
+  /// |ω − k U cos μ| of the scene's wave (the regular wave's, the spectral peak's or the
+  /// largest component's) [rad/s]; 0 in calm water.
+  double encounter_frequency_radps = 0.0;
+
+  // Ship: the strip model with its sections solved at the calm draft.
+  std::unique_ptr<const hydro::StripBody> ship_hull;
+  double ship_equilibrium_z_m = 0.0;  ///< calm-water z of the ship's CG
+  double ship_pitch_inertia_kgm2 = 0.0;
+  AddedMassSplit ship_split;
+  /// Set when the piercing strips radiate by the memory term instead of a constant b33.
+  std::unique_ptr<const RadiationKernels> ship_memory;
+
+  // Vehicle: the strip model after displacement matching.
+  std::unique_ptr<const hydro::StripBody> vehicle_hull;
+  double vehicle_body_mass_kg = 0.0;  ///< in-air mass without the shifting weight
+  double vehicle_pitch_inertia_kgm2 = 0.0;
+  AddedMassSplit vehicle_split;
+  /// Where the vehicle's origin starts (world x, z), the cable just short of taut.
+  Eigen::Vector2d vehicle_start_W = Eigen::Vector2d::Zero();
+  Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();  ///< the weight at L = 0
+  WeightDriveSettings drive;
+
+  // Cable: the parameters of whichever model the scene runs (EA = k L_r, worked out once).
+  hydro::CatenaryParams catenary;
+  hydro::LumpedCableParams lumped;
+
+  /// What a numerical blow-up most likely means for this scene, and what to change.
+  std::string blowup_advice;
+};
+
+/// Builds the model of a scene. Throws std::invalid_argument (the message names the scene key)
+/// when the scene describes something that cannot be built: a ship that cannot float, a mesh
+/// file that cannot be read, a cable that cannot reach the vehicle's depth, bad wave settings.
+std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene);
+
+/// Whether the scene's sea is irregular: a spectrum, or extra components (and waves on).
+bool IsIrregular(const SceneDef& scene);
+/// The scene's regular wave (calm if waves are off). Throws std::invalid_argument on bad
+/// wave settings, and if the sea is irregular (IsIrregular).
+hydro::RegularWave WavesOf(const SceneDef& scene);
+/// The scene's sea: calm, the regular wave, or the irregular sea of a spectrum and/or extra
+/// components. Throws std::invalid_argument on bad wave settings.
+hydro::Sea SeaOf(const SceneDef& scene);
+/// Encounter frequency of the scene's wave at the ship's speed and heading (SystemModel's
+/// encounter_frequency_radps), without building the rest of the model.
+double EncounterFrequencyOf(const SceneDef& scene);
+
+/// `def` with its mesh strips loaded when it is a mesh hull (`hull.shape: mesh`): the hull's
+/// file read (meshio::LoadHullMesh) and sliced into def.strips strips; other hulls unchanged.
+/// Throws std::invalid_argument naming `key` (e.g. "ship.hull") and the file.
+hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key);
+
+/// The scene's quasi-static cable: L_r, EA = k L_r and the weight per length (dry m0 g, or
+/// submerged m0 g − ρ g π d²/4, which may be negative: a buoyant cable).
+hydro::CatenaryParams CatenaryParamsOf(const SceneDef& scene);
+/// The scene's lumped cable: the catenary's L_r, EA and weight, with the segments, drag, added
+/// mass and damping of the cable section and the water's density.
+hydro::LumpedCableParams LumpedCableParamsOf(const SceneDef& scene);
+
+}  // namespace towsim

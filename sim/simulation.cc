@@ -1,0 +1,256 @@
+#include "towsim/sim/simulation.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <utility>
+
+#include "towsim/engine/adapters.h"
+#include "towsim/hydro/frames.h"
+
+namespace towsim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / hydro::kPi;
+
+// A body constrained to the x–z plane with pitch about y only.
+std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass,
+                                            double pitch_inertia, const btVector3& position,
+                                            double pitch_rad, const btVector3& linear_factor) {
+  const btVector3 inertia(pitch_inertia, pitch_inertia, pitch_inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
+  // Nose-up pitch is a negative rotation about +y.
+  info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 1, 0), -pitch_rad), position);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setLinearFactor(linear_factor);
+  body->setAngularFactor(btVector3(0, 1, 0));
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setDamping(0, 0);
+  return body;
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  std::shared_ptr<const SystemModel> model;
+  long step = 0;
+  StepStatus failed;  // the first failure, kept
+  SimClock clock;
+
+  // Bullet world (declaration order = construction order; destroyed in reverse).
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  PlanarJointSolver solver;
+  ContactFreeWorld world{&dispatcher, &broadphase, &solver, &config};
+  btSphereShape marker{0.05};
+  std::unique_ptr<btRigidBody> ship, vehicle, weight;
+  std::unique_ptr<btSliderConstraint> slider;
+
+  std::unique_ptr<ClockAction> clock_action;
+  std::unique_ptr<GravityAction> ship_gravity, vehicle_gravity, weight_gravity;
+  std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
+  std::unique_ptr<CatenaryCableAction> cable;  // cable.model: catenary
+  std::unique_ptr<LumpedCableAction> lumped;   // cable.model: lumped
+  std::unique_ptr<WeightDriveAction> drive;
+  ImpulseBuffer impulses;
+
+  ~Impl() {
+    for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+             clock_action.get(), ship_gravity.get(), vehicle_gravity.get(), weight_gravity.get(),
+             ship_hydro.get(), vehicle_hydro.get(), cable.get(), lumped.get(), drive.get(),
+             &impulses}) {
+      if (a) world.removeAction(a);
+    }
+    if (slider) world.removeConstraint(slider.get());
+    for (btRigidBody* b : {ship.get(), vehicle.get(), weight.get()}) {
+      if (b) world.removeRigidBody(b);
+    }
+  }
+};
+
+Simulation::Simulation(const SceneDef& scene) : Simulation(BuildSystemModel(scene)) {}
+
+Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.model = std::move(model);
+  const SystemModel& sm = *m.model;
+  const SceneDef& scene = sm.scene;
+  const VehicleDef& vd = scene.vehicle;
+  const double g = scene.simulation.gravity_mps2;
+  const double dt = scene.simulation.dt_s;
+  const double U = scene.ship.speed_mps;
+
+  // Bullet world: no gravity (the adapters apply dry-mass gravity), no contacts.
+  m.world.setGravity(btVector3(0, 0, 0));
+  m.world.getSolverInfo().m_numIterations = scene.simulation.solver_iterations;
+
+  // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
+  m.ship = MakePlanarBody(&m.marker, sm.ship_split.bullet_mass_kg,
+                          sm.ship_split.bullet_pitch_inertia_kgm2,
+                          btVector3(0, 0, sm.ship_equilibrium_z_m), 0.0, btVector3(0, 0, 1));
+  m.ship->setLinearVelocity(btVector3(U, 0, 0));
+
+  // Vehicle, at its start behind and below the towing point.
+  m.vehicle = MakePlanarBody(&m.marker, sm.vehicle_split.bullet_mass_kg,
+                             sm.vehicle_split.bullet_pitch_inertia_kgm2,
+                             btVector3(sm.vehicle_start_W.x(), 0, sm.vehicle_start_W.y()),
+                             vd.initial_pitch_rad, btVector3(1, 0, 1));
+  m.vehicle->setLinearVelocity(btVector3(U, 0, 0));
+
+  // Shifting weight on a slider whose axis points aft (its linear position is L).
+  const double wr = 0.1;  // radius of gyration of the weight block itself [m]
+  m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
+                            BodyPointInWorld(*m.vehicle, sm.weight_neutral_B), vd.initial_pitch_rad,
+                            btVector3(1, 0, 1));
+  m.weight->setLinearVelocity(btVector3(U, 0, 0));
+  const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
+  const btTransform frame_in_vehicle(
+      aft, btVector3(sm.weight_neutral_B.x(), 0, sm.weight_neutral_B.y()));
+  const btTransform frame_in_weight(aft, btVector3(0, 0, 0));
+  m.slider = std::make_unique<btSliderConstraint>(*m.vehicle, *m.weight, frame_in_vehicle,
+                                                  frame_in_weight, true);
+  m.slider->setLowerAngLimit(0.0);
+  m.slider->setUpperAngLimit(0.0);
+
+  for (btRigidBody* b : {m.ship.get(), m.vehicle.get(), m.weight.get()}) {
+    m.world.addRigidBody(b, 0, 0);  // group and mask 0: no collisions at all
+  }
+  m.world.addConstraint(m.slider.get(), true);
+
+  // Adapters, in the order Bullet will call them.
+  m.clock_action = std::make_unique<ClockAction>(&m.clock);
+  m.ship_gravity =
+      std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g, &m.impulses);
+  m.vehicle_gravity =
+      std::make_unique<GravityAction>(m.vehicle.get(), sm.vehicle_body_mass_kg, g, &m.impulses);
+  m.weight_gravity =
+      std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g, &m.impulses);
+  m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), sm.ship_hull.get(), &sm.sea,
+                                                   &m.clock, sm.ship_split, &m.impulses);
+  if (sm.ship_memory) {
+    m.ship_hydro->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+  }
+  m.vehicle_hydro = std::make_unique<HydroBodyAction>(
+      m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea, &m.clock, sm.vehicle_split, &m.impulses);
+  btActionInterface* cable_action = nullptr;
+  if (scene.cable.model == CableModel::kLumped) {
+    m.lumped = std::make_unique<LumpedCableAction>(m.ship.get(), scene.ship.towpoint_B,
+                                                   m.vehicle.get(), vd.attach_B, sm.lumped, &sm.sea,
+                                                   &m.clock, dt, &m.impulses);
+    cable_action = m.lumped.get();
+  } else {
+    m.cable =
+        std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B, m.vehicle.get(),
+                                              vd.attach_B, sm.catenary, &m.impulses);
+    cable_action = m.cable.get();
+  }
+  m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
+                                                sm.weight_neutral_B, sm.drive, &m.clock, dt);
+  for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+           m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
+           m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action,
+           m.drive.get(), &m.impulses}) {
+    m.world.addAction(a);
+  }
+  // Forces at t = 0 act over the first step, as every later step's do over the next.
+  for (btActionInterface* a : std::initializer_list<btActionInterface*>{
+           m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
+           m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action, &m.impulses}) {
+    a->updateAction(&m.world, dt);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+StepStatus Simulation::Step() {
+  Impl& m = *impl_;
+  if (!m.failed.ok()) return m.failed;
+  const double dt = m.model->scene.simulation.dt_s;
+  m.world.stepSimulation(dt, 0, dt);
+  ++m.step;
+  StepStatus st;
+  st.t_s = m.clock.t_s;
+  if (m.cable && m.cable->failed()) st.failure = StepFailure::kCableSolve;
+  if (m.lumped && m.lumped->failed()) st.failure = StepFailure::kCableNonFinite;
+  for (const auto& [name, body] :
+       {std::pair{"ship", m.ship.get()}, std::pair{"vehicle", m.vehicle.get()},
+        std::pair{"weight", m.weight.get()}}) {
+    if (!st.ok()) break;
+    const btVector3& p = body->getCenterOfMassPosition();
+    const btVector3& v = body->getLinearVelocity();
+    const bool finite = std::isfinite(p.x()) && std::isfinite(p.z()) && std::isfinite(v.x()) &&
+                        std::isfinite(v.z());
+    // A blow-up: far from the water (10 km) or faster than anything towed moves (100 m/s).
+    if (!finite) {
+      st.failure = StepFailure::kBodyNonFinite;
+    } else if (std::abs(p.z()) > 1e4) {
+      st.failure = StepFailure::kBodyLeftDomain;
+    } else if (v.length() > 100.0) {
+      st.failure = StepFailure::kBodyTooFast;
+    }
+    if (!st.ok()) st.body = name;
+  }
+  if (!st.ok()) m.failed = st;
+  return st;
+}
+
+std::string Simulation::FailureMessage(const StepStatus& st) const {
+  const Impl& m = *impl_;
+  switch (st.failure) {
+    case StepFailure::kNone:
+      return "";
+    case StepFailure::kCableSolve:
+      return m.cable->failure() + "; try a smaller simulation.dt";
+    case StepFailure::kCableNonFinite:
+      return m.lumped->failure() + "; try a smaller simulation.dt";
+    case StepFailure::kBodyNonFinite:
+    case StepFailure::kBodyLeftDomain:
+    case StepFailure::kBodyTooFast:
+      break;
+  }
+  const char* what = st.failure == StepFailure::kBodyNonFinite    ? "became non-finite"
+                     : st.failure == StepFailure::kBodyLeftDomain ? "left the domain (|z| > 10 km)"
+                                                                  : "blew up (speed > 100 m/s)";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s state %s at t = %.2f s", st.body, what, st.t_s);
+  return std::string(buf) + ": " + m.model->blowup_advice;
+}
+
+Sample Simulation::CurrentSample() const {
+  const Impl& m = *impl_;
+  const SceneDef& scene = m.model->scene;
+  Sample s;
+  s.t_s = m.clock.t_s;
+  const hydro::PlanarState ship = ReadPlanarState(*m.ship);
+  const hydro::PlanarState veh = ReadPlanarState(*m.vehicle);
+  s.ship_heave_m = ship.position_W.y() - m.model->ship_equilibrium_z_m;
+  s.ship_pitch_deg = ship.pitch_rad * kRadToDeg;
+  s.wave_at_ship_m = m.model->sea.Elevation(ship.position_W.x(), s.t_s);
+  const btVector3 p_s = BodyPointInWorld(*m.ship, scene.ship.towpoint_B);
+  s.towpoint_z_m = p_s.z();
+  s.vehicle_x_m = veh.position_W.x() - p_s.x();
+  s.vehicle_z_m = veh.position_W.y();
+  s.vehicle_pitch_deg = veh.pitch_rad * kRadToDeg;
+  s.weight_pos_m = m.drive->WeightPosition();
+  const btVector3 r = m.weight->getCenterOfMassPosition() - m.vehicle->getCenterOfMassPosition();
+  s.weight_moment_Nm = hydro::NoseUpMoment(
+      {r.x(), r.z()}, {0.0, -scene.vehicle.weight.mass_kg * scene.simulation.gravity_mps2});
+  const Eigen::Vector2d f = m.vehicle_hydro->last_forces().dynamic_force_W;
+  s.vehicle_lift_N = f.y();
+  s.vehicle_drag_N = -f.x();
+  s.tension_towpoint_N =
+      m.cable ? m.cable->last_solution().tension_top_N : m.lumped->tension_top_N();
+  s.tension_vehicle_N =
+      m.cable ? m.cable->last_solution().tension_bottom_N : m.lumped->tension_bottom_N();
+  s.target_z_m = m.drive->target_z_m();
+  s.weight_command_mps = m.drive->command_mps();
+  return s;
+}
+
+double Simulation::time_s() const { return impl_->clock.t_s; }
+const SystemModel& Simulation::model() const { return *impl_->model; }
+
+}  // namespace towsim

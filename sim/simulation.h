@@ -1,0 +1,64 @@
+// The towed system's world: ship, vehicle and shifting weight as constrained Bullet rigid bodies
+// with towsim's hydro, cable and controller adapters, built from a SystemModel (sim/model.h)
+// and stepped at the scene's fixed time step. It holds only what changes while stepping; the
+// model is shared and const. Bullet stays behind a pimpl so this header is cheap to include.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "towsim/scene/scene.h"
+#include "towsim/sim/model.h"
+#include "towsim/sim/sample.h"
+
+namespace towsim {
+
+/// Why a step stopped, each with the setting to change (Simulation::FailureMessage says it in
+/// words, with the numbers).
+enum class StepFailure {
+  kNone,
+  kCableSolve,      ///< the catenary found no shape for the span: reduce simulation.dt
+  kCableNonFinite,  ///< the lumped cable's state became non-finite: reduce simulation.dt
+  kBodyNonFinite,   ///< a body's state became non-finite: reduce simulation.dt
+  kBodyLeftDomain,  ///< a body went farther than 10 km from the surface: reduce simulation.dt
+  kBodyTooFast,     ///< a body moved faster than 100 m/s: reduce simulation.dt
+};
+
+/// What a step reports: nothing is allocated or formatted while stepping.
+struct StepStatus {
+  StepFailure failure = StepFailure::kNone;
+  const char* body = "";  ///< "ship", "vehicle" or "weight" for the kBody* failures
+  double t_s = 0.0;       ///< when it happened
+  bool ok() const { return failure == StepFailure::kNone; }
+};
+
+class Simulation {
+ public:
+  /// Builds the world of a model; the model is shared (and may be shared with other worlds).
+  explicit Simulation(std::shared_ptr<const SystemModel> model);
+  /// Builds the model of `scene` (BuildSystemModel, which throws std::invalid_argument naming
+  /// the scene key) and its world. Throws std::invalid_argument also for what only a world can
+  /// check (a lumped cable that would need too many sub-steps).
+  explicit Simulation(const SceneDef& scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one fixed step. Returns a failed status (and stays failed) if the cable fails or
+  /// a body state becomes non-finite or runs away.
+  StepStatus Step();
+  /// What a failed status means and which setting to change, with the numbers (the cable's
+  /// span at the failure, the period the step must resolve).
+  std::string FailureMessage(const StepStatus& status) const;
+  /// Current outputs.
+  Sample CurrentSample() const;
+  double time_s() const;
+  const SystemModel& model() const;
+  const SceneDef& scene() const { return model().scene; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace towsim

@@ -1,0 +1,183 @@
+// End-to-end runs of short scenes: the files, their columns, sensible motion, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/study/runner.h"
+
+namespace towsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("towsim_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+[[maybe_unused]] uint64_t Fnv1a(const std::string& s) {  // used by the double build only
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+SceneDef Short(double duration) {
+  SceneDef s = DefaultScene();
+  s.name = "short";
+  s.simulation.duration_s = duration;
+  s.controller.schedule = {{10.0, -15.0}};
+  return s;
+}
+
+TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
+  const fs::path dir = TempDir("files");
+  const study::RunResult r = study::RunScene(Short(20.0), {dir.string(), {}, {}});
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.rows, 201);  // t = 0 and one row per 0.1 s
+  const std::string csv = Read(dir / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header,
+            "t_s,ship_heave_m,ship_pitch_deg,wave_at_ship_m,towpoint_z_m,vehicle_x_m,vehicle_z_m,"
+            "vehicle_pitch_deg,weight_pos_m,weight_moment_Nm,vehicle_lift_N,vehicle_drag_N,"
+            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
+  const std::string summary = Read(dir / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(summary.find("\"stage_1\""), std::string::npos);
+  EXPECT_NE(summary.find("\"warnings\": [],"), std::string::npos);  // the reference wave is gentle
+  // The scene as run loads back to the same scene.
+  const SceneDef back = LoadSceneFile((dir / "scene.yaml").string());
+  EXPECT_EQ(SceneToYaml(back), SceneToYaml(Short(20.0)));
+}
+
+TEST(Run, SummaryCarriesTheSteepWaveWarning) {
+  // H 2.5 m at λ 36 m: H/λ = 1/14.4, beyond the 1/20 where Airy theory loses accuracy.
+  SceneDef s = Short(2.0);
+  s.waves.height_m = 2.5;
+  const fs::path dir = TempDir("steep");
+  ASSERT_TRUE(study::RunScene(s, {dir.string(), {}, {}}).completed);
+  EXPECT_NE(Read(dir / "summary.json").find("\"warnings\": [\"waves: a steep wave, H/λ = 0.06944"),
+            std::string::npos);
+}
+
+TEST(Run, MotionIsPhysicallySensible) {
+  // 60 s of the reference scene without control: the ship heaves with the encounter period
+  // (λ/(c + U) = 3.576 s) about its calm draft, the vehicle hangs behind and well below the
+  // towing point on a nearly taut cable.
+  SceneDef s = Short(60.0);
+  s.controller.enabled = false;
+  Simulation sim(s);
+  std::vector<double> t, heave;
+  Sample last;
+  for (int i = 0; i < 6000; ++i) {
+    ASSERT_TRUE(sim.Step().ok());
+    last = sim.CurrentSample();
+    if (last.t_s >= 20.0) {
+      t.push_back(last.t_s);
+      heave.push_back(last.ship_heave_m);
+    }
+  }
+  double up = 0, first = 0, lastc = 0;
+  int n = 0;
+  for (size_t i = 1; i < heave.size(); ++i) {
+    if (heave[i - 1] < 0 && heave[i] >= 0) {
+      up = t[i];
+      if (n == 0) first = up;
+      lastc = up;
+      ++n;
+    }
+  }
+  ASSERT_GE(n, 5);
+  // Period from up-crossings of zero at 0.01 s sampling: within 0.02 s of the encounter period.
+  EXPECT_NEAR((lastc - first) / (n - 1), 3.576, 0.02);
+  EXPECT_LT(last.vehicle_x_m, -10.0);
+  EXPECT_LT(last.vehicle_z_m, -10.0);
+  EXPECT_GT(last.vehicle_z_m, -26.5);
+  const double chord = std::hypot(last.vehicle_x_m, last.vehicle_z_m - last.towpoint_z_m);
+  EXPECT_GT(chord, 0.95 * 26.5);
+  EXPECT_GT(last.tension_towpoint_N, last.tension_vehicle_N);  // the cable's weight
+}
+
+TEST(Run, SameSceneSameBytes) {
+  const fs::path a = TempDir("det_a"), b = TempDir("det_b");
+  ASSERT_TRUE(study::RunScene(Short(12.0), {a.string(), {}, {}}).completed);
+  ASSERT_TRUE(study::RunScene(Short(12.0), {b.string(), {}, {}}).completed);
+  const std::string csv = Read(a / "timeseries.csv");
+  EXPECT_EQ(csv, Read(b / "timeseries.csv"));
+  EXPECT_EQ(Read(a / "summary.json"), Read(b / "summary.json"));
+  // Pinned hash of the reference short run. It changes whenever the physics or the output
+  // format changes on purpose: then update it in the same commit and say why. It is the
+  // double-precision build's: single-precision Bullet rounds differently (the runs above must
+  // still agree with each other). Last changed when the clock got one writer (engine/clock.h):
+  // the adapters see t = n dt instead of (n − 1) dt + dt, a last-bit change; the reference run's
+  // stage means moved by less than 1e-12 relative (the free stage's L, 0 to 1e-11 m, by 4e-16 m).
+#if TOWSIM_BULLET_DOUBLE
+  EXPECT_EQ(Fnv1a(csv), 0xac47209558f394afull) << std::hex << "hash is 0x" << Fnv1a(csv);
+#endif
+}
+
+TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
+  const fs::path dir = TempDir("stop");
+  int polls = 0;
+  const study::RunResult r =
+      study::RunScene(Short(20.0), {dir.string(), {}, [&] { return ++polls > 500; }});
+  EXPECT_FALSE(r.completed);
+  const std::string csv = Read(dir / "timeseries.csv");
+  EXPECT_EQ(csv.back(), '\n');
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1 + 50);  // header, t = 0, 5 s
+  EXPECT_NE(Read(dir / "summary.json").find("\"complete\": false"), std::string::npos);
+}
+
+TEST(Run, UnwritableOutputIsReported) {
+  EXPECT_THROW(study::RunScene(Short(1.0), {"/proc/towsim_cannot_write_here", {}, {}}),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace towsim
+
+namespace towsim {
+namespace {
+
+// Embedding (issue 7): several worlds in one process do not share state. Two simulations
+// stepped alternately give, bit for bit, what each gives alone.
+TEST(Run, InterleavedWorldsAreIndependent) {
+  SceneDef a = Short(6.0), b = Short(6.0);
+  b.waves.height_m = 1.0;  // a different world, so that any shared state would show
+  const auto alone = [](const SceneDef& s) {
+    Simulation sim(s);
+    for (int i = 0; i < 600; ++i) EXPECT_TRUE(sim.Step().ok());
+    return sim.CurrentSample();
+  };
+  const Sample a_alone = alone(a), b_alone = alone(b);
+  Simulation sa(a), sb(b);
+  for (int i = 0; i < 600; ++i) {
+    EXPECT_TRUE(sa.Step().ok());
+    EXPECT_TRUE(sb.Step().ok());
+  }
+  // Equal values, or both NaN (the target before the schedule starts).
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  for (const SampleColumn& c : SampleColumns()) {
+    double Sample::*f = c.field;
+    EXPECT_TRUE(same(sa.CurrentSample().*f, a_alone.*f));
+    EXPECT_TRUE(same(sb.CurrentSample().*f, b_alone.*f));
+  }
+  EXPECT_NE(a_alone.ship_heave_m, b_alone.ship_heave_m);
+}
+
+}  // namespace
+}  // namespace towsim
