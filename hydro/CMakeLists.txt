@@ -1,5 +1,6 @@
 # towsim::hydro — waves, strip hydrodynamics, lifting surfaces, cable kernels. Eigen only.
 add_library(towsim_hydro
+  require.cc
   waves.cc
   added_mass.cc
   irregular_waves.cc

@@ -19,10 +19,12 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <numbers>
 
 namespace towsim::hydro {
 
-inline constexpr double kPi = 3.14159265358979323846;
+/// π, the one definition every layer uses.
+inline constexpr double kPi = std::numbers::pi;
 
 /// Planar rigid-body pose and velocity in the world x–z plane. `position_W` is the body
 /// origin, `pitch_rad` positive nose up, `velocity_W` of the body origin, `pitch_rate_radps`
