@@ -9,6 +9,8 @@ namespace towsim {
 AddedMassSplit SplitAddedMass(double dry_mass, double dry_inertia, const hydro::AddedMass& a,
                               bool surge_free) {
   AddedMassSplit s;
+  s.dry_mass_kg = dry_mass;
+  s.dry_pitch_inertia_kgm2 = dry_inertia;
   const double a_iso = surge_free ? std::max(a.a11_kg, a.a33_kg) : a.a33_kg;
   s.bullet_mass_kg = dry_mass + a_iso;
   s.bullet_pitch_inertia_kgm2 = dry_inertia + a.a55_kgm2;

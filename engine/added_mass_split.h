@@ -14,7 +14,12 @@ namespace towsim {
 /// from the previous step's acceleration. With ΔA <= 0 that lagged term converges
 /// monotonically (ratio |ΔA|/m_bullet < 1), and the coupling is checked to stay below the
 /// Bullet inertia (|A35| < √(m I)/2).
+///
+/// So a host's collisions meet the Bullet mass, heavier than the body: a game's own contact
+/// response should use dry_mass_kg.
 struct AddedMassSplit {
+  double dry_mass_kg = 0.0;                ///< the body's own mass, as given
+  double dry_pitch_inertia_kgm2 = 0.0;     ///< its own pitch inertia, as given
   double bullet_mass_kg = 0.0;             ///< dry mass + A_iso
   double bullet_pitch_inertia_kgm2 = 0.0;  ///< dry inertia + A55
   double surge_remainder_kg = 0.0;         ///< A11 − A_iso (<= 0)

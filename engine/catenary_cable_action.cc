@@ -13,8 +13,8 @@ CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vec
       buffer_(buffer) {}
 
 void CatenaryCableAction::Evaluate() {
-  const btVector3 p_top = BodyPointInWorld(*top_, top_B_, buffer_->frame());
-  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_, buffer_->frame());
+  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, buffer_->frame());
+  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_, buffer_->frame());
   span_ = {p_top.x() - p_bot.x(), p_top.z() - p_bot.z()};
   last_ = hydro::SolveCatenary(params_, span_.x(), span_.y(), &warm_);
   if (last_.status != hydro::CatenaryStatus::kOk && !failed_) {
@@ -29,8 +29,8 @@ void CatenaryCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   Evaluate();
   if (last_.status != hydro::CatenaryStatus::kOk) return;
   const HostFrame& f = buffer_->frame();
-  buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInWorld(*top_, top_B_, f), dt);
-  buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInWorld(*bottom_, bottom_B_, f),
+  buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInTowsim(*top_, top_B_, f), dt);
+  buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInTowsim(*bottom_, bottom_B_, f),
                       dt);
 }
 

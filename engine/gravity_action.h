@@ -14,8 +14,12 @@ namespace towsim {
 /// mass folded into the Bullet mass must not weigh anything).
 class GravityAction : public btActionInterface {
  public:
+  /// Declares g to the buffer (ImpulseBuffer::DeclareGravity, which throws if another adapter
+  /// of the world assumes another g).
   GravityAction(btRigidBody* body, double mass_kg, double g_mps2, ImpulseBuffer* buffer)
-      : body_(body), mass_(mass_kg), g_(g_mps2), buffer_(buffer) {}
+      : body_(body), mass_(mass_kg), g_(g_mps2), buffer_(buffer) {
+    buffer_->DeclareGravity(g_mps2, "GravityAction");
+  }
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 

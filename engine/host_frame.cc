@@ -25,9 +25,8 @@ HostFrame::HostFrame(const btMatrix3x3& host_to_towsim) : r_(host_to_towsim), id
 
 hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& frame) {
   const btTransform& tf = body.getCenterOfMassTransform();
-  // The body's forward axis and its state in towsim's world (the body's local x is forward in
-  // every host convention HostFrame covers).
-  const btVector3 x_axis = frame.ToTowsim(tf.getBasis().getColumn(0));
+  // The body's forward axis and its state in towsim's world.
+  const btVector3 x_axis = frame.ToTowsim(BodyForwardInHost(body, frame));
   const btVector3 origin = frame.ToTowsim(tf.getOrigin());
   const btVector3 v = frame.ToTowsim(body.getLinearVelocity());
   const btVector3 w = frame.ToTowsim(body.getAngularVelocity());
@@ -40,11 +39,22 @@ hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& fra
   return s;
 }
 
-btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B,
-                           const HostFrame& frame) {
+btVector3 BodyForwardInHost(const btRigidBody& body, const HostFrame& frame) {
+  const btMatrix3x3& basis = body.getCenterOfMassTransform().getBasis();
+  // The host body's local forward axis is the host's forward axis (for an x-forward host, the
+  // local x column exactly).
+  return frame.identity() ? basis.getColumn(0) : basis * frame.ToHost(btVector3(1, 0, 0));
+}
+
+btVector3 BodyPointInHost(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                          const HostFrame& frame) {
   // (x_B, z_B) is a point of towsim's body frame; the host's body frame has it at ToHost(...).
-  return frame.ToTowsim(body.getCenterOfMassTransform() *
-                        frame.ToHost(btVector3(p_B.x(), 0.0, p_B.y())));
+  return body.getCenterOfMassTransform() * frame.ToHost(btVector3(p_B.x(), 0.0, p_B.y()));
+}
+
+btVector3 BodyPointInTowsim(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                            const HostFrame& frame) {
+  return frame.ToTowsim(BodyPointInHost(body, p_B, frame));
 }
 
 }  // namespace towsim

@@ -11,9 +11,14 @@
 namespace towsim {
 
 /// The host world's axes as towsim sees them. towsim's world is z up with x the towing
-/// direction (hydro/frames.h); a host whose world (and whose bodies' local frames) are y up says
-/// so once, with HostFrame::YUp(), on the ImpulseBuffer (and the WeightDriveAction) of its
-/// world, and keeps its world as it is. Any other orientation: a rotation from host to towsim.
+/// direction (hydro/frames.h); a host whose world is y up says so once, with HostFrame::YUp(),
+/// on the ImpulseBuffer of its world (every adapter of that world reads the frame from there),
+/// and keeps its world as it is. Any other orientation: a rotation from host to towsim.
+///
+/// A host body's local frame follows the host's axes: a body at the identity orientation points
+/// its forward (towing) axis along the host's forward axis, ToHost(x). So towsim's body frame
+/// of a host body with rotation Q is R Q Rᵀ (R the host-to-towsim rotation), whatever the
+/// host's forward axis is.
 class HostFrame {
  public:
   /// towsim's own frame (the default): nothing is transformed.
@@ -34,13 +39,23 @@ class HostFrame {
   bool identity_;
 };
 
-/// Reads a Bullet body's planar state (x–z plane, pitch nose up) at its centre of mass, in
-/// towsim's world.
+/// Reads a Bullet body's planar state at its centre of mass: position and velocity in towsim's
+/// x–z plane (surge and heave), pitch nose up about towsim's y (hydro/frames.h). These are the
+/// plane's own coordinates in any host: a host's heave is the returned z whatever axis is up.
 hydro::PlanarState ReadPlanarState(const btRigidBody& body,
                                    const HostFrame& frame = HostFrame::ZUp());
 
-/// Position in towsim's world of a body-frame point (x_B, z_B) of a body.
-btVector3 BodyPointInWorld(const btRigidBody& body, const Eigen::Vector2d& p_B,
-                           const HostFrame& frame = HostFrame::ZUp());
+/// The body's forward axis x_B in the host's world (unit vector): the host's forward axis
+/// ToHost(x) turned by the body's rotation.
+btVector3 BodyForwardInHost(const btRigidBody& body, const HostFrame& frame = HostFrame::ZUp());
+
+/// Position in towsim's world (z up, hydro/frames.h) of a point (x_B, z_B) of towsim's body
+/// frame of a body; what the adapters compute with.
+btVector3 BodyPointInTowsim(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                            const HostFrame& frame = HostFrame::ZUp());
+
+/// The same point in the host's own world: where a host draws or attaches to it.
+btVector3 BodyPointInHost(const btRigidBody& body, const Eigen::Vector2d& p_B,
+                          const HostFrame& frame = HostFrame::ZUp());
 
 }  // namespace towsim

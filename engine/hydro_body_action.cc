@@ -8,12 +8,16 @@ namespace towsim {
 HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
                                  const hydro::RegularWave* waves, const SimClock* clock,
                                  const AddedMassSplit& split, ImpulseBuffer* buffer)
-    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {}
+    : body_(body), model_(model), waves_(waves), clock_(clock), split_(split), buffer_(buffer) {
+  buffer_->DeclareGravity(waves->gravity_mps2(), "HydroBodyAction's waves");
+}
 
 HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* model,
                                  const hydro::Sea* sea, const SimClock* clock,
                                  const AddedMassSplit& split, ImpulseBuffer* buffer)
-    : body_(body), model_(model), sea_(sea), clock_(clock), split_(split), buffer_(buffer) {}
+    : body_(body), model_(model), sea_(sea), clock_(clock), split_(split), buffer_(buffer) {
+  buffer_->DeclareGravity(sea->gravity_mps2(), "HydroBodyAction's sea");
+}
 
 void HydroBodyAction::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
                                          const std::vector<int>& strip_kernel) {

@@ -5,6 +5,8 @@
 #include <BulletDynamics/Dynamics/btActionInterface.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
@@ -24,8 +26,19 @@ class ImpulseBuffer : public btActionInterface {
                   double dt);
   /// A planar force at the centre of mass and a nose-up moment over a step dt.
   void AddWrench(btRigidBody* body, const Eigen::Vector2d& force_W, double moment_Nm, double dt);
-  void updateAction(btCollisionWorld*, btScalar) override;
+  void updateAction(btCollisionWorld* world, btScalar) override;
   void debugDraw(btIDebugDraw*) override {}
+
+  /// One gravity for every adapter of the world: each adapter that assumes a g (GravityAction's
+  /// weight, HydroBodyAction's sea) declares it here when it is built. Throws
+  /// std::invalid_argument naming both if it differs from one declared before (by more than
+  /// 1e-9 relative). The world's own gravity, if the host left it on for its other bodies, is
+  /// checked against it at the first update (failed() then).
+  void DeclareGravity(double g_mps2, const char* who);
+  /// True once the world's gravity turned out to differ from the adapters'; the message says
+  /// both. The forces are applied all the same.
+  bool failed() const { return failed_; }
+  const std::string& failure() const { return failure_; }
 
  private:
   struct Entry {
@@ -35,6 +48,18 @@ class ImpulseBuffer : public btActionInterface {
   };
   HostFrame frame_;
   std::vector<Entry> entries_;
+  double g_mps2_ = 0.0;  // declared by the adapters; 0 until one does
+  std::string g_who_;
+  bool world_checked_ = false;
+  bool failed_ = false;
+  std::string failure_;
 };
+
+/// Primes the adapters' forces before the first step: calls each adapter's updateAction with
+/// the world's fixed step, then the buffer's, so that the forces at t = 0 act over the first
+/// step as every later step's do over the next (Bullet calls actions only after integrating).
+/// Pass every adapter except the ClockAction (the clock must stay at t = 0).
+void PrimeForces(btCollisionWorld* world, std::initializer_list<btActionInterface*> adapters,
+                 ImpulseBuffer* buffer, double fixed_step_s);
 
 }  // namespace towsim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "towsim/hydro/catenary.h"
@@ -15,10 +16,13 @@ constexpr double kMaxSegmentUpdatesPerStep = 1e7;
 
 Eigen::Vector2d Planar(const btVector3& v) { return {v.x(), v.z()}; }
 
+// The cable of p, or std::invalid_argument with Create's message prefixed by the scene section.
 hydro::LumpedCable CreateCable(const hydro::LumpedCableParams& p) {
-  const std::string bad = hydro::LumpedCable::Validate(p);
-  if (!bad.empty()) throw std::invalid_argument("cable: " + bad);
-  return hydro::LumpedCable::Create(p);
+  try {
+    return hydro::LumpedCable::Create(p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("cable: ") + e.what());
+  }
 }
 
 // World velocity of a body's point p_W.
@@ -57,8 +61,8 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
                                 " m/s); use fewer segments");
   }
   // Start on the elastic catenary through the two attachment points.
-  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
-  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_);
+  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_);
   const Eigen::Vector2d span = Planar(p_top) - Planar(p_bot);
   hydro::CatenaryParams cp;
   cp.unstretched_length_m = params.unstretched_length_m;
@@ -81,8 +85,8 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
 
 void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   if (failed_) return;
-  const btVector3 p_top = BodyPointInWorld(*top_, top_B_);
-  const btVector3 p_bot = BodyPointInWorld(*bottom_, bottom_B_);
+  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_);
+  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_);
   // Advance only when the clock has (the set-up call at t = 0 only applies the forces).
   if (clock_->t_s > state_.t_s + 0.5 * dt) {
     const hydro::LumpedCableStatus status =

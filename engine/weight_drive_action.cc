@@ -2,26 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+
+#include "towsim/hydro/require.h"
 
 namespace towsim {
 
 WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle,
                                      btRigidBody* weight, const Eigen::Vector2d& neutral_B,
                                      const WeightDriveSettings& settings, const SimClock* clock,
-                                     double dt_s, const HostFrame& frame)
+                                     double fixed_step_s, const ImpulseBuffer& world_buffer)
     : slider_(slider),
       vehicle_(vehicle),
       weight_(weight),
       neutral_B_(neutral_B),
       settings_(settings),
       clock_(clock),
-      frame_(frame),
+      buffer_(&world_buffer),
       pid_(settings.kp, settings.ki, settings.kd, settings.soft_limit_m),
+      fixed_step_s_(fixed_step_s),
       target_(std::numeric_limits<double>::quiet_NaN()) {
-  steps_per_control_ = std::max(1L, std::lround(settings.period_s / dt_s));
-  control_period_s_ = static_cast<double>(steps_per_control_) * dt_s;
+  Require(fixed_step_s > 0.0, "WeightDriveAction: the world's fixed step must be > 0 s",
+          fixed_step_s);
+  const double ratio = settings.period_s / fixed_step_s;
+  if (!(ratio >= 1.0 - 1e-9) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "WeightDriveSettings.period_s: %.9g s is not a whole number of the world's "
+                  "fixed step %.9g s (%.9g steps); choose a period of n steps, e.g. %.9g s",
+                  settings.period_s, fixed_step_s, ratio,
+                  std::max(1.0, std::round(ratio)) * fixed_step_s);
+    throw std::invalid_argument(buf);
+  }
+  steps_per_control_ = std::lround(ratio);
+  control_period_s_ = static_cast<double>(steps_per_control_) * fixed_step_s;
   // Held at L = 0 until control starts.
   slider_->setLowerLinLimit(0.0);
   slider_->setUpperLinLimit(0.0);
@@ -32,12 +48,24 @@ WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* ve
 
 double WeightDriveAction::WeightPosition() const {
   // In the host's world: a rotation keeps the dot product.
-  const btVector3 neutral = frame_.ToHost(BodyPointInWorld(*vehicle_, neutral_B_, frame_));
-  const btVector3 aft = -vehicle_->getCenterOfMassTransform().getBasis().getColumn(0);
+  const HostFrame& frame = buffer_->frame();
+  const btVector3 neutral = BodyPointInHost(*vehicle_, neutral_B_, frame);
+  const btVector3 aft = -BodyForwardInHost(*vehicle_, frame);
   return (weight_->getCenterOfMassPosition() - neutral).dot(aft);
 }
 
-void WeightDriveAction::updateAction(btCollisionWorld*, btScalar) {
+void WeightDriveAction::updateAction(btCollisionWorld*, btScalar dt) {
+  if (failed_) return;
+  if (std::abs(dt - fixed_step_s_) > 1e-9 * fixed_step_s_) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "WeightDriveAction: the world stepped %.9g s, but the drive was built for a "
+                  "fixed step of %.9g s; step the world with that fixedTimeStep",
+                  static_cast<double>(dt), fixed_step_s_);
+    failed_ = true;
+    failure_ = buf;
+    return;
+  }
   const long step = step_++;
   if (step % steps_per_control_ != 0) return;
   double z_target = 0.0;
@@ -50,7 +78,7 @@ void WeightDriveAction::updateAction(btCollisionWorld*, btScalar) {
     slider_->setUpperLinLimit(settings_.travel_limit_m);
   }
   target_ = z_target;
-  const double z = frame_.ToTowsim(vehicle_->getCenterOfMassPosition()).z();
+  const double z = buffer_->frame().ToTowsim(vehicle_->getCenterOfMassPosition()).z();
   const double v = pid_.Update(z, z_target, WeightPosition());
   command_ = std::clamp(v, -settings_.max_speed_mps, settings_.max_speed_mps);
   // The servo stops at the travel limit instead of running into the hard stop: no faster than

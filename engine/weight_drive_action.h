@@ -6,11 +6,13 @@
 #include <BulletDynamics/Dynamics/btActionInterface.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <string>
 #include <vector>
 
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/engine/clock.h"
 #include "towsim/engine/host_frame.h"
+#include "towsim/engine/impulse_buffer.h"
 #include "towsim/engine/pid.h"
 
 namespace towsim {
@@ -32,15 +34,28 @@ struct WeightDriveSettings {
 
 /// Drives the shifting weight's slider from the depth PID every control period. Before the
 /// first schedule entry (or with the controller disabled) the weight is locked at L = 0.
+///
+/// The control period is a whole number of the world's fixed step: eq. (10)'s gains are per
+/// period, so a period rounded to the step would change the controller (at a 60 Hz step a
+/// 0.01 s period would become 1/60 s). The step is the fixed substep the world is stepped with
+/// (`fixedTimeStep` of btDiscreteDynamicsWorld::stepSimulation); every update checks that Bullet
+/// stepped by it.
 class WeightDriveAction : public btActionInterface {
  public:
   /// The slider's axis must point aft (its linear position is L). `vehicle` is the body whose
-  /// origin z is controlled.
+  /// origin z is controlled. `world_buffer` is the world's ImpulseBuffer, whose host frame the
+  /// drive reads the bodies in. Throws std::invalid_argument if fixed_step_s <= 0 or
+  /// settings.period_s is not a whole multiple of it (within 1e-9 relative).
   WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle, btRigidBody* weight,
                     const Eigen::Vector2d& neutral_B, const WeightDriveSettings& settings,
-                    const SimClock* clock, double dt_s, const HostFrame& frame = HostFrame::ZUp());
+                    const SimClock* clock, double fixed_step_s, const ImpulseBuffer& world_buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
+
+  /// True once Bullet stepped by another length than the fixed step the drive was built for;
+  /// the drive then holds its last command. The message says both lengths.
+  bool failed() const { return failed_; }
+  const std::string& failure() const { return failure_; }
 
   /// Position L of the weight along −x_B from its neutral point [m], from the body poses.
   double WeightPosition() const;
@@ -56,10 +71,13 @@ class WeightDriveAction : public btActionInterface {
   Eigen::Vector2d neutral_B_;
   WeightDriveSettings settings_;
   const SimClock* clock_;
-  HostFrame frame_;
+  const ImpulseBuffer* buffer_;
   DepthPid pid_;
+  double fixed_step_s_ = 0.0;
   long steps_per_control_ = 1;
   double control_period_s_ = 0.0;
+  bool failed_ = false;
+  std::string failure_;
   long step_ = 0;
   bool active_ = false;
   double command_ = 0.0;

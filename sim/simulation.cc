@@ -103,7 +103,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   // Shifting weight on a slider whose axis points aft (its linear position is L).
   const double wr = 0.1;  // radius of gyration of the weight block itself [m]
   m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
-                            BodyPointInWorld(*m.vehicle, sm.weight_neutral_B), vd.initial_pitch_rad,
+                            BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B), vd.initial_pitch_rad,
                             btVector3(1, 0, 1));
   m.weight->setLinearVelocity(btVector3(U, 0, 0));
   const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
@@ -148,7 +148,8 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     cable_action = m.cable.get();
   }
   m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
-                                                sm.weight_neutral_B, sm.drive, &m.clock, dt);
+                                                sm.weight_neutral_B, sm.drive, &m.clock, dt,
+                                                m.impulses);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
            m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action,
@@ -156,11 +157,10 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     m.world.addAction(a);
   }
   // Forces at t = 0 act over the first step, as every later step's do over the next.
-  for (btActionInterface* a : std::initializer_list<btActionInterface*>{
-           m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
-           m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action, &m.impulses}) {
-    a->updateAction(&m.world, dt);
-  }
+  PrimeForces(&m.world,
+              {m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
+               m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action},
+              &m.impulses, dt);
 }
 
 Simulation::~Simulation() = default;
@@ -229,7 +229,7 @@ Sample Simulation::CurrentSample() const {
   s.ship_heave_m = ship.position_W.y() - m.model->ship_equilibrium_z_m;
   s.ship_pitch_deg = ship.pitch_rad * kRadToDeg;
   s.wave_at_ship_m = m.model->sea.Elevation(ship.position_W.x(), s.t_s);
-  const btVector3 p_s = BodyPointInWorld(*m.ship, scene.ship.towpoint_B);
+  const btVector3 p_s = BodyPointInTowsim(*m.ship, scene.ship.towpoint_B);
   s.towpoint_z_m = p_s.z();
   s.vehicle_x_m = veh.position_W.x() - p_s.x();
   s.vehicle_z_m = veh.position_W.y();
@@ -251,6 +251,12 @@ Sample Simulation::CurrentSample() const {
 }
 
 double Simulation::time_s() const { return impl_->clock.t_s; }
+
+std::span<const Eigen::Vector2d> Simulation::LumpedCableNodes_W() const {
+  if (!impl_->lumped) return {};
+  return impl_->lumped->state().position_W;
+}
+
 const SystemModel& Simulation::model() const { return *impl_->model; }
 
 }  // namespace towsim

@@ -25,6 +25,7 @@ add_executable(towsim_engine_tests
   engine/pid_test.cc
   engine/bullet_test.cc
   engine/host_frame_test.cc
+  engine/game_host_test.cc
   engine/planar_solver_test.cc
   engine/lumped_cable_action_test.cc
   scene/scene_io_test.cc
