@@ -1,4 +1,4 @@
-// `towsim tune`: finds PID gains for a scene's schedule (engine/tuning.h) and reports them
+// `towsim tune`: finds PID gains for a scene's schedule (study/tuning.h) and reports them
 // against the paper's.
 #pragma once
 

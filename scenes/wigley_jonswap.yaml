@@ -1,4 +1,4 @@
-# The reference towed system behind a Wigley-hull ship in a JONSWAP sea (issue 4): a hull
+# The reference towed system behind a Wigley-hull ship in a JONSWAP sea: a hull
 # from a mesh file and an irregular, seeded sea. Every key not given here has the reference
 # scene's value (scenes/paper_head_waves.yaml, which lists and explains them all).
 #

@@ -1,4 +1,4 @@
-// Response amplitude operators from time-domain runs (issue 4): the scene is run in regular
+// Response amplitude operators from time-domain runs: the scene is run in regular
 // waves of each period at its own speed and heading, and the steady-state heave and pitch
 // amplitudes of a body are measured. For a box hull the linear closed form is given beside it.
 #pragma once

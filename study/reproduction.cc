@@ -11,7 +11,7 @@
 namespace towsim::study {
 namespace {
 
-// The paper's windows (issue 3): free towing 50–100 s, then the last 50 s of each 100 s stage,
+// The paper's windows: free towing 50–100 s, then the last 50 s of each 100 s stage,
 // with the stage targets of Section 5.
 struct PaperWindow {
   const char* name;

@@ -1,4 +1,4 @@
-// The reference paper's Section 5 as checkable items (issue 3): each item's criterion, the
+// The reference paper's Section 5 as checkable items: each item's criterion, the
 // paper's value and the value measured on a run, over the paper's windows. Used by
 // `towsim report`, the `reproduction` ctest and docs/reproduction.md.
 #pragma once

@@ -1,6 +1,6 @@
-// Automatic tuning of the depth PID (issue 10): a derivative-free optimiser (NLopt) over Kp, Ki,
+// Automatic tuning of the depth PID: a derivative-free optimiser (NLopt) over Kp, Ki,
 // Kd, each run a full in-memory simulation of the scene's schedule. The objective is the one
-// cases.csv reports (engine/metrics.h).
+// cases.csv reports (study/metrics.h).
 #pragma once
 
 #include <functional>

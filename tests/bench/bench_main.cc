@@ -1,4 +1,4 @@
-// Simulation benchmarks (Google Benchmark; built by default, not run by ctest). Issue 9 and
+// Simulation benchmarks (Google Benchmark; built by default, not run by ctest). See
 // docs/performance.md: the reference scenario as a whole, one world step, and the kernels it
 // spends its time in, with sweeps showing that the cost grows linearly in strips and bodies.
 //   ./build/tests/bench/towsim_bench --benchmark_filter='^BM_(?!Render)'
@@ -318,7 +318,7 @@ void BM_ReferenceScenarioStepsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceScenarioStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-// Irregular seas (issue 4): the ship's strips in a JONSWAP sea of N components, and the whole
+// Irregular seas: the ship's strips in a JONSWAP sea of N components, and the whole
 // scenario in the default 64-component sea (the memory term radiates there) and with the
 // memory term alone in the regular wave.
 void BM_ShipStripForcesJonswapVsComponents(benchmark::State& state) {

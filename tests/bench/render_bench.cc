@@ -1,6 +1,6 @@
 // Rendering benchmarks: 1280×720 frames of the reference scene through OSMesa (the scene
 // built, tessellated, drawn and read back; PNG compression excluded and measured apart).
-// Target (issue 6): >= 30 frames per second on the 2-core reference machine.
+// Target: >= 30 frames per second on the 2-core reference machine.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Seakeeping verification (issue 4): a free box barge integrated through Bullet by the engine
+// Seakeeping verification: a free box barge integrated through Bullet by the engine
 // adapters, against closed forms and independently computed answers — the heave natural
 // period, the heave decay's damping, the floating equilibrium from any start, and the long-wave
 // heave and pitch limits.
@@ -47,7 +47,7 @@ hydro::PlanarState Level(double z) {
   return s;
 }
 
-// One hull alone in its own Bullet world, as towsim sets it up (engine/bullet_adapters.h): held
+// One hull alone in its own Bullet world, as towsim sets it up (engine/adapters.h): held
 // in the x–z plane, heave always free, pitch free if asked, surge locked; Bullet's mass and
 // inertia hold the added mass SplitAddedMass puts there — A33 and A55 taken once, at the pose
 // `added_mass_at` — and GravityAction weighs only the dry mass. Adapters in the documented
@@ -390,7 +390,7 @@ Response LongWaveResponse(double period_s, double amplitude_m) {
 
 TEST(SeakeepingVerification, LongWavesAreFollowedInHeaveAtZeroSpeed) {
   // A 30 s wave (λ = 1405 m = 140 L), 10 cm amplitude, zero speed. Expected: the linear heave
-  // of a box in relative-motion strip theory (engine/rao.h, BoxRao), written out here:
+  // of a box in relative-motion strip theory (study/rao.h, BoxRao), written out here:
   // |F3 / (C33 − (m + A33) ω² + i ω B33)|, F3 = (ρ g B + i ω b33) L ζa e^{−kT} sin σ/σ,
   // σ = kL/2, with b33 at the wave's ω as the model takes it. In this limit it is ζa times the
   // dynamic amplification 1/(1 − (ω/ω_n)²) = 1.0135 and the Smith factor e^{−kT} = 0.9955.
@@ -413,7 +413,7 @@ TEST(SeakeepingVerification, LongWavesAreFollowedInHeaveAtZeroSpeed) {
 
 TEST(SeakeepingVerification, LongWavesAreFollowedInPitchAtZeroSpeed) {
   // The run of the heave test above (30 s, 10 cm, zero speed, heave and pitch free, surge held),
-  // its pitch. Expected: the box's linear pitch in the same strip theory (engine/rao.h, BoxRao),
+  // its pitch. Expected: the box's linear pitch in the same strip theory (study/rao.h, BoxRao),
   // written out here, per unit wave slope k ζa: |F5 / (C55 − (I55 + A55) ω² + i ω B55)| / k with
   //   F5 = (ρ g B + i ω b33) 2 e^{−kT} (sin σ − σ cos σ)/k²   (vertical pressure and damping)
   //        + ρ g B k L (sin σ/σ) ∫_{−T}^0 (z − z_G) e^{kz} dz  (horizontal Froude–Krylov),

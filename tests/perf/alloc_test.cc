@@ -1,4 +1,4 @@
-// No heap allocation in the step loop (issue 9): this executable replaces the global operator
+// No heap allocation in the step loop: this executable replaces the global operator
 // new/delete and Bullet's allocation hooks with counting versions, builds the reference world,
 // and counts what Simulation::Step() and CurrentSample() allocate once it is warm. Its own
 // executable, so that the replacement touches no other test.
@@ -142,7 +142,7 @@ TEST(NoAllocation, StepAndCurrentSampleWithTheLumpedCable) {
   ExpectNoAllocationWhileStepping(scene, 150.0);
 }
 
-// Irregular seas (issue 4): the JONSWAP sea's summed field and the ship's radiation memory
+// Irregular seas: the JONSWAP sea's summed field and the ship's radiation memory
 // (its ring buffer and kernels are allocated when the world is built) allocate nothing either,
 // over 120 s through the start of control at 100 s.
 TEST(NoAllocation, StepAndCurrentSampleInAJonswapSea) {
