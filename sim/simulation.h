@@ -4,7 +4,9 @@
 // model is shared and const. Bullet stays behind a pimpl so this header is cheap to include.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "towsim/scene/scene.h"
@@ -53,6 +55,11 @@ class Simulation {
   /// Current outputs.
   Sample CurrentSample() const;
   double time_s() const;
+  /// The lumped cable's current nodes (cable.model: lumped), world x–z, node 0 at the vehicle's
+  /// attachment P_t to node N = cable.segments at the towing point P_s (both ends exactly the
+  /// attachment points of CurrentSample's instant); empty with the catenary, which has no
+  /// nodes. Valid until the next Step.
+  std::span<const Eigen::Vector2d> LumpedCableNodes_W() const;
   const SystemModel& model() const;
   const SceneDef& scene() const { return model().scene; }
 
