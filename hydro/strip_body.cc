@@ -4,24 +4,139 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "towsim/hydro/require.h"
 
 namespace towsim::hydro {
 namespace {
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-
 bool Finite(double v) { return std::isfinite(v); }
 
-// Diffraction inertia of a section in relative-motion form: its added mass a [kg/m] times the
-// rate at which the water's normal velocity changes along the strip's path [m/s²] (N/m).
+bool SameSection(const Section& a, const Section& b) {
+  return a.shape == b.shape && a.beam_m == b.beam_m && a.height_m == b.height_m &&
+         a.breadth_m == b.breadth_m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where things are. Monogram names: Bo is the body origin, S a strip's section centre, C the
+// immersed centroid of its section, H the hull centre, A a lifting surface's aerodynamic centre;
+// p_BoS_W is the position of S from Bo and v_WS the velocity of S, both in world components;
+// Bx_W and Bz_W are the body's axes x_B and z_B in the world.
+
+// The body's axes for pitch θ, with cos θ and sin θ taken once. ToWorld is BodyToWorld
+// (hydro/frames.h): the same expression, the same bits.
+struct BodyAxes {
+  explicit BodyAxes(double pitch_rad) : cos_th(std::cos(pitch_rad)), sin_th(std::sin(pitch_rad)) {}
+  // A body-frame offset (x_B, z_B) [m] in world x–z components [m].
+  Eigen::Vector2d ToWorld(double x_B, double z_B) const {
+    return {cos_th * x_B - sin_th * z_B, sin_th * x_B + cos_th * z_B};
+  }
+  const double cos_th, sin_th;
+  const Eigen::Vector2d Bz_W = ToWorld(0.0, 1.0);  // z_B, the strips' normal
+  const Eigen::Vector2d Bx_W = ToWorld(1.0, 0.0);  // x_B, the hull's axis
+};
+
+// A strip S in the incident wave: where it is, how deep its section sits below the local
+// incident surface η (sections treated as vertical), and the wave at its immersed centroid C.
+// The wave's phase on S's world vertical is computed once (the column) for all its queries.
+template <class Wave>
+struct StripInWave {
+  Eigen::Vector2d p_BoS_W = Eigen::Vector2d::Zero();  // S from the body origin [m, world]
+  Eigen::Vector2d p_WS = Eigen::Vector2d::Zero();     // S in the world [m]
+  typename Wave::Column column;                       // the wave on S's world vertical
+  ImmersedSection immersed;                           // area 0: the strip is dry
+  // Only when wet: C from the body origin, as C sits in the tilted section [m, world], and the
+  // wave at C's height on S's vertical.
+  Eigen::Vector2d p_BoC_W = Eigen::Vector2d::Zero();
+  typename Wave::Point at_C;
+};
+
+template <class Wave>
+StripInWave<Wave> LocateStrip(const Strip& s, const Eigen::Vector2d& p_WBo, const BodyAxes& axes,
+                              const Wave& wave, double t) {
+  StripInWave<Wave> S;
+  S.p_BoS_W = axes.ToWorld(s.x_B, s.center_z_B);
+  S.p_WS = p_WBo + S.p_BoS_W;
+  S.column = wave.ColumnAt(S.p_WS.x(), t);
+  S.immersed = Immerse(s.section, S.column.eta_m - S.p_WS.y());
+  if (S.immersed.area_m2 <= 0.0) return S;
+  // The pressures are taken on the strip's world vertical (at C's height z_WC), but the force
+  // acts at C as it sits in the tilted section (p_BoC_W): that arm puts the centre of buoyancy
+  // at its height KB, so pitch restores with ρ g V GM_L (GM_L = KB + BM_L − KG). On the vertical
+  // through S the restoring would use the section centre's height instead (6 % too stiff for a
+  // 10 × 4 × 2 m barge; tests/engine/seakeeping_verification_test.cc).
+  const double z_WC = S.p_WS.y() + S.immersed.centroid_zeta_m;
+  S.p_BoC_W = axes.ToWorld(s.x_B, s.center_z_B + S.immersed.centroid_zeta_m);
+  S.at_C = wave.PointAt(S.column, z_WC);
+  return S;
+}
+
+// The model of a wet strip's section: fully submerged (double-body added mass, no radiation),
+// surface-piercing with the 2-D radiation solver's coefficients (WithSectionRadiation), or
+// surface-piercing with the approximate sections of hydro/sections.h (Lewis a∞, Tasai b33).
+enum class SectionModel { kSubmerged, kSolved, kApproximate };
+
+// The model of a wet strip's section as immersed now; `solved`: the strip has the solver's
+// coefficients (it pierces the calm surface at rest).
+SectionModel ModelOf(const ImmersedSection& im, bool solved) {
+  if (im.fully_submerged) return SectionModel::kSubmerged;
+  return solved ? SectionModel::kSolved : SectionModel::kApproximate;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The hydrodynamic terms, one function each, in the order ForcesIn adds them. Strip terms along
+// the strip's normal z_B are per length [N/m]; ForcesIn multiplies their sum by the strip length.
+
+// Hydrostatic + Froude–Krylov force on strip S [N, world x–z]: −∫∫∇p dA over the immersed area
+// below the incident surface, times the strip length, with the total (hydrostatic + incident
+// wave) pressure p. The vertical part is exact for rectangles, B (p_bottom − p_top); otherwise,
+// and for the horizontal part, the pressure gradient at C times the area (exact for
+// hydrostatics, O((k d)³) for the wave part). Acts at C (StripInWave::p_BoC_W).
+template <class Wave>
+Eigen::Vector2d HydrostaticAndFroudeKrylovForce(const Wave& wave, const Strip& s,
+                                                const StripInWave<Wave>& S) {
+  const ImmersedSection& im = S.immersed;
+  const Vec2 grad_pressure_W = wave.PressureGradient(S.at_C);  // [Pa/m]
+  Eigen::Vector2d F_W(-grad_pressure_W.x() * im.area_m2, -grad_pressure_W.y() * im.area_m2);
+  if (s.section.shape == SectionShape::kRectangle) {
+    const double pressure_bottom_Pa =
+        wave.TotalPressure(wave.PointAt(S.column, S.p_WS.y() + im.bottom_zeta_m));
+    const double pressure_top_Pa =
+        im.fully_submerged ? wave.TotalPressure(wave.PointAt(S.column, S.p_WS.y() + im.top_zeta_m))
+                           : 0.0;
+    F_W.y() = s.section.beam_m * (pressure_bottom_Pa - pressure_top_Pa);
+  }
+  F_W *= s.length_m;
+  return F_W;
+}
+
+// Cross-flow drag per length [N/m along z_B]: −½ ρ C_D b |w_rel| w_rel, w_rel the strip's
+// velocity relative to the water along z_B [m/s] and b the wetted breadth (the beam once the
+// water is at or above the section's centre, the breadth at the waterline below it).
+double CrossFlowDragForce(double rho, double drag_coefficient, const Section& section,
+                          const ImmersedSection& im, double w_rel) {
+  const double breadth = im.top_zeta_m >= 0.0 ? section.beam_m : BreadthAt(section, im.top_zeta_m);
+  return -(0.5 * rho * drag_coefficient * breadth * std::abs(w_rel) * w_rel);
+}
+
+// Diffraction inertia of a section in relative-motion form [N/m along z_B]: its added mass a
+// [kg/m] times the rate at which the water's normal velocity changes along the strip's path
+// [m/s²] (WaterRateAlongPath · z_B).
 double DiffractionInertia(double added_mass_per_length, double water_normal_rate) {
   return added_mass_per_length * water_normal_rate;
 }
 
-// Forward-speed terms of a section moving forward at u through the water (STF's main terms):
-// the force per length U a33 q along z_B, and the nose-up moment per length −U a33 w_r.
+// The water's velocity as it changes along the path of a point moving at world x velocity v_x
+// [m/s², world x–z]: ∂u/∂t + v_x ∂u/∂x (linear: the vertical convection is of second order).
+template <class Wave>
+Vec2 WaterRateAlongPath(const Wave& wave, const typename Wave::Point& at, double v_x) {
+  return wave.Acceleration(at) + v_x * wave.VelocityGradientX(at);
+}
+
+// Forward-speed terms of a section moving forward at u [m/s] along x_B through the water (STF's
+// main terms): the force per length U a33 q along z_B [N/m], q the nose-up pitch rate [rad/s],
+// and the nose-up moment per length −U a33 w_r [N m/m].
 double ForwardSpeedForce(double added_mass_per_length, double u, double pitch_rate) {
   return u * added_mass_per_length * pitch_rate;
 }
@@ -29,16 +144,83 @@ double ForwardSpeedMoment(double added_mass_per_length, double u, double w_rel) 
   return -u * added_mass_per_length * w_rel;
 }
 
-// The water's velocity as it changes along the path of a point moving at world x velocity v_x:
-// ∂u/∂t + v_x ∂u/∂x (linear: the vertical convection is of second order).
-template <class Wave>
-Vec2 WaterRateAlongPath(const Wave& w, const typename Wave::Point& at, double v_x) {
-  return w.Acceleration(at) + v_x * w.VelocityGradientX(at);
+// Radiation damping with a constant coefficient [N/m along z_B]: −b33 w_rel, b33 [N s/m²] the
+// section's heave damping at the radiation frequency (the 2-D solver's, or
+// ApproximateHeaveDamping's) and w_rel the strip's velocity relative to the water along z_B.
+double RadiationDampingForce(double b33, double w_rel) { return -b33 * w_rel; }
+
+// The approximate sections' heave damping b33 [N s/m²] at the strip's present waterline beam and
+// draft (Tasai's low-frequency value, HeaveRadiationDampingPerLength); the hull's widest
+// waterline, shared by every surface-piercing strip of a box, is precomputed in `at_beam`.
+double ApproximateHeaveDamping(const HeaveRadiationDamping& at_beam, const ImmersedSection& im,
+                               double omega, double rho, double g) {
+  return im.waterline_beam_m == at_beam.waterline_beam_m()
+             ? at_beam.PerLength(im.draft_m)
+             : HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m, omega, rho, g);
 }
 
-bool SameSection(const Section& a, const Section& b) {
-  return a.shape == b.shape && a.beam_m == b.beam_m && a.height_m == b.height_m &&
-         a.breadth_m == b.breadth_m;
+// Radiation by the memory model (StripRadiationIO) [N/m along z_B]: −μ_i, the caller's
+// convolution of the strip's relative-velocity history.
+double RadiationMemoryForce(double force_per_length) { return -force_per_length; }
+
+// Axial resistance on the immersed fraction of the hull [N, world x–z, along x_B], and its
+// nose-up moment about the body origin [N m]: −½ ρ C_D A (V_wet/V) |u_rel| u_rel x_B at the hull
+// centre H, u_rel = H's velocity relative to the water along x_B [m/s].
+template <class Wave>
+PlanarWrench AxialResistance(const StripBodyDef& def, double reference_area_m2,
+                             double immersed_fraction, const PlanarState& st, const BodyAxes& axes,
+                             const Wave& wave, double t) {
+  const double rho = wave.density_kgpm3();
+  const Eigen::Vector2d p_BoH_W = axes.ToWorld(def.hull_center_B.x(), def.hull_center_B.y());
+  const Eigen::Vector2d p_WH = st.position_W + p_BoH_W;
+  const Eigen::Vector2d v_WH = PointVelocity(st.velocity_W, st.pitch_rate_radps, p_BoH_W);
+  const double u_rel = (v_WH - wave.Velocity(p_WH.x(), p_WH.y(), t)).dot(axes.Bx_W);
+  PlanarWrench out;
+  out.force_W = -0.5 * rho * def.axial_drag_coefficient * reference_area_m2 * immersed_fraction *
+                std::abs(u_rel) * u_rel * axes.Bx_W;
+  out.moment_Nm = NoseUpMoment(p_BoH_W, out.force_W);
+  return out;
+}
+
+// Lift and drag of one lifting surface (ComputeLiftingSurfaceForce, hydro/lifting_surface.h)
+// whose aerodynamic centre A is under water [N, world x–z], with its lift [N] and its nose-up
+// moment about the body origin [N m]; `wet` false (and nothing else set) when A is dry.
+struct SurfaceLoad {
+  bool wet = false;
+  PlanarWrench wrench;
+  double lift_N = 0.0;
+};
+template <class Wave>
+SurfaceLoad LiftingSurfaceLoad(const LiftingSurfaceDef& ls, const PlanarState& st,
+                               const BodyAxes& axes, const Wave& wave, double t) {
+  SurfaceLoad out;
+  const Eigen::Vector2d p_BoA_W = axes.ToWorld(ls.center_B.x(), ls.center_B.y());
+  const Eigen::Vector2d p_WA = st.position_W + p_BoA_W;
+  const typename Wave::Point at_A = wave.PointAt(wave.ColumnAt(p_WA.x(), t), p_WA.y());
+  if (!at_A.wet) return out;
+  const Eigen::Vector2d v_WA = PointVelocity(st.velocity_W, st.pitch_rate_radps, p_BoA_W);
+  const LiftingSurfaceForce lf =
+      ComputeLiftingSurfaceForce(ls, st.pitch_rad, v_WA, wave.Velocity(at_A), wave.density_kgpm3());
+  out.wet = true;
+  out.wrench.force_W = lf.force_W;
+  out.wrench.moment_Nm = NoseUpMoment(p_BoA_W, lf.force_W);
+  out.lift_N = lf.lift_N;
+  return out;
+}
+
+// The radiation exchange of the memory model: checks one entry per strip (without building the
+// message unless it fails: Forces must not allocate) and clears the relative velocities (0 for
+// strips that stay dry or fully submerged). True when the caller supplies the memory force.
+bool ResetRadiationExchange(StripRadiationIO* radiation, size_t strips) {
+  if (!radiation) return false;
+  const bool memory = !radiation->force_per_length.empty();
+  if (radiation->relative_velocity.size() != strips ||
+      (memory && radiation->force_per_length.size() != strips)) {
+    throw std::invalid_argument("StripRadiationIO: one entry per strip (" + std::to_string(strips) +
+                                ")");
+  }
+  for (double& v : radiation->relative_velocity) v = 0.0;
+  return memory;
 }
 
 }  // namespace
@@ -140,158 +322,95 @@ StripBody StripBody::Create(const StripBodyDef& def) {
   return b;
 }
 
+// The kernel as an outline, one call per term above: per wet strip the pressure force at its
+// immersed centroid and the terms along its normal summed per length, then the hull's axial
+// resistance and the lifting surfaces. Each accumulator adds in the same order as ever (results
+// pinned bit for bit by Run.SameSceneSameBytes).
 template <class Wave>
-StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& w, double t,
+StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& wave, double t,
                                 StripRadiationIO* radiation) const {
-  StripForces out;
-  const double rho = w.density_kgpm3();
-  const double g = w.gravity_mps2();
-  const double th = st.pitch_rad;
-  // BodyToWorld with the pitch's cosine and sine taken once (same expression, same bits).
-  const double cos_th = std::cos(th), sin_th = std::sin(th);
-  const auto to_world = [cos_th, sin_th](double x_B, double z_B) -> Eigen::Vector2d {
-    return {cos_th * x_B - sin_th * z_B, sin_th * x_B + cos_th * z_B};
-  };
-  const Eigen::Vector2d n_W = to_world(0.0, 1.0);  // z_B in the world
-  const Eigen::Vector2d x_W = to_world(1.0, 0.0);  // x_B in the world
-  // Radiation damping of the hull's widest waterline (every surface-piercing strip of a box).
+  const double rho = wave.density_kgpm3();
+  const double g = wave.gravity_mps2();
+  const double q = st.pitch_rate_radps;
+  const BodyAxes axes(st.pitch_rad);
+  // Constant-b33 radiation damping, and the approximate sections' b33 of the hull's widest
+  // waterline; the memory model's exchange, checked and cleared.
   const bool radiating = def_.radiation_damping && def_.radiation_frequency_radps > 0.0;
   const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
                                           def_.radiation_frequency_radps, rho, g);
+  const bool memory = ResetRadiationExchange(radiation, strips_.size());
+
+  StripForces out;
   double volume = 0.0;
-  const bool memory = radiation && !radiation->force_per_length.empty();
-  if (radiation) {
-    // Checked without building the message unless it fails: Forces must not allocate.
-    if (radiation->relative_velocity.size() != strips_.size() ||
-        (memory && radiation->force_per_length.size() != strips_.size())) {
-      throw std::invalid_argument("StripRadiationIO: one entry per strip (" +
-                                  std::to_string(strips_.size()) + ")");
-    }
-    for (double& v : radiation->relative_velocity) v = 0.0;
-  }
   for (size_t i = 0; i < strips_.size(); ++i) {
     const Strip& s = strips_[i];
-    // Where the strip is and how deep its section sits below the local incident surface. The
-    // wave's phase on the strip's vertical is computed once for all its queries.
-    const Eigen::Vector2d r_W = to_world(s.x_B, s.center_z_B);
-    const Eigen::Vector2d p = st.position_W + r_W;
-    const typename Wave::Column column = w.ColumnAt(p.x(), t);
-    const ImmersedSection im = Immerse(s.section, column.eta_m - p.y());
-    if (im.area_m2 <= 0.0) continue;
-    volume += im.area_m2 * s.length_m;
-    // The pressures are taken on the strip's world vertical (c), but the force acts at the
-    // immersed centroid as it sits in the tilted section (r_c): that arm puts the centre of
-    // buoyancy at its height KB, so pitch restores with ρ g V GM_L (GM_L = KB + BM_L − KG).
-    // On the vertical through p the restoring would use the section centre's height instead
-    // (6 % too stiff for a 10 × 4 × 2 m barge; tests/engine/seakeeping_verification_test.cc).
-    const Eigen::Vector2d c(p.x(), p.y() + im.centroid_zeta_m);  // immersed centroid, world
-    const Eigen::Vector2d r_c = to_world(s.x_B, s.center_z_B + im.centroid_zeta_m);
-    const typename Wave::Point at_c = w.PointAt(column, c.y());
+    const StripInWave<Wave> S = LocateStrip(s, st.position_W, axes, wave, t);
+    if (S.immersed.area_m2 <= 0.0) continue;  // dry
+    volume += S.immersed.area_m2 * s.length_m;
+    const SectionModel model =
+        ModelOf(S.immersed, !strip_pierces_.empty() && strip_pierces_[i] != 0);
 
-    // Hydrostatic + Froude–Krylov: −∫∫∇p dA over the immersed area. Vertical part exact for
-    // rectangles (B·(p_bottom − p_top)); otherwise, and for the horizontal part, the gradient at
-    // the centroid times the area (exact for hydrostatics, O((k d)³) for the wave part).
-    const Vec2 grad = w.PressureGradient(at_c);
-    Eigen::Vector2d f_p(-grad.x() * im.area_m2, -grad.y() * im.area_m2);
-    if (s.section.shape == SectionShape::kRectangle) {
-      const double p_bot = w.TotalPressure(w.PointAt(column, p.y() + im.bottom_zeta_m));
-      const double p_top =
-          im.fully_submerged ? w.TotalPressure(w.PointAt(column, p.y() + im.top_zeta_m)) : 0.0;
-      f_p.y() = s.section.beam_m * (p_bot - p_top);
+    const Eigen::Vector2d F_p_W = HydrostaticAndFroudeKrylovForce(wave, s, S);
+    out.pressure_force_W += F_p_W;
+    out.total.moment_Nm += NoseUpMoment(S.p_BoC_W, F_p_W);
+
+    // The rest acts along z_B at S, per length, on S's velocity relative to the water at C.
+    const Eigen::Vector2d v_WS = PointVelocity(st.velocity_W, q, S.p_BoS_W);
+    const double w_rel = (v_WS - wave.Velocity(S.at_C)).dot(axes.Bz_W);
+    double f_n = 0.0;  // [N/m]
+    f_n += CrossFlowDragForce(rho, def_.crossflow_drag_coefficient, s.section, S.immersed, w_rel);
+    if (def_.diffraction_inertia && model != SectionModel::kApproximate) {
+      const double a33 = model == SectionModel::kSubmerged
+                             ? rho * s.submerged_added_mass_per_density_m2
+                             : strip_radiation_[i].a33;
+      f_n += DiffractionInertia(a33, WaterRateAlongPath(wave, S.at_C, v_WS.x()).dot(axes.Bz_W));
     }
-    f_p *= s.length_m;
-    out.pressure_force_W += f_p;
-    out.total.moment_Nm += NoseUpMoment(r_c, f_p);
-
-    // Velocity of the strip relative to the water, normal component in the body frame.
-    const Eigen::Vector2d v_p = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
-    const Vec2 u_f = w.Velocity(at_c);
-    const double w_rel = (v_p - u_f).dot(n_W);
-    double f_n = 0.0;
-    // Cross-flow drag on the wetted breadth.
-    const double breadth =
-        im.top_zeta_m >= 0.0 ? s.section.beam_m : BreadthAt(s.section, im.top_zeta_m);
-    f_n -= 0.5 * rho * def_.crossflow_drag_coefficient * breadth * std::abs(w_rel) * w_rel;
-    if (im.fully_submerged) {
-      // Diffraction inertia: the sectional added mass times the rate at which the water's
-      // normal velocity changes along the strip's path.
-      if (def_.diffraction_inertia) {
-        const double a33 = rho * s.submerged_added_mass_per_density_m2;
-        f_n += DiffractionInertia(a33, WaterRateAlongPath(w, at_c, v_p.x()).dot(n_W));
-      }
-    } else if (!strip_pierces_.empty() && strip_pierces_[i]) {
-      // The 2-D solver's section: diffraction inertia a33 Dw_f/Dt, then the radiation damping
-      // on the relative velocity (or the memory model's force, which convolves it).
-      const SectionRadiation& section = strip_radiation_[i];
-      if (def_.diffraction_inertia) {
-        f_n += DiffractionInertia(section.a33, WaterRateAlongPath(w, at_c, v_p.x()).dot(n_W));
-      }
-      if (def_.forward_speed_terms) {
-        const double u = v_p.dot(x_W);
-        f_n += ForwardSpeedForce(section.a33, u, st.pitch_rate_radps);
-        out.total.moment_Nm += ForwardSpeedMoment(section.a33, u, w_rel) * s.length_m;
-      }
+    if (def_.forward_speed_terms && model == SectionModel::kSolved) {
+      const double u = v_WS.dot(axes.Bx_W);  // S's forward speed along x_B
+      f_n += ForwardSpeedForce(strip_radiation_[i].a33, u, q);
+      out.total.moment_Nm += ForwardSpeedMoment(strip_radiation_[i].a33, u, w_rel) * s.length_m;
+    }
+    if (model != SectionModel::kSubmerged) {
       if (radiation) {
-        radiation->relative_velocity[i] = w_rel;
-        if (memory) f_n -= radiation->force_per_length[i];
+        radiation->relative_velocity[i] = w_rel;  // this step's, for the memory's history
+        if (memory) f_n += RadiationMemoryForce(radiation->force_per_length[i]);
       } else if (radiating) {
-        f_n -= section.b33 * w_rel;
+        const double b33 = model == SectionModel::kSolved
+                               ? strip_radiation_[i].b33
+                               : ApproximateHeaveDamping(b33_at_beam, S.immersed,
+                                                         def_.radiation_frequency_radps, rho, g);
+        f_n += RadiationDampingForce(b33, w_rel);
       }
-    } else if (radiation) {
-      // The memory model's force, and this step's velocity for its history.
-      radiation->relative_velocity[i] = w_rel;
-      if (memory) f_n -= radiation->force_per_length[i];
-    } else if (radiating) {
-      // Radiation damping on the velocity relative to the incident flow.
-      const double b33 =
-          im.waterline_beam_m == b33_at_beam.waterline_beam_m()
-              ? b33_at_beam.PerLength(im.draft_m)
-              : HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m,
-                                               def_.radiation_frequency_radps, rho, g);
-      f_n -= b33 * w_rel;
     }
-    const Eigen::Vector2d f_d = f_n * s.length_m * n_W;
-    out.dynamic_force_W += f_d;
-    out.total.moment_Nm += NoseUpMoment(r_W, f_d);
+    const Eigen::Vector2d F_n_W = f_n * s.length_m * axes.Bz_W;
+    out.dynamic_force_W += F_n_W;
+    out.total.moment_Nm += NoseUpMoment(S.p_BoS_W, F_n_W);
   }
   out.immersed_volume_m3 = volume;
 
-  // Axial resistance on the immersed fraction of the hull, at the hull centre.
-  const double hull_volume = Volume();
-  if (def_.axial_drag_coefficient > 0.0 && volume > 0.0 && hull_volume > 0.0) {
-    const Eigen::Vector2d r_W = to_world(def_.hull_center_B.x(), def_.hull_center_B.y());
-    const Eigen::Vector2d c = st.position_W + r_W;
-    const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
-    const double u_rel = (v_c - w.Velocity(c.x(), c.y(), t)).dot(x_W);
-    const double frac = volume / hull_volume;
-    const Eigen::Vector2d f = -0.5 * rho * def_.axial_drag_coefficient * axial_area_m2_ * frac *
-                              std::abs(u_rel) * u_rel * x_W;
-    out.dynamic_force_W += f;
-    out.total.moment_Nm += NoseUpMoment(r_W, f);
+  if (def_.axial_drag_coefficient > 0.0 && volume > 0.0 && Volume() > 0.0) {
+    const PlanarWrench axial =
+        AxialResistance(def_, axial_area_m2_, volume / Volume(), st, axes, wave, t);
+    out.dynamic_force_W += axial.force_W;
+    out.total.moment_Nm += axial.moment_Nm;
   }
-
-  // Lifting surfaces whose aerodynamic centre is under water.
   for (const LiftingSurfaceDef& ls : def_.surfaces) {
-    const Eigen::Vector2d r_W = to_world(ls.center_B.x(), ls.center_B.y());
-    const Eigen::Vector2d c = st.position_W + r_W;
-    const typename Wave::Point at_c = w.PointAt(w.ColumnAt(c.x(), t), c.y());
-    if (!at_c.wet) continue;
-    const Eigen::Vector2d v_c = PointVelocity(st.velocity_W, st.pitch_rate_radps, r_W);
-    const LiftingSurfaceForce lf = ComputeLiftingSurfaceForce(ls, th, v_c, w.Velocity(at_c), rho);
-    out.dynamic_force_W += lf.force_W;
-    out.surfaces_lift_N += lf.lift_N;
-    out.total.moment_Nm += NoseUpMoment(r_W, lf.force_W);
+    const SurfaceLoad surface = LiftingSurfaceLoad(ls, st, axes, wave, t);
+    if (!surface.wet) continue;
+    out.dynamic_force_W += surface.wrench.force_W;
+    out.surfaces_lift_N += surface.lift_N;
+    out.total.moment_Nm += surface.wrench.moment_Nm;
   }
   out.total.force_W = out.pressure_force_W + out.dynamic_force_W;
   return out;
 }
 
-StripForces StripBody::Forces(const PlanarState& st, const RegularWave& w, double t) const {
-  return ForcesIn(st, w, t, nullptr);
+StripForces StripBody::Forces(const PlanarState& st, const RegularWave& wave, double t) const {
+  return ForcesIn(st, wave, t, nullptr);
 }
 
-StripForces StripBody::Forces(const PlanarState& st, const IrregularWave& w, double t) const {
-  return ForcesIn(st, w, t, nullptr);
+StripForces StripBody::Forces(const PlanarState& st, const IrregularWave& wave, double t) const {
+  return ForcesIn(st, wave, t, nullptr);
 }
 
 StripForces StripBody::Forces(const PlanarState& st, const Sea& sea, double t,
@@ -305,18 +424,18 @@ AddedMass StripBody::AddedMassAt(const PlanarState& st, double rho) const {
   const double th = st.pitch_rad;
   for (size_t i = 0; i < strips_.size(); ++i) {
     const Strip& s = strips_[i];
-    const Eigen::Vector2d p = st.position_W + BodyToWorld(th, {s.x_B, s.center_z_B});
+    const Eigen::Vector2d p_WS = st.position_W + BodyToWorld(th, {s.x_B, s.center_z_B});
     const bool solved = !strip_pierces_.empty() && strip_pierces_[i];
     const double m =
-        (solved ? strip_radiation_[i].a33 : HeaveAddedMassPerLength(s.section, -p.y(), rho)) *
+        (solved ? strip_radiation_[i].a33 : HeaveAddedMassPerLength(s.section, -p_WS.y(), rho)) *
         s.length_m;
     a.a33_kg += m;
     a.a35_kgm += m * s.x_B;
     a.a55_kgm2 += m * s.x_B * s.x_B;
   }
   for (const LiftingSurfaceDef& ls : def_.surfaces) {
-    const Eigen::Vector2d p = st.position_W + BodyToWorld(th, ls.center_B);
-    if (p.y() > 0.0) continue;
+    const Eigen::Vector2d p_WA = st.position_W + BodyToWorld(th, ls.center_B);
+    if (p_WA.y() > 0.0) continue;
     const double m = def_.surface_added_mass_factor * PlateAddedMass(ls.area_m2, ls.span_m, rho);
     a.a33_kg += m;
     a.a35_kgm += m * ls.center_B.x();

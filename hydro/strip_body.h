@@ -6,6 +6,17 @@
 // floating pose (WithSectionRadiation); on fully submerged strips the diffraction inertia of the
 // double-body added mass; plus the body's axial resistance and its lifting surfaces. A pure
 // kernel: state in, forces out (frames in hydro/frames.h).
+//
+// The terms, one function each in strip_body.cc, in the order StripBody::ForcesIn adds them: per
+// strip, then for the body. [N, W]: a force in world x–z; [N/m, z_B]: per length along z_B.
+//   HydrostaticAndFroudeKrylovForce: hydrostatic + incident-wave pressure, immersed area [N, W]
+//   CrossFlowDragForce: −½ ρ C_D b |w_rel| w_rel on the wetted breadth b [N/m, z_B]
+//   DiffractionInertia: a33 × the water's normal rate along the path, WaterRateAlongPath [N/m, z_B]
+//   ForwardSpeedForce: STF's U a33 q [N/m, z_B]; ForwardSpeedMoment: −U a33 w_r [N m/m, nose up]
+//   RadiationMemoryForce: −μ_i, the memory model's radiation force (StripRadiationIO) [N/m, z_B]
+//   RadiationDampingForce: −b33 w_rel, the solver's b33 or ApproximateHeaveDamping's [N/m, z_B]
+//   AxialResistance: −½ ρ C_D A (V_wet/V) |u_rel| u_rel along x_B at the hull centre [N, W]
+//   LiftingSurfaceLoad: lift and drag of each lifting surface under water [N, W]
 #pragma once
 
 #include <Eigen/Core>
@@ -177,7 +188,7 @@ class StripBody {
  private:
   // The kernel, for either wave field type (both instantiated in strip_body.cc).
   template <class Wave>
-  StripForces ForcesIn(const PlanarState& s, const Wave& w, double t_s,
+  StripForces ForcesIn(const PlanarState& s, const Wave& wave, double t_s,
                        StripRadiationIO* radiation) const;
 
   StripBodyDef def_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace towsim::hydro {
 namespace {
@@ -222,6 +223,82 @@ TEST(StripBody, ForwardSpeedTermsAreStfsCouplings) {
   const double dm = a.total.moment_Nm - b.total.moment_Nm;
   const double expected = -U * a33_total * zdot + U * U * a33_total * theta;
   EXPECT_NEAR(dm, expected, 1e-3 * std::abs(expected));
+}
+
+TEST(StripBody, MemoryRadiationReplacesTheConstantDampingAlongTheNormal) {
+  // With the memory model's exchange, a surface-piercing strip gets −μ_i along z_B instead of
+  // −b33 w_rel and reports its normal velocity relative to the water; in calm water, level and
+  // heaving at w, that is w on every strip, and the force and nose-up moment are −Σ μ_i Δx and
+  // −Σ μ_i x_i Δx (C_D = 0 and no wave, so nothing else acts along the normal).
+  double z0 = 0.0;
+  const StripBody b = ShipBoxWithSections(18, 1.5, true, false, &z0);
+  const size_t n = b.strips().size();
+  std::vector<double> mu(n), w_rel(n, -1.0);
+  double force = 0.0, moment = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Strip& s = b.strips()[i];
+    mu[i] = 100.0 + 10.0 * static_cast<double>(i);
+    force -= mu[i] * s.length_m;
+    moment -= mu[i] * s.x_B * s.length_m;
+  }
+  PlanarState s;
+  s.position_W = {0.0, z0};
+  s.velocity_W = {0.0, 0.1};
+  const RegularWave calm = RegularWave::Calm(kRho, kG);
+  const Sea sea(calm);
+  StripRadiationIO history_only{{}, w_rel};
+  const StripForces f0 = b.Forces(s, sea, 0.0, &history_only);
+  EXPECT_NEAR(f0.dynamic_force_W.norm(), 0.0, 1e-9);  // no constant b33 with the exchange
+  for (double v : w_rel) EXPECT_NEAR(v, 0.1, 1e-12);
+  StripRadiationIO with_memory{mu, w_rel};
+  const StripForces f = b.Forces(s, sea, 0.0, &with_memory);
+  EXPECT_NEAR(f.dynamic_force_W.x(), 0.0, 1e-9);
+  EXPECT_NEAR(f.dynamic_force_W.y(), force, 1e-9 * std::abs(force));
+  EXPECT_NEAR(f.total.moment_Nm - f0.total.moment_Nm, moment, 1e-9 * std::abs(force));
+  // Fully submerged strips have no radiation: no memory force, relative velocity 0.
+  s.position_W = {0.0, -20.0};
+  const StripForces deep = b.Forces(s, sea, 0.0, &with_memory);
+  EXPECT_NEAR(deep.dynamic_force_W.norm(), 0.0, 1e-9);
+  for (double v : w_rel) EXPECT_EQ(v, 0.0);
+  // One entry per strip.
+  std::vector<double> short_history(n - 1);
+  StripRadiationIO bad{{}, short_history};
+  EXPECT_THROW(b.Forces(s, sea, 0.0, &bad), std::invalid_argument);
+}
+
+TEST(StripBody, LiftingSurfaceForceActsAtItsCentreOnlyUnderWater) {
+  // A submerged box with one fin: the fin adds ComputeLiftingSurfaceForce at its centre (in calm
+  // water the fin sees the body's velocity), its lift and its nose-up moment about the origin;
+  // a fin above the surface adds nothing.
+  const StripBodyDef bare = Box(4.0, 1.0, 0.5, 10);
+  StripBodyDef finned = bare;
+  LiftingSurfaceDef fin;
+  fin.area_m2 = 0.5;
+  fin.span_m = 1.0;
+  fin.center_B = {-1.5, 0.2};
+  fin.incidence_rad = 0.1;
+  fin.zero_lift_drag = 0.01;
+  finned.surfaces.push_back(fin);
+  PlanarState s;
+  s.position_W = {0.0, -20.0};
+  s.velocity_W = {2.0, 0.1};
+  const RegularWave calm = RegularWave::Calm(kRho, kG);
+  const StripForces without = StripBody::Create(bare).Forces(s, calm, 0.0);
+  const StripForces with = StripBody::Create(finned).Forces(s, calm, 0.0);
+  const LiftingSurfaceForce expected =
+      ComputeLiftingSurfaceForce(fin, 0.0, s.velocity_W, Eigen::Vector2d::Zero(), kRho);
+  ASSERT_GT(std::abs(expected.lift_N), 1.0);
+  EXPECT_NEAR((with.dynamic_force_W - without.dynamic_force_W - expected.force_W).norm(), 0.0,
+              1e-9 * expected.force_W.norm());
+  EXPECT_NEAR(with.surfaces_lift_N, expected.lift_N, 1e-9 * std::abs(expected.lift_N));
+  EXPECT_NEAR(with.total.moment_Nm - without.total.moment_Nm,
+              NoseUpMoment(fin.center_B, expected.force_W), 1e-9 * expected.force_W.norm());
+  // The fin's centre 30 m above the body origin is in the air.
+  finned.surfaces[0].center_B = {-1.5, 30.0};
+  const StripForces dry = StripBody::Create(finned).Forces(s, calm, 0.0);
+  EXPECT_EQ(dry.surfaces_lift_N, 0.0);
+  EXPECT_EQ(dry.dynamic_force_W, without.dynamic_force_W);
+  EXPECT_EQ(dry.total.moment_Nm, without.total.moment_Nm);
 }
 
 TEST(StripBody, PlateAddedMassLimits) {
