@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "towsim/cli/exit_codes.h"
+#include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/sim/timeseries.h"
@@ -28,8 +29,6 @@ namespace towsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The run's scene and time series, with errors that name the file.
 struct RunFolder {
@@ -207,7 +206,7 @@ int ReportCommand(const std::string& run_dir, bool check) {
   try {
     run = ReadRun(run_dir);
     const double enc = EncounterFrequencyOf(run.scene);
-    r = study::EvaluateReproduction(run.ts, enc > 0 ? 2 * kPi / enc : 0.0);
+    r = study::EvaluateReproduction(run.ts, enc > 0 ? 2 * hydro::kPi / enc : 0.0);
   } catch (const std::exception& e) {
     std::cerr << "towsim report: " << e.what() << "\n";
     return kExitBadInput;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "towsim/hydro/require.h"
 
 namespace towsim::hydro {
 namespace {
@@ -456,18 +460,20 @@ const char* ToString(CatenaryStatus s) noexcept {
   return "unknown catenary status";
 }
 
+void CheckCatenaryParams(const CatenaryParams& p) {
+  Require(std::isfinite(p.unstretched_length_m) && p.unstretched_length_m > 0.0,
+          "unstretched_length_m must be finite and > 0", p.unstretched_length_m);
+  Require(std::isfinite(p.axial_stiffness_N) && p.axial_stiffness_N > 0.0,
+          "axial_stiffness_N must be finite and > 0", p.axial_stiffness_N);
+  Require(std::isfinite(p.weight_per_length_N_per_m), "weight_per_length_N_per_m must be finite",
+          p.weight_per_length_N_per_m);
+}
+
 std::string ValidateCatenaryParams(const CatenaryParams& p) {
-  if (!std::isfinite(p.unstretched_length_m) || !(p.unstretched_length_m > 0.0)) {
-    return "unstretched_length_m must be finite and > 0 (got " +
-           std::to_string(p.unstretched_length_m) + ")";
-  }
-  if (!std::isfinite(p.axial_stiffness_N) || !(p.axial_stiffness_N > 0.0)) {
-    return "axial_stiffness_N must be finite and > 0 (got " + std::to_string(p.axial_stiffness_N) +
-           ")";
-  }
-  if (!std::isfinite(p.weight_per_length_N_per_m)) {
-    return "weight_per_length_N_per_m must be finite (got " +
-           std::to_string(p.weight_per_length_N_per_m) + ")";
+  try {
+    CheckCatenaryParams(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
   }
   return std::string();
 }

@@ -55,8 +55,14 @@ struct CatenarySolution {
 /// Returns a human-readable message for a status (static string, never null).
 const char* ToString(CatenaryStatus s) noexcept;
 
-/// Validates params (finite, L > 0, EA > 0; w of either sign). Returns an empty string if ok, else
-/// a message naming the bad field. May allocate; not for the step loop.
+/// Validates params where a cable is defined (finite, L > 0, EA > 0; w of either sign). Throws
+/// std::invalid_argument naming the first bad field and its rule, with the value:
+/// "unstretched_length_m must be finite and > 0 (got -1)". Not for the step loop (SolveCatenary
+/// reports kInvalidInput instead).
+void CheckCatenaryParams(const CatenaryParams& p);
+
+/// Transitional, for the one caller not yet moved to CheckCatenaryParams (`towsim catenary` in
+/// cli/main.cc): CheckCatenaryParams' message, or "" if params are valid. Goes with that caller.
 std::string ValidateCatenaryParams(const CatenaryParams& p);
 
 /// Solves for the equilibrium of the cable whose bottom end is at the origin and top end at

@@ -9,12 +9,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "towsim/hydro/require.h"
+
 namespace towsim::hydro {
 namespace {
-
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 std::string Point(const Eigen::Vector3d& p) {
   char buf[96];

@@ -6,12 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "towsim/hydro/require.h"
+
 namespace towsim::hydro {
 namespace {
-
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 // The discretisation's band, in multiples of ω_p, and the fine grid of the cumulative spectrum.
 constexpr double kBandLow = 0.5, kBandHigh = 6.0;

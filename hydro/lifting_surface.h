@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "towsim/hydro/frames.h"
+
 namespace towsim::hydro {
 
 /// One lifting surface (a wing or a horizontal fin pair), in its body's frame.
@@ -11,10 +13,10 @@ struct LiftingSurfaceDef {
   double area_m2 = 0.0;                                ///< planform area S (> 0)
   double span_m = 0.0;                                 ///< span b (> 0); aspect ratio A = b²/S
   Eigen::Vector2d center_B = Eigen::Vector2d::Zero();  ///< aerodynamic centre (x_B, z_B) [m]
-  double incidence_rad = 0.0;  ///< incidence to x_B, positive leading edge up
-  double section_lift_slope_per_rad = 6.283185307179586;  ///< 2-D slope a0 (thin airfoil: 2π)
-  double zero_lift_drag = 0.0;                            ///< C_D0 on S
-  double oswald_efficiency = 0.9;                         ///< e in C_Di = C_L²/(π e A)
+  double incidence_rad = 0.0;                     ///< incidence to x_B, positive leading edge up
+  double section_lift_slope_per_rad = 2.0 * kPi;  ///< 2-D slope a0 (thin airfoil: 2π)
+  double zero_lift_drag = 0.0;                    ///< C_D0 on S
+  double oswald_efficiency = 0.9;                 ///< e in C_Di = C_L²/(π e A)
   double stall_angle_rad = 0.35;  ///< |α| beyond which C_L stays at its stall value
 };
 

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/require.h"
+
 namespace towsim::hydro {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxSegments = 100000;
 // Segments shorter than this fraction of their unstretched length have no defined direction.
 constexpr double kDegenerateFraction = 1e-12;
@@ -17,8 +19,36 @@ constexpr double kDragSpeedMargin = 2.0;
 
 bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-std::string Bad(const char* field, const char* rule, double value) {
-  return std::string(field) + " must be " + rule + " (got " + std::to_string(value) + ")";
+// Throws std::invalid_argument naming the first bad field and its rule, with the value.
+void CheckParams(const LumpedCableParams& p) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  Require(positive(p.unstretched_length_m), "unstretched_length_m must be finite and > 0",
+          p.unstretched_length_m);
+  Require(p.segments >= 1 && p.segments <= kMaxSegments, "segments must be in [1, 100000]",
+          p.segments);
+  Require(positive(p.axial_stiffness_N), "axial_stiffness_N must be finite and > 0",
+          p.axial_stiffness_N);
+  Require(positive(p.mass_per_length_kgpm), "mass_per_length_kgpm must be finite and > 0",
+          p.mass_per_length_kgpm);
+  Require(std::isfinite(p.weight_per_length_N_per_m), "weight_per_length_N_per_m must be finite",
+          p.weight_per_length_N_per_m);
+  Require(non_negative(p.diameter_m), "diameter_m must be finite and >= 0", p.diameter_m);
+  Require(positive(p.water_density_kgpm3), "water_density_kgpm3 must be finite and > 0",
+          p.water_density_kgpm3);
+  Require(non_negative(p.normal_drag_coefficient),
+          "normal_drag_coefficient must be finite and >= 0", p.normal_drag_coefficient);
+  Require(non_negative(p.tangential_drag_coefficient),
+          "tangential_drag_coefficient must be finite and >= 0", p.tangential_drag_coefficient);
+  Require(non_negative(p.added_mass_coefficient), "added_mass_coefficient must be finite and >= 0",
+          p.added_mass_coefficient);
+  Require(non_negative(p.internal_damping_Ns), "internal_damping_Ns must be finite and >= 0",
+          p.internal_damping_Ns);
+  Require(non_negative(p.mass_damping_per_s), "mass_damping_per_s must be finite and >= 0",
+          p.mass_damping_per_s);
+  Require(Finite(p.current_mps), "current_mps must be finite");
+  Require(p.stability_fraction > 0.0 && p.stability_fraction <= 1.0,
+          "stability_fraction must be in (0, 1]", p.stability_fraction);
 }
 
 }  // namespace
@@ -33,53 +63,8 @@ const char* ToString(LumpedCableStatus s) noexcept {
   return "unknown lumped cable status";
 }
 
-std::string LumpedCable::Validate(const LumpedCableParams& p) {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!positive(p.unstretched_length_m)) {
-    return Bad("unstretched_length_m", "finite and > 0", p.unstretched_length_m);
-  }
-  if (p.segments < 1 || p.segments > kMaxSegments) {
-    return Bad("segments", "in [1, 100000]", p.segments);
-  }
-  if (!positive(p.axial_stiffness_N)) {
-    return Bad("axial_stiffness_N", "finite and > 0", p.axial_stiffness_N);
-  }
-  if (!positive(p.mass_per_length_kgpm)) {
-    return Bad("mass_per_length_kgpm", "finite and > 0", p.mass_per_length_kgpm);
-  }
-  if (!std::isfinite(p.weight_per_length_N_per_m)) {
-    return Bad("weight_per_length_N_per_m", "finite", p.weight_per_length_N_per_m);
-  }
-  if (!non_negative(p.diameter_m)) return Bad("diameter_m", "finite and >= 0", p.diameter_m);
-  if (!positive(p.water_density_kgpm3)) {
-    return Bad("water_density_kgpm3", "finite and > 0", p.water_density_kgpm3);
-  }
-  if (!non_negative(p.normal_drag_coefficient)) {
-    return Bad("normal_drag_coefficient", "finite and >= 0", p.normal_drag_coefficient);
-  }
-  if (!non_negative(p.tangential_drag_coefficient)) {
-    return Bad("tangential_drag_coefficient", "finite and >= 0", p.tangential_drag_coefficient);
-  }
-  if (!non_negative(p.added_mass_coefficient)) {
-    return Bad("added_mass_coefficient", "finite and >= 0", p.added_mass_coefficient);
-  }
-  if (!non_negative(p.internal_damping_Ns)) {
-    return Bad("internal_damping_Ns", "finite and >= 0", p.internal_damping_Ns);
-  }
-  if (!non_negative(p.mass_damping_per_s)) {
-    return Bad("mass_damping_per_s", "finite and >= 0", p.mass_damping_per_s);
-  }
-  if (!Finite(p.current_mps)) return "current_mps must be finite";
-  if (!(p.stability_fraction > 0.0 && p.stability_fraction <= 1.0)) {
-    return Bad("stability_fraction", "in (0, 1]", p.stability_fraction);
-  }
-  return std::string();
-}
-
 LumpedCable LumpedCable::Create(const LumpedCableParams& p) {
-  const std::string bad = Validate(p);
-  if (!bad.empty()) throw std::invalid_argument(bad);
+  CheckParams(p);
   return LumpedCable(p);
 }
 

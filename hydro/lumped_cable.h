@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <string>
 #include <vector>
 
 namespace towsim::hydro {
@@ -81,10 +80,8 @@ const char* ToString(LumpedCableStatus s) noexcept;
 /// The cable model: immutable once created, one per cable; its state lives in LumpedCableState.
 class LumpedCable {
  public:
-  /// Empty string if p is valid, else a message naming the bad field. May allocate.
-  static std::string Validate(const LumpedCableParams& p);
-  /// Validates p and precomputes the per-node constants. Throws std::invalid_argument with the
-  /// message of Validate.
+  /// Validates p and precomputes the per-node constants. Throws std::invalid_argument naming the
+  /// first bad field and its rule, with the value: "segments must be in [1, 100000] (got 0)".
   static LumpedCable Create(const LumpedCableParams& p);
 
   const LumpedCableParams& params() const { return p_; }

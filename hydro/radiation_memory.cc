@@ -7,19 +7,11 @@
 #include <string>
 
 #include "towsim/hydro/frames.h"
+#include "towsim/hydro/require.h"
 #include "towsim/hydro/sections.h"
 
 namespace towsim::hydro {
 namespace {
-
-// Throws std::invalid_argument("<what> (got <v>)") unless ok; builds the message only then.
-void Require(bool ok, const char* what, double v) {
-  if (ok) return;
-  std::ostringstream os;
-  os.precision(17);
-  os << what << " (got " << v << ")";
-  throw std::invalid_argument(os.str());
-}
 
 // Kernel lengths beyond this are a units mistake (e.g. dt in ms), not a simulation.
 constexpr double kMaxKernelSamples = 1e7;
@@ -27,7 +19,7 @@ constexpr double kMaxKernelSamples = 1e7;
 // std::cos/std::sin: bounds the recurrence's rounding drift to about kBlock · 2⁻⁵³ relative.
 constexpr std::size_t kBlock = 64;
 
-void Validate(const RetardationKernelSettings& s) {
+void CheckSettings(const RetardationKernelSettings& s) {
   Require(std::isfinite(s.time_step_s) && s.time_step_s > 0.0,
           "RetardationKernelSettings.time_step_s must be > 0", s.time_step_s);
   Require(std::isfinite(s.duration_s) && s.duration_s > 0.0,
@@ -92,7 +84,7 @@ void CosineSums(std::span<const double> w, const double (&theta)[kLanes], double
 
 RetardationKernel RetardationKernel::FromDamping(const DampingFunction& damping,
                                                  const RetardationKernelSettings& settings) {
-  Validate(settings);
+  CheckSettings(settings);
   if (!damping) throw std::invalid_argument("RetardationKernel::FromDamping: no damping function");
   RetardationKernel kernel;
   kernel.dt_ = settings.time_step_s;

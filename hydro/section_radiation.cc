@@ -9,16 +9,13 @@
 #include <string>
 
 #include "towsim/hydro/frames.h"
+#include "towsim/hydro/require.h"
 
 namespace towsim::hydro {
 namespace {
 
 using Complex = std::complex<double>;
 constexpr double kEulerGamma = 0.57721566490153286061;
-
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 // Gauss–Legendre on [−1, 1]: 8 points for panels near the field point, 2 for far ones (the
 // integrand is then smooth over the panel; the error falls like (length/distance)^4).

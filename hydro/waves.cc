@@ -4,15 +4,12 @@
 #include <stdexcept>
 
 #include "towsim/hydro/frames.h"
+#include "towsim/hydro/require.h"
 
 namespace towsim::hydro {
 namespace {
 
 bool IsDeep(double depth_m, double k) { return !std::isfinite(depth_m) || k * depth_m > 20.0; }
-
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 }  // namespace
 

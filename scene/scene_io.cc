@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_describe.h"
 
 namespace towsim {
@@ -19,7 +20,7 @@ constexpr double kMaxSteps = 1e9;  // simulation.duration / simulation.dt
 constexpr double kMaxRows = 1e7;   // simulation.duration / simulation.output_interval
 
 using scene_keys::Check;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = hydro::kPi / 180.0;
 
 bool IsDegrees(const char* unit) { return std::string(unit) == "deg"; }
 

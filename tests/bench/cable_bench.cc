@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "towsim/hydro/catenary.h"
+#include "towsim/hydro/frames.h"
 #include "towsim/hydro/lumped_cable.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/simulation.h"
@@ -51,7 +52,7 @@ void BM_LumpedCableStep(benchmark::State& state) {
   hydro::CatenaryShape(cp, sol, span.x(), n + 1, pts.data());
   const Eigen::Vector2d bottom0(-21.0, -16.0);
   for (Eigen::Vector2d& q : pts) q += bottom0;
-  const double u = 2.572, omega = 2.0 * 3.14159265358979 / 3.58;
+  const double u = 2.572, omega = 2.0 * hydro::kPi / 3.58;
   hydro::LumpedCableState s = cable.MakeState(pts.data(), {u, 0.0}, {u, 0.0}, 0.0, nullptr);
   double t = 0.0;
   auto step = [&]() {

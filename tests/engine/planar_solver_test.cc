@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "towsim/engine/adapters.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim {
 namespace {
@@ -23,7 +24,7 @@ class SliderWorld {
     weight_ = MakeBody(15.0, 0.15, btVector3(0, 0, -16.1), btVector3(1, 0, 1));
     // The axis aft: a half turn about z, as Simulation builds it (its rotation has components
     // of 1e-16 out of the plane, so no row is exactly planar).
-    const btQuaternion aft(btVector3(0, 0, 1), 3.14159265358979323846);
+    const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
     slider_ = std::make_unique<btSliderConstraint>(*vehicle_, *weight_,
                                                    btTransform(aft, btVector3(0, 0, -0.1)),
                                                    btTransform(aft, btVector3(0, 0, 0)), true);

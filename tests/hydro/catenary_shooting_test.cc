@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <iomanip>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "towsim/hydro/catenary.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {
@@ -152,7 +154,7 @@ struct Case {
 const CatenaryParams kRef = Params(26.5, 1e4 * 26.5, 0.02 * kG);
 // The same cable in water with the submerged weight m0 g - rho g pi d^2 / 4 (d = 5 mm): buoyant.
 const CatenaryParams kRefInWater =
-    Params(26.5, 1e4 * 26.5, 0.02 * kG - 1025.0 * kG * 3.14159265358979 * 0.005 * 0.005 / 4.0);
+    Params(26.5, 1e4 * 26.5, 0.02 * kG - 1025.0 * kG * kPi * 0.005 * 0.005 / 4.0);
 
 std::vector<Case> AllRegimes() {
   const double len = 26.5;
@@ -278,7 +280,6 @@ TEST(CatenaryShootingTest, RandomGeometriesConvergeAndLandOnTheEnd) {
   auto log_uniform = [&](double lo, double hi) {
     return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uni(rng));
   };
-  const double kPi = std::acos(-1.0);
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
     const double len = log_uniform(0.1, 2000.0);
@@ -318,7 +319,7 @@ TEST(CatenaryShootingTest, NonFiniteInputIsReportedNotPropagated) {
     const CatenarySolution sol = SolveCatenary(p, 5.0, 5.0, nullptr);
     EXPECT_EQ(sol.status, CatenaryStatus::kInvalidInput);
     EXPECT_TRUE(sol.force_on_top_N.allFinite());
-    EXPECT_FALSE(ValidateCatenaryParams(p).empty());
+    EXPECT_THROW(CheckCatenaryParams(p), std::invalid_argument);
   }
   EXPECT_EQ(SolveCatenary(kRef, HUGE_VAL, 1.0, nullptr).status, CatenaryStatus::kInvalidInput);
 }

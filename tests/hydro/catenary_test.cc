@@ -10,8 +10,11 @@
 #include <iomanip>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {
@@ -371,7 +374,6 @@ TEST(CatenaryTest, RandomGeometriesProperty) {
   auto log_uniform = [&](double lo, double hi) {
     return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * uni(rng));
   };
-  const double kPi = std::acos(-1.0);
   int max_iter = 0;
   long total_iter = 0;
   const int n_cases = 20000;
@@ -568,8 +570,14 @@ TEST(CatenaryTest, InvalidInput) {
       {Params(10.0, 1e5, nan), "weight_per_length_N_per_m"},
   };
   for (const Bad& b : bad) {
-    const std::string msg = ValidateCatenaryParams(b.p);
+    std::string msg;
+    try {
+      CheckCatenaryParams(b.p);
+    } catch (const std::invalid_argument& e) {
+      msg = e.what();
+    }
     EXPECT_NE(msg.find(b.field), std::string::npos) << msg;
+    EXPECT_EQ(ValidateCatenaryParams(b.p), msg);  // the transitional form, same message
     CatenaryWarmStart warm;
     const CatenarySolution sol = SolveCatenary(b.p, 5.0, 5.0, &warm);
     EXPECT_EQ(sol.status, CatenaryStatus::kInvalidInput);
@@ -577,6 +585,7 @@ TEST(CatenaryTest, InvalidInput) {
     EXPECT_TRUE(sol.force_on_bottom_N.allFinite());
     EXPECT_FALSE(warm.valid);
   }
+  EXPECT_NO_THROW(CheckCatenaryParams(ReferenceParams()));
   EXPECT_EQ(ValidateCatenaryParams(ReferenceParams()), "");
   EXPECT_EQ(SolveCatenary(ReferenceParams(), nan, 1.0, nullptr).status,
             CatenaryStatus::kInvalidInput);

@@ -11,16 +11,17 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "towsim/hydro/catenary.h"
+#include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {
 
 constexpr double kG = 9.80665;
 constexpr double kRho = 1025.0;
-constexpr double kPi = 3.14159265358979323846;
 
 // The reference cable of Yang et al. 2021: L = 26.5 m, k = 1e4 N/m (EA = 265 kN), 0.02 kg/m,
 // d = 5 mm, dry weight m0 g. Drag and added mass off unless a test sets them.
@@ -63,25 +64,34 @@ double MaxSpeed(const LumpedCableState& s) {
   return v;
 }
 
-TEST(LumpedCableTest, ValidateNamesTheBadField) {
-  EXPECT_EQ(LumpedCable::Validate(ReferenceCable(20)), "");
+// The message LumpedCable::Create throws for p, "" if it accepts p.
+std::string CreateError(const LumpedCableParams& p) {
+  try {
+    LumpedCable::Create(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LumpedCableTest, CreateNamesTheBadField) {
+  EXPECT_EQ(CreateError(ReferenceCable(20)), "");
   LumpedCableParams p = ReferenceCable(20);
   p.segments = 0;
-  EXPECT_NE(LumpedCable::Validate(p).find("segments"), std::string::npos);
+  EXPECT_EQ(CreateError(p), "segments must be in [1, 100000] (got 0)");
   p = ReferenceCable(20);
   p.mass_per_length_kgpm = 0.0;
-  EXPECT_NE(LumpedCable::Validate(p).find("mass_per_length"), std::string::npos);
+  EXPECT_NE(CreateError(p).find("mass_per_length"), std::string::npos);
   p = ReferenceCable(20);
   p.normal_drag_coefficient = -1.0;
-  EXPECT_NE(LumpedCable::Validate(p).find("normal_drag"), std::string::npos);
+  EXPECT_NE(CreateError(p).find("normal_drag"), std::string::npos);
   p = ReferenceCable(20);
   p.axial_stiffness_N = std::nan("");
-  EXPECT_NE(LumpedCable::Validate(p).find("axial_stiffness"), std::string::npos);
-  EXPECT_THROW(LumpedCable::Create(p), std::invalid_argument);
+  EXPECT_NE(CreateError(p).find("axial_stiffness"), std::string::npos);
   // Buoyant (negative net weight) is allowed.
   p = ReferenceCable(20);
   p.weight_per_length_N_per_m = -0.01;
-  EXPECT_EQ(LumpedCable::Validate(p), "");
+  EXPECT_EQ(CreateError(p), "");
 }
 
 // The sub-step follows the explicit limit of the chain's highest axial mode: with no damping

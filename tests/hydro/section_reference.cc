@@ -9,15 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "towsim/hydro/frames.h"
+#include "towsim/hydro/require.h"
+
 namespace towsim::test_reference {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
-
-void Require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("section reference: ") + what);
-}
+using hydro::kPi;
 
 // Gauss–Legendre nodes and weights on [a, b] (Newton on P_n from Chebyshev guesses).
 void GaussLegendre(int n, double a, double b, std::vector<double>* x, std::vector<double>* w) {
@@ -424,7 +423,8 @@ void RectangleProblem(bool symmetric, double b, double T, double h,
 }  // namespace
 
 double FiniteDepthWaveNumber(double omega_radps, double depth_m, double g) {
-  Require(omega_radps > 0.0 && depth_m > 0.0 && g > 0.0, "omega, depth and g must be > 0");
+  Require(omega_radps > 0.0 && depth_m > 0.0 && g > 0.0,
+          "section reference: omega, depth and g must be > 0");
   return OuterModes(omega_radps * omega_radps / g, depth_m, 1)[0].k;
 }
 
@@ -440,9 +440,10 @@ double DampingFromWaveRatio(double wave_ratio, double omega_radps, double depth_
 SectionCoefficients SemicircleUrsell(double radius_m, double omega_radps, double rho, double g,
                                      int terms) {
   Require(radius_m > 0.0 && omega_radps > 0.0 && rho > 0.0 && g > 0.0 && terms >= 1,
-          "semicircle: radius, omega, rho, g and terms must be > 0");
+          "section reference: semicircle: radius, omega, rho, g and terms must be > 0");
   const double K = omega_radps * omega_radps * radius_m / g;
-  Require(K <= 25.0, "semicircle: omega^2 R/g must be <= 25 (series evaluation of Ei)");
+  Require(K <= 25.0,
+          "section reference: semicircle: omega^2 R/g must be <= 25 (series evaluation of Ei)");
   SectionCoefficients s;
   Complex f;
   double far;
@@ -462,16 +463,18 @@ SectionCoefficients RectangleEigenfunction(double beam_m, double draft_m, double
                                            double omega_radps, double rho, double g, int edge_terms,
                                            int modes) {
   Require(beam_m > 0.0 && draft_m > 0.0 && omega_radps > 0.0 && rho > 0.0 && g > 0.0,
-          "rectangle: beam, draft, omega, rho and g must be > 0");
-  Require(std::isfinite(depth_m) && depth_m > draft_m, "rectangle: depth must exceed the draft");
-  Require(edge_terms >= 0 && modes >= 0, "rectangle: edge_terms and modes must be >= 0");
+          "section reference: rectangle: beam, draft, omega, rho and g must be > 0");
+  Require(std::isfinite(depth_m) && depth_m > draft_m,
+          "section reference: rectangle: depth must exceed the draft");
+  Require(edge_terms >= 0 && modes >= 0,
+          "section reference: rectangle: edge_terms and modes must be >= 0");
   const double aspect = depth_m / draft_m;
   if (edge_terms == 0) edge_terms = std::clamp(int(std::ceil(6.0 * std::sqrt(aspect))), 48, 128);
   if (modes == 0) modes = std::max(8000, int(std::ceil(100.0 * aspect)));
-  Require(modes >= 2, "rectangle: modes must be >= 2");
+  Require(modes >= 2, "section reference: rectangle: modes must be >= 2");
   const double K = omega_radps * omega_radps / g;
   const std::vector<VerticalMode> z = OuterModes(K, depth_m, modes);
-  Require(z[0].k * depth_m <= 600.0, "rectangle: k0 h must be <= 600");
+  Require(z[0].k * depth_m <= 600.0, "section reference: rectangle: k0 h must be <= 600");
   const EdgeBasis basis(edge_terms);
   RectangleSolution sol;
   RectangleProblem(true, 0.5 * beam_m, draft_m, depth_m, z, modes, basis, &sol);
@@ -491,7 +494,8 @@ SectionCoefficients RectangleEigenfunction(double beam_m, double draft_m, double
 }
 
 double DeepWaterDepth(double beam_m, double omega_radps, double g) {
-  Require(beam_m > 0.0 && omega_radps > 0.0 && g > 0.0, "deep water: beam, omega, g must be > 0");
+  Require(beam_m > 0.0 && omega_radps > 0.0 && g > 0.0,
+          "section reference: deep water: beam, omega, g must be > 0");
   return std::max(4.0 * kPi * g / (omega_radps * omega_radps), 16.0 * beam_m);
 }
 

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "towsim/hydro/frames.h"
+
 namespace towsim {
 namespace {
 
@@ -31,7 +33,7 @@ TEST(SceneIo, ReadsValuesAndDegrees) {
       "controller:\n  schedule: [{t: 5, z: -3}]\n",
       "t.yaml");
   EXPECT_DOUBLE_EQ(s.waves.height_m, 1.5);
-  EXPECT_NEAR(s.waves.phase_rad, M_PI / 2, 1e-15);
+  EXPECT_NEAR(s.waves.phase_rad, hydro::kPi / 2, 1e-15);
   ASSERT_EQ(s.controller.schedule.size(), 1u);
   EXPECT_DOUBLE_EQ(s.controller.schedule[0].z_m, -3.0);
 }
@@ -139,7 +141,7 @@ TEST(SceneIo, WaveTypesAndTheirErrors) {
   EXPECT_EQ(s.waves.type, WaveType::kJonswap);
   EXPECT_DOUBLE_EQ(s.waves.hs_m, 1.2);
   EXPECT_EQ(s.waves.seed, 7);
-  EXPECT_NEAR(s.waves.heading_rad, 150 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(s.waves.heading_rad, 150 * hydro::kPi / 180, 1e-15);
   ASSERT_EQ(s.waves.components.size(), 1u);
   EXPECT_DOUBLE_EQ(s.waves.components[0].period_s, 9.0);
   EXPECT_EQ(ErrorOf("waves:\n  type: swell\n"),

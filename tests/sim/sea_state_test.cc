@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/hydro/hull_mesh.h"
 #include "towsim/hydro/radiation_memory.h"
 #include "towsim/hydro/section_radiation.h"
@@ -139,7 +140,7 @@ TEST(SeaState, RadiationMemoryGivesTheFrequencyDependentHeaveRao) {
   for (const study::RaoPoint& p : r) {
     SCOPED_TRACE("T = " + std::to_string(p.period_s) + " s");
     ASSERT_TRUE(p.ok) << p.message;
-    const double expected = std::abs(HeaveTransfer(s, memory, 2 * M_PI / p.period_s));
+    const double expected = std::abs(HeaveTransfer(s, memory, 2 * hydro::kPi / p.period_s));
     std::printf("T = %.1f s: heave RAO %.4f, closed form with A(w), B(w) %.4f\n", p.period_s,
                 p.heave_rao, expected);
     EXPECT_NEAR(p.heave_rao, expected, 0.04 * expected);

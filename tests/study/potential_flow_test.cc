@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/timeseries.h"
 #include "towsim/study/rao.h"
@@ -72,7 +73,7 @@ TEST(PotentialFlow, StripSumsBesideTheTable) {
   const SceneDef s = TableScene();
   double last_a33 = 0.0;
   for (size_t i = 0; i < table.rows(); ++i) {
-    const double t = table["period_s"][i], w = 2 * M_PI / t;
+    const double t = table["period_s"][i], w = 2 * hydro::kPi / t;
     const study::StripSums x = study::ShipStripSums(s, w);
     std::printf(
         "T = %5.2f s: A33 %6.0f vs %6.0f kg (%+.0f %%), B33 %6.0f vs %6.0f N s/m (%+.0f %%), "

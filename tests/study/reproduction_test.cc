@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/study/runner.h"
 
@@ -14,7 +15,7 @@ namespace towsim {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
+using hydro::kPi;
 
 // A uniformly sampled series v(t) = f(t) on [0, T].
 template <class F>

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "towsim/hydro/frames.h"
+
 namespace towsim {
 namespace {
 
@@ -13,13 +15,13 @@ TEST(WindowStats, SineWave) {
   const double T = 3.58, A = 0.35, mean = -0.1;
   for (int i = 0; i <= 5000; ++i) {
     t.push_back(i * 0.01);
-    v.push_back(mean + A * std::sin(2 * M_PI * t.back() / T));
+    v.push_back(mean + A * std::sin(2 * hydro::kPi * t.back() / T));
   }
   const study::WindowStats s = study::ComputeWindowStats(t, v, 0.0, 50.0);
   // Sampling at 0.01 s misses the peak by at most A(1 − cos(π·0.01/T)) ≈ 1.3e-5 A.
   EXPECT_NEAR(s.amplitude, A, 1e-4);
   // The mean over a non-integer number of periods is off by at most A T/(π · 50 s).
-  EXPECT_NEAR(s.mean, mean, A * T / (M_PI * 50.0));
+  EXPECT_NEAR(s.mean, mean, A * T / (hydro::kPi * 50.0));
   // Interpolated up-crossings: period to well under a sample spacing.
   EXPECT_NEAR(s.period_s, T, 1e-3);
   EXPECT_EQ(s.samples, 5001);
