@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/hydro/strip_body.h"
 #include "towsim/render/mesh_io.h"
 #include "towsim/sim/model.h"
@@ -9,7 +10,6 @@
 namespace towsim::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSteelDensity = 7850.0;  // [kg/m³]
 
 // An axis-aligned box with flat-shaded faces, centred at c, sizes (sx, sy, sz).
@@ -44,9 +44,9 @@ std::shared_ptr<VisualMesh> Ellipsoid(const std::string& name, const Eigen::Vect
   auto m = std::make_shared<VisualMesh>();
   m->name = name;
   for (int i = 0; i <= rings; ++i) {
-    const double u = kPi * i / rings;  // from the nose (x = +a) to the tail
+    const double u = hydro::kPi * i / rings;  // from the nose (x = +a) to the tail
     for (int j = 0; j < segments; ++j) {
-      const double v = 2.0 * kPi * j / segments;
+      const double v = 2.0 * hydro::kPi * j / segments;
       const Eigen::Vector3d d(std::cos(u), std::sin(u) * std::cos(v), std::sin(u) * std::sin(v));
       const Eigen::Vector3d p = c0 + semi.cwiseProduct(d);
       const Eigen::Vector3d n = d.cwiseQuotient(semi).normalized();

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "towsim/hydro/frames.h"
+
 namespace towsim::render {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = hydro::kPi / 180.0;
 
 Eigen::Vector3f Local(const Eigen::Vector3d& p_W, const Eigen::Vector3d& origin_W) {
   return (p_W - origin_W).cast<float>();
@@ -115,7 +117,7 @@ std::shared_ptr<VisualMesh> Tube(const Polyline& line, const Eigen::Vector3d& or
         std::abs(t.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
     const Eigen::Vector3d u = t.cross(ref).normalized(), v = t.cross(u);
     for (int k = 0; k < sides; ++k) {
-      const double a = 2.0 * 3.14159265358979323846 * k / sides;
+      const double a = 2.0 * hydro::kPi * k / sides;
       const Eigen::Vector3d r = std::cos(a) * u + std::sin(a) * v;
       m->positions.push_back(Local(line.points[i] + line.radius_m * r, origin));
       m->normals.push_back(r.cast<float>());

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/render/mesh_io.h"
 #include "towsim/scene/scene_io.h"
 
@@ -80,7 +81,7 @@ TEST(Models, VehicleHullDisplacesThePapersVolume) {
   EXPECT_NEAR(2.0 * semi.x(), 1.971, kObjTol);  // the paper's length
   // Volume 4/3 π a b c must be the paper's displaced volume (194.211 − 7.16) kg / 1025 kg/m³;
   // the relative tolerance is that of the 6-digit semi-axes.
-  const double volume = 4.0 / 3.0 * 3.14159265358979323846 * semi.prod();
+  const double volume = 4.0 / 3.0 * hydro::kPi * semi.prod();
   EXPECT_NEAR(volume / ((194.211 - 7.16) / 1025.0), 1.0, 3e-5);
   EXPECT_NEAR(b.center().z(), 0.1, kObjTol);  // hull centre 0.1 m above O_2
 }

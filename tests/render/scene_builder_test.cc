@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/render/timeline.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/study/runner.h"
@@ -132,11 +133,11 @@ TEST(BuildVisualScene, PlacesTheModelsAtTheirPoses) {
   ASSERT_EQ(v.meshes.size(), 5u);
   // Ship at x = U t = 25.72 m; its bow (body x = +4.5) rises with the 2° nose-up pitch.
   const Eigen::Vector3d bow = v.meshes[0].pose_W * Eigen::Vector3d(4.5, 0, 0);
-  EXPECT_NEAR(bow.x(), 25.72 + 4.5 * std::cos(2.0 * 3.14159265358979323846 / 180.0), 1e-9);
+  EXPECT_NEAR(bow.x(), 25.72 + 4.5 * std::cos(2.0 * hydro::kPi / 180.0), 1e-9);
   EXPECT_GT(bow.z(), p.ship_W.y());
   // The weight at L = 0.3 m aft along the pitched vehicle axis, on its track 0.1 m below O_2.
   const Eigen::Vector3d w = v.meshes[3].pose_W.translation();
-  const double th = -3.0 * 3.14159265358979323846 / 180.0;
+  const double th = -3.0 * hydro::kPi / 180.0;
   EXPECT_NEAR(w.x(), p.vehicle_W.x() - 0.3 * std::cos(th) + 0.1 * std::sin(th), 1e-12);
   EXPECT_NEAR(w.z(), -15.0 - 0.3 * std::sin(th) - 0.1 * std::cos(th), 1e-12);
   // The water profile is the wave at t.

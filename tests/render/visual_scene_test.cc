@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "towsim/hydro/frames.h"
+
 namespace towsim::render {
 namespace {
 
@@ -46,7 +48,7 @@ TEST(ProjectToPixel, MatchesThePinholeModel) {
   s.camera.eye_W = {0, -20, 0};
   s.camera.target_W = {0, 0, 0};
   const auto p = ProjectToPixel(s, {1.0, 0.0, 0.0});
-  const double f = 180.0 / std::tan(15.0 * 3.14159265358979323846 / 180.0);
+  const double f = 180.0 / std::tan(15.0 * hydro::kPi / 180.0);
   EXPECT_NEAR(p->x() - 320.0, f / 20.0, 1e-9);
 }
 
