@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <span>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
@@ -77,6 +80,30 @@ std::string StatsJson(const WindowStats& w, bool with_period) {
 }
 
 }  // namespace
+
+std::vector<std::string> CableNodeColumnNames(int nodes) {
+  std::vector<std::string> names = {"t_s"};
+  for (int i = 0; i < nodes; ++i) {
+    for (const char* axis : {"x", "z"}) {  // appended: GCC 12 warns on "x" + to_string (-Wrestrict)
+      std::string& name = names.emplace_back(axis);
+      name += std::to_string(i);
+      name += "_m";
+    }
+  }
+  return names;
+}
+
+void CableNodesRelativeToTowpoint(const Simulation& sim, std::vector<Eigen::Vector2d>* out) {
+  const std::span<const Eigen::Vector2d> nodes = sim.LumpedCableNodes_W();
+  out->resize(nodes.size());
+  if (nodes.empty()) return;
+  // The top node is the towing point itself (the lumped cable's ends are prescribed to the
+  // attachment points, engine/lumped_cable_action.h), exactly where CurrentSample takes it.
+  const double x_towpoint = nodes.back().x();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    (*out)[i] = {nodes[i].x() - x_towpoint, nodes[i].y()};
+  }
+}
 
 std::string SummaryJson(const SystemModel& model, const std::vector<Sample>& samples, bool complete,
                         const std::string& message) {
@@ -166,6 +193,42 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
   }
   std::fprintf(csv.get(), "%s\n", header.c_str());
 
+  // The lumped cable's nodes beside it, written and flushed the same way; none for the catenary
+  // (and none left over from an earlier lumped run into the same folder).
+  const fs::path nodes_path = dir / "cable_nodes.csv";
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> nodes_csv(nullptr, &std::fclose);
+  std::vector<Eigen::Vector2d> nodes;
+  std::string nodes_row;
+  CableNodesRelativeToTowpoint(sim, &nodes);
+  if (nodes.empty()) {
+    fs::remove(nodes_path, ec);
+    if (ec) throw std::runtime_error(nodes_path.string() + ": cannot remove a stale file");
+  } else {
+    nodes_csv.reset(std::fopen(nodes_path.c_str(), "wb"));
+    if (!nodes_csv) throw std::runtime_error(nodes_path.string() + ": cannot write");
+    std::string nodes_header;
+    for (const std::string& name : CableNodeColumnNames(static_cast<int>(nodes.size()))) {
+      if (!nodes_header.empty()) nodes_header += ',';
+      nodes_header += name;
+    }
+    std::fprintf(nodes_csv.get(), "%s\n", nodes_header.c_str());
+    nodes_row.resize((2 * nodes.size() + 1) * (kNumChars + 1) + 1);  // once: no allocation per row
+  }
+  const auto write_nodes_row = [&](double t_s) {
+    CableNodesRelativeToTowpoint(sim, &nodes);
+    char* const row = nodes_row.data();
+    char* end = AppendNum(row, t_s);
+    for (const Eigen::Vector2d& p : nodes) {
+      *end++ = ',';
+      end = AppendNum(end, p.x());
+      *end++ = ',';
+      end = AppendNum(end, p.y());
+    }
+    *end++ = '\n';
+    std::fwrite(row, 1, static_cast<size_t>(end - row), nodes_csv.get());
+    std::fflush(nodes_csv.get());
+  };
+
   StepLoopOptions loop = SceneStepLoop(scene);
   std::vector<Sample> samples;
   samples.reserve(static_cast<size_t>(loop.steps / loop.sample_every + 2));
@@ -182,6 +245,7 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
     *end++ = '\n';
     std::fwrite(row, 1, static_cast<size_t>(end - row), csv.get());
     std::fflush(csv.get());
+    if (nodes_csv) write_nodes_row(s.t_s);  // the sample is the world's current state
     samples.push_back(s);
   };
   const long progress_every = std::max(1L, loop.steps / 200);

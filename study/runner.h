@@ -1,8 +1,10 @@
 // Runs a scene to completion and writes its results: timeseries.csv (one row per output
 // interval, written as it goes), summary.json (per-stage statistics) and scene.yaml (the scene
-// as run). An interrupted or failed run leaves whole rows and a summary marked incomplete.
+// as run); with the lumped cable also cable_nodes.csv (its nodes at the same times). An
+// interrupted or failed run leaves whole rows and a summary marked incomplete.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "towsim/scene/scene.h"
 #include "towsim/sim/model.h"
 #include "towsim/sim/sample.h"
+#include "towsim/sim/simulation.h"
 #include "towsim/sim/stages.h"
 
 namespace towsim::study {
@@ -32,8 +35,21 @@ struct RunResult {
   long rows = 0;
 };
 
-/// Runs the scene. Throws std::runtime_error if the output folder cannot be written, and
-/// std::invalid_argument if the scene cannot be built.
+/// cable_nodes.csv's header for a cable of `nodes` nodes: t_s, then x0_m, z0_m, x1_m, z1_m, …
+/// up to x{nodes-1}_m, z{nodes-1}_m.
+std::vector<std::string> CableNodeColumnNames(int nodes);
+
+/// The lumped cable's nodes now, as cable_nodes.csv holds them: node 0 at the vehicle's
+/// attachment P_t to node N = cable.segments at the towing point P_s; x relative to the towing
+/// point (as Sample::vehicle_x_m; node N's is 0), z absolute (world, up, 0 at the calm surface).
+/// Empties `out` with the catenary (cable.model: catenary has no nodes). Allocates only when
+/// `out` has to grow.
+void CableNodesRelativeToTowpoint(const Simulation& sim, std::vector<Eigen::Vector2d>* out);
+
+/// Runs the scene: timeseries.csv, summary.json, scene.yaml and, with cable.model: lumped,
+/// cable_nodes.csv (one row per timeseries.csv row, same times; a stale one in the folder is
+/// removed when the catenary runs). Throws std::runtime_error if the output folder cannot be
+/// written, and std::invalid_argument if the scene cannot be built.
 RunResult RunScene(const SceneDef& scene, const RunOptions& options);
 
 }  // namespace towsim::study

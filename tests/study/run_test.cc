@@ -1,12 +1,16 @@
 // End-to-end runs of short scenes: the files, their columns, sensible motion, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/study/runner.h"
@@ -140,6 +144,94 @@ TEST(Run, StopRequestKeepsWholeRowsAndMarksTheSummary) {
   EXPECT_EQ(csv.back(), '\n');
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1 + 50);  // header, t = 0, 5 s
   EXPECT_NE(Read(dir / "summary.json").find("\"complete\": false"), std::string::npos);
+}
+
+// Splits a CSV text into rows of fields (no quoting in towsim's files).
+std::vector<std::vector<std::string>> CsvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string>& row = rows.emplace_back(1);
+    for (char c : line) {
+      if (c == ',') {
+        row.emplace_back();
+      } else {
+        row.back() += c;
+      }
+    }
+  }
+  return rows;
+}
+
+TEST(Run, LumpedCableWritesItsNodesRowForRowWithTheTimeseries) {
+  SceneDef s = Short(2.0);
+  s.cable.model = CableModel::kLumped;
+  const fs::path dir = TempDir("lumped_nodes");
+  ASSERT_TRUE(study::RunScene(s, {dir.string(), {}, {}}).completed);
+  const auto ts = CsvRows(Read(dir / "timeseries.csv"));
+  const std::string text = Read(dir / "cable_nodes.csv");
+  const auto nodes = CsvRows(text);
+  // Header: t_s, then x and z of the 21 nodes of 20 segments, node 0 at the vehicle.
+  std::string header = "t_s";
+  for (int i = 0; i <= 20; ++i)
+    header += ",x" + std::to_string(i) + "_m,z" + std::to_string(i) + "_m";
+  EXPECT_EQ(text.substr(0, text.find('\n')), header);
+  EXPECT_EQ(text.back(), '\n');
+  ASSERT_EQ(nodes.size(), ts.size());  // header and 21 rows, 0 to 2 s every 0.1 s
+  ASSERT_EQ(nodes.size(), 22u);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(ts[0].begin(), ts[0].end(), name) - ts[0].begin());
+  };
+  const double ax = s.vehicle.attach_B.x(), az = s.vehicle.attach_B.y();
+  for (std::size_t r = 1; r < nodes.size(); ++r) {
+    ASSERT_EQ(nodes[r].size(), 43u) << "row " << r;
+    EXPECT_EQ(nodes[r][0], ts[r][col("t_s")]);  // the same times, the same text
+    // Node 20 is the towing point: x 0 (x is relative to it), z the towpoint_z_m column.
+    EXPECT_EQ(nodes[r][41], "0");
+    EXPECT_EQ(nodes[r][42], ts[r][col("towpoint_z_m")]);
+    // Node 0 is the vehicle's attachment P_t = O_2 + R(pitch) attach_B, within the 9 digits.
+    const double th = std::stod(ts[r][col("vehicle_pitch_deg")]) * hydro::kPi / 180.0;
+    const double vx = std::stod(ts[r][col("vehicle_x_m")]),
+                 vz = std::stod(ts[r][col("vehicle_z_m")]);
+    EXPECT_NEAR(std::stod(nodes[r][1]), vx + ax * std::cos(th) - az * std::sin(th), 1e-6);
+    EXPECT_NEAR(std::stod(nodes[r][2]), vz + ax * std::sin(th) + az * std::cos(th), 1e-6);
+  }
+  // The last row is the world's state at 2 s, to the CSV's 9 significant digits.
+  Simulation sim(s);
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(sim.Step().ok());
+  std::vector<Eigen::Vector2d> now;
+  study::CableNodesRelativeToTowpoint(sim, &now);
+  ASSERT_EQ(now.size(), 21u);
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    EXPECT_NEAR(std::stod(nodes.back()[1 + 2 * i]), now[i].x(), 1e-8 * 30);
+    EXPECT_NEAR(std::stod(nodes.back()[2 + 2 * i]), now[i].y(), 1e-8 * 30);
+  }
+  EXPECT_EQ(now.back().x(), 0.0);
+  EXPECT_EQ(sim.LumpedCableNodes_W().size(), 21u);
+}
+
+TEST(Run, StoppedLumpedRunKeepsAsManyWholeNodeRowsAsSampleRows) {
+  SceneDef s = Short(20.0);
+  s.cable.model = CableModel::kLumped;
+  const fs::path dir = TempDir("lumped_stop");
+  int polls = 0;
+  ASSERT_FALSE(study::RunScene(s, {dir.string(), {}, [&] { return ++polls > 55; }}).completed);
+  const std::string ts = Read(dir / "timeseries.csv"), nodes = Read(dir / "cable_nodes.csv");
+  EXPECT_EQ(nodes.back(), '\n');
+  EXPECT_EQ(std::count(nodes.begin(), nodes.end(), '\n'), 1 + 1 + 5);  // header, t = 0, 0.5 s
+  EXPECT_EQ(std::count(nodes.begin(), nodes.end(), '\n'), std::count(ts.begin(), ts.end(), '\n'));
+}
+
+TEST(Run, CatenaryWritesNoCableNodesAndRemovesAStaleFile) {
+  const fs::path dir = TempDir("catenary_nodes");
+  fs::create_directories(dir);
+  std::ofstream(dir / "cable_nodes.csv") << "t_s,x0_m,z0_m,x1_m,z1_m\n0,0,0,0,0\n";
+  ASSERT_TRUE(study::RunScene(Short(1.0), {dir.string(), {}, {}}).completed);
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(dir / "cable_nodes.csv"));
+  Simulation sim(Short(1.0));
+  EXPECT_TRUE(sim.LumpedCableNodes_W().empty());
 }
 
 TEST(Run, UnwritableOutputIsReported) {
