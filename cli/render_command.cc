@@ -74,9 +74,10 @@ struct Plan {
   int width = 0, height = 0;
   render::CameraKind camera = render::CameraKind::kSide;
   std::vector<double> times;
-  std::vector<Sample> run_rows;     // --from-run: the run's rows
-  std::vector<std::string> names;   // output file per time (PNG), empty for a video
-  std::vector<std::string> titles;  // first overlay line per time
+  std::vector<Sample> run_rows;                  // --from-run: the run's rows
+  std::vector<render::CableNodesRow> run_cable;  // --from-run: its cable_nodes.csv, if any
+  std::vector<std::string> names;                // output file per time (PNG), empty for a video
+  std::vector<std::string> titles;               // first overlay line per time
   std::string models_dir;
   std::unique_ptr<render::SystemView> view;  // what the scene implies for drawing
 };
@@ -123,10 +124,30 @@ Plan MakePlan(const RenderOptions& o) {
       throw BadInput("--from-run DIR uses DIR/scene.yaml: give no SCENE and no --set with it");
     }
     p.scene = LoadSceneFile(o.from_run + "/scene.yaml");
+    const std::string nodes_csv = o.from_run + "/cable_nodes.csv";
+    const bool lumped = p.scene.cable.model == CableModel::kLumped;
     try {
       p.run_rows = render::ReadRunSamples(o.from_run + "/timeseries.csv");
+      if (lumped && std::filesystem::exists(nodes_csv)) {
+        p.run_cable = render::ReadCableNodes(nodes_csv);
+      }
     } catch (const std::runtime_error& e) {
       throw BadInput(e.what());
+    }
+    if (!p.run_cable.empty() &&
+        p.run_cable.front().nodes.size() != static_cast<std::size_t>(p.scene.cable.segments) + 1) {
+      throw BadInput(
+          nodes_csv + ":1: " + std::to_string(p.run_cable.front().nodes.size()) +
+          " nodes, but scene.yaml's cable.segments = " + std::to_string(p.scene.cable.segments) +
+          " has " + std::to_string(p.scene.cable.segments + 1));
+    }
+    if (lumped && p.run_cable.empty()) {
+      std::cerr << "towsim render: warning: " << nodes_csv
+                << " is missing (a run by an older towsim?): the cable is drawn as the catenary "
+                   "through its two ends, not as simulated\n";
+    } else if (!lumped && std::filesystem::exists(nodes_csv)) {
+      std::cerr << "towsim render: warning: " << nodes_csv
+                << " is not used: scene.yaml's cable.model is catenary\n";
     }
   } else {
     if (o.scene_path.empty()) throw BadInput("give a SCENE file or --from-run DIR");
@@ -290,13 +311,17 @@ int Run(const RenderOptions& o) {
     }
   }
 
-  // 2. The states at the frame times: the run's rows, or the scene run here.
-  std::vector<Sample> samples;
+  // 2. The states at the frame times: the run's rows (and cable nodes), or the scene run here.
+  std::vector<render::FrameState> states;
   if (!plan.run_rows.empty()) {
-    for (double t : plan.times) samples.push_back(render::InterpolateSample(plan.run_rows, t));
+    for (double t : plan.times) {
+      render::FrameState& f = states.emplace_back();
+      f.sample = render::InterpolateSample(plan.run_rows, t);
+      if (!plan.run_cable.empty()) f.cable_nodes = render::InterpolateCableNodes(plan.run_cable, t);
+    }
   } else {
     try {
-      samples = render::SimulateAt(plan.scene, plan.times);
+      states = render::SimulateStatesAt(plan.scene, plan.times);
     } catch (const std::runtime_error& e) {
       return Fail(kExitNumerical, e);
     }
@@ -310,10 +335,11 @@ int Run(const RenderOptions& o) {
       video = std::make_unique<VideoPipe>(o.video, plan.width, plan.height, o.fps);
     const double aspect = static_cast<double>(plan.width) / plan.height;
     render::Image image;
-    const std::size_t n = samples.size();
+    const std::size_t n = states.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const render::SystemPose pose = view->PoseOf(samples[i]);
-      std::vector<std::string> overlay = render::StateOverlay(samples[i]);
+      const Sample& sample = states[i].sample;
+      const render::SystemPose pose = view->PoseOf(sample, states[i].cable_nodes);
+      std::vector<std::string> overlay = render::StateOverlay(sample);
       overlay.insert(overlay.begin(), plan.titles[i]);
       const render::VisualScene vs = render::BuildVisualScene(
           *view, models, pose, render::MakeCamera(*view, pose, plan.camera, aspect), plan.width,
@@ -335,7 +361,7 @@ int Run(const RenderOptions& o) {
     return Fail(kExitOutput, e);
   }
   if (!o.quiet) {
-    std::cerr << "towsim render: wrote " << samples.size()
+    std::cerr << "towsim render: wrote " << states.size()
               << (o.video.empty() ? " PNGs to " : " frames to ")
               << (o.video.empty() ? o.out_dir : o.video) << "\n";
   }

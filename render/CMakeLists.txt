@@ -19,8 +19,9 @@ towsim_layer_includes(towsim_render_scene)
 target_include_directories(towsim_render_scene SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(towsim_render_scene PRIVATE
   TOWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# study: the run's files (study/runner.h: cable_nodes.csv's columns and node convention).
 target_link_libraries(towsim_render_scene
-  PUBLIC towsim::sim towsim::meshio
+  PUBLIC towsim::study towsim::sim towsim::meshio
   PRIVATE towsim_warnings)
 
 add_library(towsim_render osmesa_renderer.cc)

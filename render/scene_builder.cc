@@ -35,7 +35,7 @@ SystemView::SystemView(const SceneDef& scene) : SystemView(BuildSystemModel(scen
 
 SystemView::SystemView(std::shared_ptr<const SystemModel> model) : model_(std::move(model)) {}
 
-SystemPose SystemView::PoseOf(const Sample& s) const {
+SystemPose SystemView::PoseOf(const Sample& s, std::span<const Eigen::Vector2d> cable_nodes) const {
   SystemPose p;
   p.sample = s;
   p.ship_W = {model_->scene.ship.speed_mps * s.t_s, model_->ship_equilibrium_z_m + s.ship_heave_m};
@@ -48,10 +48,22 @@ SystemPose SystemView::PoseOf(const Sample& s) const {
   p.weight_W =
       p.vehicle_W + hydro::BodyToWorld(p.vehicle_pitch_rad,
                                        {-s.weight_pos_m, model_->scene.vehicle.weight.z_B_m});
+  p.cable_nodes_W.reserve(cable_nodes.size());
+  for (const Eigen::Vector2d& q : cable_nodes) {
+    p.cable_nodes_W.emplace_back(p.towpoint_W.x() + q.x(), q.y());
+  }
   return p;
 }
 
 std::vector<Eigen::Vector3d> SystemView::CableShape(const SystemPose& pose, int n) const {
+  if (!pose.cable_nodes_W.empty()) {  // the simulated nodes, reversed: from the towing point down
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(pose.cable_nodes_W.size());
+    for (auto it = pose.cable_nodes_W.rbegin(); it != pose.cable_nodes_W.rend(); ++it) {
+      out.push_back(OnPlane(*it));
+    }
+    return out;
+  }
   n = std::max(n, 2);
   const Eigen::Vector2d span = pose.towpoint_W - pose.attach_W;  // bottom end at P_t
   const hydro::CatenarySolution sol =

@@ -1,10 +1,12 @@
 // Fills the visual scene from the simulation's state: poses of the ship, vehicle and weight in
 // world coordinates (the Sample row has no absolute x; it follows from the ship's constant
-// speed), the wave surface, the cable's catenary shape, the cameras and the overlay. No GL.
+// speed), the wave surface, the cable (the lumped cable's simulated nodes, or the catenary's
+// shape), the cameras and the overlay. No GL.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,9 @@ struct SystemPose {
   double vehicle_pitch_rad = 0.0;
   Eigen::Vector2d attach_W = Eigen::Vector2d::Zero();  ///< P_t
   Eigen::Vector2d weight_W = Eigen::Vector2d::Zero();  ///< centre of the shifting weight
+  /// The lumped cable's simulated nodes, node 0 at P_t to node N at P_s; empty for the
+  /// catenary, whose shape follows from the two ends.
+  std::vector<Eigen::Vector2d> cable_nodes_W;
 };
 
 /// The part of the picture that follows from the scene alone: wave field, cable properties, the
@@ -46,12 +51,16 @@ class SystemView {
 
   /// Absolute poses for a sample: the ship's CG at x = speed · t (it starts at x = 0 and surges
   /// at the constant scene speed), z = equilibrium + heave; the vehicle at the towing point's x
-  /// plus vehicle_x_m; the weight at body point (−L, weight.z).
-  SystemPose PoseOf(const Sample& s) const;
+  /// plus vehicle_x_m; the weight at body point (−L, weight.z). `cable_nodes` are the lumped
+  /// cable's nodes as cable_nodes.csv holds them (x relative to the towing point, z absolute,
+  /// node 0 at the vehicle; study::CableNodesRelativeToTowpoint), placed at this pose's towing
+  /// point x; empty for the catenary.
+  SystemPose PoseOf(const Sample& s, std::span<const Eigen::Vector2d> cable_nodes = {}) const;
 
-  /// The cable from P_s to P_t along its elastic catenary (hydro::CatenaryShape), n >= 2
-  /// points from the towing point down to the vehicle. Falls back to the straight chord if the
-  /// catenary does not converge.
+  /// The cable from P_s down to P_t: the pose's lumped-cable nodes as they are (N + 1 points,
+  /// straight segments between them, as the model has them; n is not used), or else n >= 2
+  /// points along the elastic catenary through the two ends (hydro::CatenaryShape), falling
+  /// back to the straight chord if the catenary does not converge.
   std::vector<Eigen::Vector3d> CableShape(const SystemPose& pose, int n) const;
 
   /// A box around the whole towed system for this scene, relative to the ship's CG x: from
@@ -74,7 +83,8 @@ Camera MakeCamera(const SystemView& view, const SystemPose& pose, CameraKind kin
 
 /// Builds the visual scene of one instant: the models at their poses (vehicle hull translucent
 /// so the weight shows), the water box around the camera's target with the wave profile at t,
-/// the cable, the sky, and `overlay` lines of text at the top left.
+/// the cable (CableShape, 48 points on a catenary), the sky, and `overlay` lines of text at the top
+/// left.
 VisualScene BuildVisualScene(const SystemView& view, const SystemModels& models,
                              const SystemPose& pose, const Camera& camera, int width_px,
                              int height_px, const std::vector<std::string>& overlay);

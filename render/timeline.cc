@@ -1,6 +1,9 @@
 #include "towsim/render/timeline.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 
@@ -41,23 +44,111 @@ Sample InterpolateSample(const std::vector<Sample>& rows, double t_s) {
   return s;
 }
 
-std::vector<Sample> SimulateAt(const SceneDef& scene, const std::vector<double>& times_s) {
+std::vector<CableNodesRow> ReadCableNodes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  const auto fail = [&path](long line_no, const std::string& what) {
+    return std::runtime_error(path + ":" + std::to_string(line_no) + ": " + what);
+  };
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells(1);
+    for (char c : line) {
+      if (c == ',') {
+        cells.emplace_back();
+      } else if (c != '\r') {
+        cells.back() += c;
+      }
+    }
+    return cells;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw fail(1, "no header (empty file)");
+  const std::vector<std::string> header = split(line);
+  const int nodes = static_cast<int>(header.size() - 1) / 2;
+  if (header.size() < 5 || header.size() % 2 == 0 || header != study::CableNodeColumnNames(nodes)) {
+    throw fail(1, "the header is not t_s,x0_m,z0_m,x1_m,z1_m,...: '" + line + "'");
+  }
+  std::vector<CableNodesRow> rows;
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) {
+      throw fail(line_no, std::to_string(cells.size()) + " fields, the header has " +
+                              std::to_string(header.size()));
+    }
+    std::vector<double> v(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const char* begin = cells[i].c_str();
+      char* end = nullptr;
+      errno = 0;
+      v[i] = std::strtod(begin, &end);
+      if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v[i])) {
+        throw fail(line_no, header[i] + ": not a finite number: '" + cells[i] + "'");
+      }
+    }
+    if (!rows.empty() && !(v[0] > rows.back().t_s)) {
+      throw fail(line_no, "t_s = " + cells[0] + " does not come after the previous row's");
+    }
+    CableNodesRow& row = rows.emplace_back();
+    row.t_s = v[0];
+    row.nodes.resize(static_cast<std::size_t>(nodes));
+    for (int i = 0; i < nodes; ++i) {
+      row.nodes[static_cast<std::size_t>(i)] = {v[1 + 2 * static_cast<std::size_t>(i)],
+                                                v[2 + 2 * static_cast<std::size_t>(i)]};
+    }
+  }
+  if (rows.empty()) throw fail(line_no + 1, "no rows");
+  return rows;
+}
+
+std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
+                                                   double t_s) {
+  if (t_s <= rows.front().t_s) return rows.front().nodes;
+  if (t_s >= rows.back().t_s) return rows.back().nodes;
+  std::size_t lo = 0, hi = rows.size() - 1;
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    (rows[mid].t_s <= t_s ? lo : hi) = mid;
+  }
+  const CableNodesRow& a = rows[lo];
+  const CableNodesRow& b = rows[hi];
+  const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+  std::vector<Eigen::Vector2d> out(a.nodes.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = a.nodes[i] + f * (b.nodes[i] - a.nodes[i]);
+  return out;
+}
+
+std::vector<FrameState> SimulateStatesAt(const SceneDef& scene, const std::vector<double>& times_s,
+                                         const std::function<bool()>& should_stop) {
   Simulation sim(scene);
   StepLoopOptions loop;
   for (double t : times_s) loop.sample_steps.push_back(std::lround(t / scene.simulation.dt_s));
   if (loop.sample_steps.empty()) return {};
   loop.steps = loop.sample_steps.back();
-  std::vector<Sample> out;
+  if (should_stop) loop.should_stop = [&should_stop](const Simulation&) { return should_stop(); };
+  std::vector<FrameState> out;
   out.reserve(times_s.size());
-  // One sample per time, also where two times round to the same step.
+  // One state per time, also where two times round to the same step.
   std::size_t next = 0;
+  std::vector<Eigen::Vector2d> nodes;
   const StepLoopResult r = RunSteps(sim, loop, [&](const Sample& s) {
     const long step = std::lround(s.t_s / scene.simulation.dt_s);
+    if (next < loop.sample_steps.size() && loop.sample_steps[next] <= step) {
+      study::CableNodesRelativeToTowpoint(sim, &nodes);
+    }
     for (; next < loop.sample_steps.size() && loop.sample_steps[next] <= step; ++next) {
-      out.push_back(s);
+      out.push_back({s, nodes});
     }
   });
   if (!r.completed) throw std::runtime_error("the run stopped: " + r.message);
+  return out;
+}
+
+std::vector<Sample> SimulateAt(const SceneDef& scene, const std::vector<double>& times_s) {
+  std::vector<Sample> out;
+  for (FrameState& f : SimulateStatesAt(scene, times_s)) out.push_back(f.sample);
   return out;
 }
 

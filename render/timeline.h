@@ -1,9 +1,11 @@
-// The states a render shows and when: samples read back from a run's timeseries.csv or made by
-// running the scene, the frame times of an image sequence, and the four instants of the
-// paper's Figure 13. No GL.
+// The states a render shows and when: samples (and the lumped cable's nodes) read back from a
+// run's timeseries.csv (and cable_nodes.csv) or made by running the scene, the frame times of an
+// image sequence, and the four instants of the paper's Figure 13. No GL.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,9 +25,40 @@ std::vector<Sample> ReadRunSamples(const std::string& path);
 /// to their range). The target is taken from the earlier row (it changes in steps).
 Sample InterpolateSample(const std::vector<Sample>& rows, double t_s);
 
-/// Runs the scene and returns its sample at each time (ascending, within the duration), taken
-/// at the step nearest to it. Throws std::runtime_error with the simulation's message if the run
-/// stops on numerical trouble before the last time.
+/// One row of cable_nodes.csv: the lumped cable's nodes at t_s, node 0 at the vehicle's
+/// attachment to node N at the towing point, x relative to the towing point and z absolute
+/// (study::CableNodesRelativeToTowpoint).
+struct CableNodesRow {
+  double t_s = 0.0;
+  std::vector<Eigen::Vector2d> nodes;
+};
+
+/// Reads a cable_nodes.csv written by `towsim run` (study/runner.h). Throws std::runtime_error
+/// "PATH:LINE: ..." if the file cannot be read, the header is not t_s,x0_m,z0_m,…,xN_m,zN_m
+/// (N >= 1), a row has another number of fields or a value that is not a finite number, the
+/// times do not increase, or there are no rows.
+std::vector<CableNodesRow> ReadCableNodes(const std::string& path);
+
+/// The nodes at time t, linear between the two rows around it (rows ascending in t; t clamped
+/// to their range), as InterpolateSample does for the samples.
+std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
+                                                   double t_s);
+
+/// What one picture shows: the sample and, with the lumped cable, its nodes (as in
+/// CableNodesRow; empty with the catenary).
+struct FrameState {
+  Sample sample;
+  std::vector<Eigen::Vector2d> cable_nodes;
+};
+
+/// Runs the scene and returns its state at each time (ascending, within the duration), taken at
+/// the step nearest to it. Throws std::runtime_error with the simulation's message if the run
+/// stops on numerical trouble before the last time, or "... interrupted at t = ..." if
+/// `should_stop` (polled after every step; may be empty) returns true.
+std::vector<FrameState> SimulateStatesAt(const SceneDef& scene, const std::vector<double>& times_s,
+                                         const std::function<bool()>& should_stop = {});
+
+/// SimulateStatesAt's samples alone.
 std::vector<Sample> SimulateAt(const SceneDef& scene, const std::vector<double>& times_s);
 
 /// t0, t0 + 1/fps, … up to t1 (inclusive within 1e-9 s).

@@ -61,6 +61,37 @@ if(NOT LAST_ERR MATCHES "needs one regular wave")
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
 
+# The lumped cable: its run writes cable_nodes.csv beside timeseries.csv (the catenary run above
+# writes none), and the render draws those nodes, from the run or from the scene run here,
+# without the warning a missing file gives; a malformed file is bad input naming its line.
+if(EXISTS ${WORK}/run/cable_nodes.csv)
+  message(FATAL_ERROR "the catenary run wrote cable_nodes.csv")
+endif()
+set(LUMPED --set simulation.duration=1 --set cable.model=lumped)
+expect_run(0 ${TOWSIM} run ${SCENE} ${LUMPED} --out ${WORK}/lumped --quiet)
+expect_files(${WORK}/lumped/timeseries.csv ${WORK}/lumped/cable_nodes.csv)
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/lumped --out ${WORK}/lumped_frames --frames
+           --fps 10 --from 0.5 --to 0.6 --size 160x90 --camera follow --quiet)
+expect_files(${WORK}/lumped_frames/frame_00000.png ${WORK}/lumped_frames/frame_00001.png)
+if(LAST_ERR MATCHES "warning")
+  message(FATAL_ERROR "unexpected warning: ${LAST_ERR}")
+endif()
+expect_run(0 ${TOWSIM} render ${SCENE} ${LUMPED} --out ${WORK}/lumped_scene --frames --fps 10
+           --from 0.5 --to 0.5 --size 160x90 --camera follow --quiet)
+expect_files(${WORK}/lumped_scene/frame_00000.png)
+file(COPY ${WORK}/lumped/ DESTINATION ${WORK}/lumped_bad)
+file(WRITE ${WORK}/lumped_bad/cable_nodes.csv "t_s,x0_m,z0_m,x1_m,z1_m\n0,1,2,3,4\n0.1,1,2,x,4\n")
+expect_run(2 ${TOWSIM} render --from-run ${WORK}/lumped_bad --out ${WORK}/bad --frames)
+if(NOT LAST_ERR MATCHES "lumped_bad/cable_nodes.csv:3: x1_m: not a finite number: 'x'")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
+file(REMOVE ${WORK}/lumped_bad/cable_nodes.csv)
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/lumped_bad --out ${WORK}/lumped_old --frames
+           --fps 10 --from 0 --to 0 --size 160x90 --quiet)
+if(NOT LAST_ERR MATCHES "cable_nodes.csv is missing .*drawn as the catenary")
+  message(FATAL_ERROR "no warning for a lumped run without cable_nodes.csv: ${LAST_ERR}")
+endif()
+
 # Bad options: exit 2 with one line naming the problem, nothing written.
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --size 10x10)
 if(NOT LAST_ERR MATCHES "--size: width and height must be in")

@@ -1,13 +1,20 @@
 // Filling the visual scene from the simulation: the absolute poses derived from a Sample agree
 // with what the simulation itself reports (towing point z, wave at the ship), the cable follows
-// its catenary between the right ends, the Figure-13 instants are the wave phases they name,
-// and a run's CSV reads back.
+// its catenary between the right ends, or the lumped cable's simulated nodes, the Figure-13
+// instants are the wave phases they name, and a run's CSVs read back.
 #include "towsim/render/scene_builder.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "towsim/hydro/frames.h"
 #include "towsim/render/timeline.h"
@@ -62,6 +69,77 @@ TEST(SystemView, CableHangsBelowItsChordBetweenItsEnds) {
   }
 }
 
+SceneDef LumpedReference() {
+  SceneDef scene = Reference();
+  scene.cable.model = CableModel::kLumped;
+  return scene;
+}
+
+// Distance from p to the polyline `line` (x–z plane).
+double DistanceToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double f = std::clamp((p - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (p - (line[i] + f * d)).norm());
+  }
+  return best;
+}
+
+TEST(SystemView, LumpedCableIsDrawnThroughItsSimulatedNodesNotTheCatenary) {
+  const SceneDef scene = LumpedReference();
+  const SystemView view(scene);
+  const SystemModels models = MakeSystemModels(scene);
+  Simulation sim(scene);
+  for (int i = 0; i < 1000; ++i) ASSERT_TRUE(sim.Step().ok());  // 10 s: towed, with drag
+  const Sample s = sim.CurrentSample();
+  std::vector<Eigen::Vector2d> rel;
+  study::CableNodesRelativeToTowpoint(sim, &rel);
+  const SystemPose p = view.PoseOf(s, rel);
+  const VisualScene v =
+      BuildVisualScene(view, models, p, MakeCamera(view, p, CameraKind::kSide, 16.0 / 9.0), 320,
+                       180, StateOverlay(s));
+  ASSERT_EQ(v.lines.size(), 1u);
+  const std::vector<Eigen::Vector3d>& line = v.lines[0].points;
+  // The polyline is the 21 nodes, from the towing point (node 20) down to the vehicle (node 0):
+  // relative to its top end, the simulation's own world nodes to round-off.
+  const std::span<const Eigen::Vector2d> w = sim.LumpedCableNodes_W();
+  ASSERT_EQ(line.size(), 21u);
+  ASSERT_EQ(w.size(), 21u);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const Eigen::Vector2d node = w[20 - i] - w[20];
+    EXPECT_NEAR(line[i].x() - line[0].x(), node.x(), 1e-12) << "point " << i;
+    EXPECT_NEAR(line[i].z(), w[20 - i].y(), 0.0) << "point " << i;
+    EXPECT_EQ(line[i].y(), 0.0);
+  }
+  // Its ends are the drawn bodies' attachment points (towing point x from U t; see
+  // PoseAgreesWithTheSimulation for the single-precision build's drift).
+  const double tol = TOWSIM_BULLET_DOUBLE ? 1e-9 : 5e-3;
+  EXPECT_NEAR((line.front() - Eigen::Vector3d(p.towpoint_W.x(), 0, p.towpoint_W.y())).norm(), 0.0,
+              tol);
+  EXPECT_NEAR((line.back() - Eigen::Vector3d(p.attach_W.x(), 0, p.attach_W.y())).norm(), 0.0, tol);
+  // It is not the catenary through the same two ends: drag bows the simulated cable away from
+  // it (measured: the farthest node 0.45 m off a 26.5 m cable).
+  const std::vector<Eigen::Vector3d> catenary = view.CableShape(view.PoseOf(s), 400);
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& q : line)
+    farthest = std::max(farthest, DistanceToPolyline(q, catenary));
+  std::printf("lumped cable: farthest node %.3f m from the catenary\n", farthest);
+  EXPECT_GT(farthest, 0.1);
+}
+
+TEST(SystemView, CatenaryCableIsDrawnWithoutNodes) {
+  const SceneDef scene = Reference();
+  const SystemView view(scene);
+  Simulation sim(scene);
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(sim.Step().ok());
+  std::vector<Eigen::Vector2d> rel;
+  study::CableNodesRelativeToTowpoint(sim, &rel);
+  EXPECT_TRUE(rel.empty());
+  const SystemPose p = view.PoseOf(sim.CurrentSample(), rel);
+  EXPECT_EQ(view.CableShape(p, 48).size(), 48u);
+}
+
 TEST(Figure13Times, AreTheFourWavePhasesAtTheShip) {
   const SceneDef scene = Reference();
   const SystemView view(scene);
@@ -112,6 +190,67 @@ TEST(ReadRunSamples, ReadsBackARunAndInterpolates) {
   const Sample mid = InterpolateSample(rows, 1.05);
   EXPECT_DOUBLE_EQ(mid.vehicle_z_m, 0.5 * (rows[10].vehicle_z_m + rows[11].vehicle_z_m));
   EXPECT_DOUBLE_EQ(mid.t_s, 1.05);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReadCableNodes, ReadsBackALumpedRunAndInterpolates) {
+  SceneDef scene = LumpedReference();
+  scene.simulation.duration_s = 2.0;
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "towsim_render_read_nodes").string();
+  study::RunOptions opt;
+  opt.out_dir = dir;
+  ASSERT_TRUE(study::RunScene(scene, opt).completed);
+  const std::vector<Sample> samples = ReadRunSamples(dir + "/timeseries.csv");
+  const std::vector<CableNodesRow> rows = ReadCableNodes(dir + "/cable_nodes.csv");
+  ASSERT_EQ(rows.size(), samples.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    EXPECT_EQ(rows[r].t_s, samples[r].t_s);
+    ASSERT_EQ(rows[r].nodes.size(), 21u);
+  }
+  // The rows are the simulated nodes (9 significant digits), as the render of the scene itself
+  // takes them.
+  const std::vector<FrameState> direct = SimulateStatesAt(scene, {1.0, 2.0});
+  ASSERT_EQ(direct[0].cable_nodes.size(), 21u);
+  for (std::size_t i = 0; i < 21; ++i) {
+    EXPECT_NEAR((rows[10].nodes[i] - direct[0].cable_nodes[i]).norm(), 0.0, 1e-8 * 30);
+    EXPECT_NEAR((rows[20].nodes[i] - direct[1].cable_nodes[i]).norm(), 0.0, 1e-8 * 30);
+  }
+  // Halfway between two rows: their mean; outside the rows: the end rows.
+  const std::vector<Eigen::Vector2d> mid = InterpolateCableNodes(rows, 1.05);
+  for (std::size_t i = 0; i < 21; ++i) {
+    EXPECT_NEAR((mid[i] - 0.5 * (rows[10].nodes[i] + rows[11].nodes[i])).norm(), 0.0, 1e-12);
+  }
+  EXPECT_EQ(InterpolateCableNodes(rows, 5.0), rows.back().nodes);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReadCableNodes, MalformedFilesNameTheirLine) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "towsim_render_bad_nodes";
+  std::filesystem::create_directories(dir);
+  const auto message = [&](const std::string& text) {
+    const std::string path = (dir / "cable_nodes.csv").string();
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      ReadCableNodes(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return std::string("no error");
+  };
+  const std::string h = "t_s,x0_m,z0_m,x1_m,z1_m\n";
+  EXPECT_EQ(message(h + "0,-20,-15,0,-1\n0.1,-20,-15,0\n"), ":3: 4 fields, the header has 5");
+  EXPECT_EQ(message(h + "0,-20,-15,0,-1\n0.1,-20,abc,0,-1\n"),
+            ":3: z0_m: not a finite number: 'abc'");
+  EXPECT_EQ(message(h + "0,-20,-15,0,-1\n0,-20,-15,0,-1\n"),
+            ":3: t_s = 0 does not come after the previous row's");
+  EXPECT_EQ(message(h + "0,nan,-15,0,-1\n"), ":2: x0_m: not a finite number: 'nan'");
+  EXPECT_EQ(message("t_s,x0_m,z0_m,x1_m\n0,1,2,3\n"),
+            ":1: the header is not t_s,x0_m,z0_m,x1_m,z1_m,...: 't_s,x0_m,z0_m,x1_m'");
+  EXPECT_EQ(message(h), ":2: no rows");
+  EXPECT_EQ(message(""), ":1: no header (empty file)");
+  EXPECT_THROW(ReadCableNodes((dir / "missing.csv").string()), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 
