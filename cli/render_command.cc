@@ -1,10 +1,12 @@
 #include "towsim/cli/render_command.h"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -27,6 +29,23 @@ extern char** environ;
 
 namespace towsim::cli {
 namespace {
+
+// Set by SIGINT or SIGTERM: the frame loop stops at the next frame and the video is finished
+// (or removed) before exiting with kExitInterrupted.
+std::atomic<bool> g_interrupted{false};
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+// The handlers are reset on delivery (SA_RESETHAND): a second Ctrl-C ends towsim at once, and
+// ffmpeg, in its own process group (VideoPipe), still sees the end of its input and finishes.
+void CatchInterrupts() {
+  struct sigaction sa = {};
+  sa.sa_handler = OnInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;  // no SA_RESTART: a blocked write to ffmpeg returns EINTR
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 struct RenderOptions {
   std::string scene_path;
@@ -228,7 +247,19 @@ class VideoPipe {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
-    const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+    // ffmpeg in a process group of its own: a Ctrl-C on the terminal reaches towsim alone, which
+    // then stops feeding frames and closes the pipe, so ffmpeg writes the file's trailer. With
+    // the default SIGINT, SIGTERM and SIGPIPE whatever towsim has set.
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    for (int sig : {SIGINT, SIGTERM, SIGPIPE}) sigaddset(&defaults, sig);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setpgroup(&attr, 0);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+    const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
+    posix_spawnattr_destroy(&attr);
     posix_spawn_file_actions_destroy(&actions);
     close(fds[0]);
     if (rc != 0) {
@@ -238,12 +269,7 @@ class VideoPipe {
     fd_ = fds[1];
     std::signal(SIGPIPE, SIG_IGN);  // a failed write reports EPIPE instead of killing us
   }
-  ~VideoPipe() {  // after an error: stop feeding ffmpeg and reap it
-    if (fd_ < 0) return;
-    close(fd_);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
+  ~VideoPipe() { Close(); }
   void Write(const render::Image& image) {
     const std::uint8_t* p = image.rgb.data();
     std::size_t left = image.rgb.size();
@@ -255,20 +281,31 @@ class VideoPipe {
       left -= static_cast<std::size_t>(n);
     }
   }
-  // Closes the pipe and waits; throws if ffmpeg failed.
-  void Finish() {
+  // Closes ffmpeg's input, so that it encodes what it has and writes the file's trailer, and
+  // waits for it. Returns "" if it exited 0, else how it ended. Once; later calls return that.
+  std::string Close() {
+    if (fd_ < 0) return outcome_;
     close(fd_);
     fd_ = -1;
     int status = 0;
-    waitpid(pid_, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      throw ToolError("ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    pid_t r;
+    do {
+      r = waitpid(pid_, &status, 0);
+    } while (r < 0 && errno == EINTR);
+    if (r < 0) {
+      outcome_ = std::string("cannot wait for ffmpeg: ") + std::strerror(errno);
+    } else if (WIFSIGNALED(status)) {
+      outcome_ = "ffmpeg was killed by signal " + std::to_string(WTERMSIG(status));
+    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      outcome_ = "ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
     }
+    return outcome_;
   }
 
  private:
   pid_t pid_ = 0;
   int fd_ = -1;
+  std::string outcome_;
 };
 
 // Prints the one-line message and returns the exit code.
@@ -278,6 +315,7 @@ int Fail(int code, const std::exception& e) {
 }
 
 int Run(const RenderOptions& o) {
+  CatchInterrupts();
   // 1. Options, scene, times and models: all checked before any work.
   Plan plan;
   render::SystemModels models;
@@ -321,22 +359,30 @@ int Run(const RenderOptions& o) {
     }
   } else {
     try {
-      states = render::SimulateStatesAt(plan.scene, plan.times);
+      states =
+          render::SimulateStatesAt(plan.scene, plan.times, [] { return g_interrupted.load(); });
     } catch (const std::runtime_error& e) {
+      if (g_interrupted.load()) {
+        std::cerr << "towsim render: interrupted while simulating the scene, before the first "
+                     "frame: no frames written\n";
+        return kExitInterrupted;
+      }
       return Fail(kExitNumerical, e);
     }
   }
 
-  // 3. Render, and write PNGs or feed ffmpeg.
+  // 3. Render, and write PNGs or feed ffmpeg; stop at the next frame on SIGINT or SIGTERM.
+  const std::size_t n = states.size();
+  std::size_t done = 0;  // frames written or handed to ffmpeg
+  int code = kExitOk;
+  std::unique_ptr<VideoPipe> video;
   try {
     render::OsMesaRenderer renderer(plan.width, plan.height);
-    std::unique_ptr<VideoPipe> video;
     if (!o.video.empty())
       video = std::make_unique<VideoPipe>(o.video, plan.width, plan.height, o.fps);
     const double aspect = static_cast<double>(plan.width) / plan.height;
     render::Image image;
-    const std::size_t n = states.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n && !g_interrupted.load(); ++i) {
       const Sample& sample = states[i].sample;
       const render::SystemPose pose = view->PoseOf(sample, states[i].cable_nodes);
       std::vector<std::string> overlay = render::StateOverlay(sample);
@@ -346,26 +392,55 @@ int Run(const RenderOptions& o) {
           plan.height, overlay);
       renderer.Render(render::BuildDrawList(vs), &image);
       if (video) {
-        video->Write(image);
+        video->Write(image);  // a whole frame, even if a signal comes in the middle
       } else {
         render::WritePng(image, o.out_dir + "/" + plan.names[i]);
       }
+      ++done;
       if (!o.quiet && n >= 20 && (i + 1) % (n / 10) == 0) {
         std::fprintf(stderr, "towsim render: %zu / %zu frames\n", i + 1, n);
       }
     }
-    if (video) video->Finish();
   } catch (const ToolError& e) {
-    return Fail(kExitTool, e);
+    code = Fail(kExitTool, e);
   } catch (const std::runtime_error& e) {
-    return Fail(kExitOutput, e);
+    code = Fail(kExitOutput, e);
   }
+  const bool interrupted = g_interrupted.load() && done < n;
+
+  // 4. The video: finished by ffmpeg and kept, or removed; never left half-written.
+  if (video) {
+    const std::string ffmpeg = video->Close();
+    if (code == kExitOk && !ffmpeg.empty() && !interrupted) {
+      code = Fail(kExitTool, ToolError(ffmpeg));
+    }
+    if (code != kExitOk || !ffmpeg.empty() || done == 0) {
+      std::error_code ec;
+      std::filesystem::remove(o.video, ec);
+      const std::string why = !ffmpeg.empty() ? ffmpeg : done == 0 ? "no frames" : "unfinished";
+      std::cerr << "towsim render: " << (interrupted ? "interrupted after " : "stopped after ")
+                << done << " of " << n << " frames; " << o.video
+                << (ec ? " is unfinished and cannot be removed: " + ec.message()
+                       : " removed (" + why + ")")
+                << "\n";
+    } else if (interrupted) {
+      std::cerr << "towsim render: interrupted after " << done << " of " << n
+                << " frames; ffmpeg finished " << o.video << " with those " << done
+                << " frames (playable)\n";
+    }
+  } else if (interrupted && code == kExitOk) {
+    std::cerr << "towsim render: interrupted after " << done << " of " << n << " frames"
+              << (done == 0 ? "; none written\n"
+                            : "; " + plan.names.front() + " to " + plan.names[done - 1] +
+                                  " are in " + o.out_dir + "\n");
+  }
+  if (interrupted) return kExitInterrupted;
+  if (code != kExitOk) return code;
   if (!o.quiet) {
-    std::cerr << "towsim render: wrote " << states.size()
-              << (o.video.empty() ? " PNGs to " : " frames to ")
+    std::cerr << "towsim render: wrote " << n << (o.video.empty() ? " PNGs to " : " frames to ")
               << (o.video.empty() ? o.out_dir : o.video) << "\n";
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace

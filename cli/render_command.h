@@ -11,8 +11,9 @@ namespace towsim::cli {
 /// Adds the `render` subcommand to `app`. The command runs from its own callback inside
 /// app.parse(); when its exit code is not 0 it ends the process with that code (0 success, 2 bad
 /// options or input, 3 the simulation stopped on numerical trouble, 4 output cannot be written,
-/// 5 ffmpeg missing or failed); otherwise parse() returns normally and no other subcommand is
-/// selected.
+/// 5 ffmpeg missing or failed, 130 SIGINT or SIGTERM: frames written so far kept, a video
+/// finished by ffmpeg or removed); otherwise parse() returns normally and no other subcommand is
+/// selected. It installs its own SIGINT and SIGTERM handlers.
 void AddRenderCommand(CLI::App& app);
 
 }  // namespace towsim::cli

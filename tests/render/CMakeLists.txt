@@ -14,3 +14,9 @@ add_test(NAME render_smoke COMMAND ${CMAKE_COMMAND}
   -DTOWSIM=$<TARGET_FILE:towsim> -DSRC=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_smoke
   -P ${CMAKE_CURRENT_SOURCE_DIR}/render_smoke.cmake)
+
+# Ctrl-C (SIGINT to the process group) during `towsim render --video`: exit 130, and the video is
+# finished by ffmpeg and decodes, or removed. A few seconds; skipped without ffmpeg/ffprobe.
+add_test(NAME render_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_interrupt.sh
+  $<TARGET_FILE:towsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render_interrupt)
+set_tests_properties(render_interrupt PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
