@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 #include "towsim/cli/analysis_commands.h"
@@ -93,9 +94,10 @@ int CatenaryCommand(double span_x, double span_z, double length, double stiffnes
   p.unstretched_length_m = length;
   p.axial_stiffness_N = stiffness * length;
   p.weight_per_length_N_per_m = mass_per_length * gravity;
-  const std::string bad = towsim::hydro::ValidateCatenaryParams(p);
-  if (!bad.empty()) {
-    std::cerr << "towsim catenary: " << bad << "\n";
+  try {
+    towsim::hydro::CheckCatenaryParams(p);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "towsim catenary: " << e.what() << "\n";
     return kExitBadInput;
   }
   const towsim::hydro::CatenarySolution s =

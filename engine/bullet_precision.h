@@ -22,3 +22,16 @@ static_assert(sizeof(btScalar) == sizeof(float),
               "towsim was built with single-precision Bullet: compile this host without "
               "BT_USE_DOUBLE_PRECISION, or build towsim with -DTOWSIM_BULLET_PRECISION=double");
 #endif
+
+#include <algorithm>
+#include <limits>
+
+namespace towsim {
+
+/// Relative tolerance for "the same" step length, control period or gravity when one side has
+/// passed through btScalar: 1e-9 with double-precision Bullet, 16 float epsilons (1.9e-6) with
+/// single, where a double 0.01 s and Bullet's float step of 0.01 s differ by 2e-8 relative.
+inline constexpr double kBtScalarTolerance =
+    std::max(1e-9, 16.0 * static_cast<double>(std::numeric_limits<btScalar>::epsilon()));
+
+}  // namespace towsim

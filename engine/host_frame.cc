@@ -23,6 +23,28 @@ HostFrame::HostFrame(const btMatrix3x3& host_to_towsim) : r_(host_to_towsim), id
   }
 }
 
+HostFrame HostFrame::FromAxes(const btVector3& forward, const btVector3& up) {
+  btMatrix3x3 r;
+  r[0] = forward;
+  r[1] = up.cross(forward);
+  r[2] = up;
+  return HostFrame(r);
+}
+
+btVector3 HostFrame::Factor(const btVector3& factor_towsim) const {
+  if (identity_) return factor_towsim;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double a = std::abs(r_[i][j]);
+      if (a > 1e-12 && std::abs(a - 1.0) > 1e-12) {
+        throw std::invalid_argument(
+            "HostFrame::Factor: the frame's axes are not the host's axes up to order and sign");
+      }
+    }
+  }
+  return ToHost(factor_towsim).absolute();
+}
+
 hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& frame) {
   const btTransform& tf = body.getCenterOfMassTransform();
   // The body's forward axis and its state in towsim's world.

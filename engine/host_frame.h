@@ -25,8 +25,19 @@ class HostFrame {
   static HostFrame ZUp() { return HostFrame(); }
   /// Host x forward, y up, z to starboard: towsim (x, y, z) = host (x, −z, y).
   static HostFrame YUp();
-  /// `host_to_towsim` rotates host-world vectors into towsim's world.
+  /// `host_to_towsim` rotates host-world vectors into towsim's world. Throws
+  /// std::invalid_argument if it is not a rotation.
   explicit HostFrame(const btMatrix3x3& host_to_towsim);
+  /// The frame of a host whose forward (towing) direction and up direction are these host-world
+  /// unit vectors: towsim's x = forward, z = up, y = z × x. Throws std::invalid_argument unless
+  /// they are orthogonal unit vectors.
+  static HostFrame FromAxes(const btVector3& forward_host, const btVector3& up_host);
+  /// A Bullet linear or angular factor given in towsim's axes, e.g. (1, 0, 1) for motion in the
+  /// x–z plane or (0, 1, 0) for pitch only, as the host body's factor: the same axes in the
+  /// host's coordinates, each entry 0 or 1 (never −1, which would reverse every impulse along
+  /// that axis). Throws std::invalid_argument if the frame's axes are not the host's axes up to
+  /// order and sign (a factor is per host axis).
+  btVector3 Factor(const btVector3& factor_towsim) const;
   btVector3 ToTowsim(const btVector3& v_host) const { return identity_ ? v_host : r_ * v_host; }
   btVector3 ToHost(const btVector3& v_towsim) const {
     return identity_ ? v_towsim : v_towsim * r_;  // r_ᵀ v: the inverse rotation

@@ -29,7 +29,7 @@ void ImpulseBuffer::DeclareGravity(double g, const char* who) {
     g_who_ = who;
     return;
   }
-  if (std::abs(g - g_mps2_) > 1e-9 * std::abs(g_mps2_)) {
+  if (std::abs(g - g_mps2_) > kBtScalarTolerance * std::abs(g_mps2_)) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%s assumes g = %.9g m/s², but %s assumes %.9g m/s²", who, g,
                   g_who_.c_str(), g_mps2_);
@@ -44,7 +44,8 @@ void ImpulseBuffer::updateAction(btCollisionWorld* world, btScalar) {
     // BT_DISABLE_WORLD_GRAVITY or zero gravity); it must then be the adapters' g.
     const auto* dynamics = dynamic_cast<const btDynamicsWorld*>(world);
     const double g_world = dynamics ? dynamics->getGravity().length() : 0.0;
-    if (g_world > 0.0 && g_mps2_ > 0.0 && std::abs(g_world - g_mps2_) > 1e-9 * g_mps2_) {
+    if (g_world > 0.0 && g_mps2_ > 0.0 &&
+        std::abs(g_world - g_mps2_) > kBtScalarTolerance * g_mps2_) {
       char buf[256];
       std::snprintf(buf, sizeof buf, "the world's gravity is %.9g m/s², but %s assumes %.9g m/s²",
                     g_world, g_who_.c_str(), g_mps2_);

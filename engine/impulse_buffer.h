@@ -32,8 +32,8 @@ class ImpulseBuffer : public btActionInterface {
   /// One gravity for every adapter of the world: each adapter that assumes a g (GravityAction's
   /// weight, HydroBodyAction's sea) declares it here when it is built. Throws
   /// std::invalid_argument naming both if it differs from one declared before (by more than
-  /// 1e-9 relative). The world's own gravity, if the host left it on for its other bodies, is
-  /// checked against it at the first update (failed() then).
+  /// kBtScalarTolerance relative). The world's own gravity, if the host left it on for its other
+  /// bodies, is checked against it at the first update (failed() then).
   void DeclareGravity(double g_mps2, const char* who);
   /// True once the world's gravity turned out to differ from the adapters'; the message says
   /// both. The forces are applied all the same.
@@ -58,7 +58,8 @@ class ImpulseBuffer : public btActionInterface {
 /// Primes the adapters' forces before the first step: calls each adapter's updateAction with
 /// the world's fixed step, then the buffer's, so that the forces at t = 0 act over the first
 /// step as every later step's do over the next (Bullet calls actions only after integrating).
-/// Pass every adapter except the ClockAction (the clock must stay at t = 0).
+/// Pass every adapter that applies forces: not the ClockAction (the clock must stay at t = 0),
+/// nor the WeightDriveAction (it counts steps to its control instants).
 void PrimeForces(btCollisionWorld* world, std::initializer_list<btActionInterface*> adapters,
                  ImpulseBuffer* buffer, double fixed_step_s);
 

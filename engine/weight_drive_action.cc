@@ -13,21 +13,22 @@ namespace towsim {
 WeightDriveAction::WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle,
                                      btRigidBody* weight, const Eigen::Vector2d& neutral_B,
                                      const WeightDriveSettings& settings, const SimClock* clock,
-                                     double fixed_step_s, const ImpulseBuffer& world_buffer)
+                                     double fixed_step_s, const ImpulseBuffer* world_buffer)
     : slider_(slider),
       vehicle_(vehicle),
       weight_(weight),
       neutral_B_(neutral_B),
       settings_(settings),
       clock_(clock),
-      buffer_(&world_buffer),
+      buffer_(world_buffer),
       pid_(settings.kp, settings.ki, settings.kd, settings.soft_limit_m),
       fixed_step_s_(fixed_step_s),
       target_(std::numeric_limits<double>::quiet_NaN()) {
   Require(fixed_step_s > 0.0, "WeightDriveAction: the world's fixed step must be > 0 s",
           fixed_step_s);
   const double ratio = settings.period_s / fixed_step_s;
-  if (!(ratio >= 1.0 - 1e-9) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+  if (!(ratio >= 1.0 - kBtScalarTolerance) ||
+      std::abs(ratio - std::round(ratio)) > kBtScalarTolerance * ratio) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "WeightDriveSettings.period_s: %.9g s is not a whole number of the world's "
@@ -56,7 +57,7 @@ double WeightDriveAction::WeightPosition() const {
 
 void WeightDriveAction::updateAction(btCollisionWorld*, btScalar dt) {
   if (failed_) return;
-  if (std::abs(dt - fixed_step_s_) > 1e-9 * fixed_step_s_) {
+  if (std::abs(dt - fixed_step_s_) > kBtScalarTolerance * fixed_step_s_) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "WeightDriveAction: the world stepped %.9g s, but the drive was built for a "

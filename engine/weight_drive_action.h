@@ -45,10 +45,10 @@ class WeightDriveAction : public btActionInterface {
   /// The slider's axis must point aft (its linear position is L). `vehicle` is the body whose
   /// origin z is controlled. `world_buffer` is the world's ImpulseBuffer, whose host frame the
   /// drive reads the bodies in. Throws std::invalid_argument if fixed_step_s <= 0 or
-  /// settings.period_s is not a whole multiple of it (within 1e-9 relative).
+  /// settings.period_s is not a whole multiple of it (within kBtScalarTolerance relative).
   WeightDriveAction(btSliderConstraint* slider, btRigidBody* vehicle, btRigidBody* weight,
                     const Eigen::Vector2d& neutral_B, const WeightDriveSettings& settings,
-                    const SimClock* clock, double fixed_step_s, const ImpulseBuffer& world_buffer);
+                    const SimClock* clock, double fixed_step_s, const ImpulseBuffer* world_buffer);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 

@@ -469,15 +469,6 @@ void CheckCatenaryParams(const CatenaryParams& p) {
           p.weight_per_length_N_per_m);
 }
 
-std::string ValidateCatenaryParams(const CatenaryParams& p) {
-  try {
-    CheckCatenaryParams(p);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return std::string();
-}
-
 CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double span_z_m,
                                CatenaryWarmStart* warm) noexcept {
   CatenarySolution sol;

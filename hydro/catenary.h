@@ -61,10 +61,6 @@ const char* ToString(CatenaryStatus s) noexcept;
 /// reports kInvalidInput instead).
 void CheckCatenaryParams(const CatenaryParams& p);
 
-/// Transitional, for the one caller not yet moved to CheckCatenaryParams (`towsim catenary` in
-/// cli/main.cc): CheckCatenaryParams' message, or "" if params are valid. Goes with that caller.
-std::string ValidateCatenaryParams(const CatenaryParams& p);
-
 /// Solves for the equilibrium of the cable whose bottom end is at the origin and top end at
 /// (span_x_m, span_z_m) [m], span frame. Never throws, never allocates.
 ///

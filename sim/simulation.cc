@@ -103,8 +103,8 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   // Shifting weight on a slider whose axis points aft (its linear position is L).
   const double wr = 0.1;  // radius of gyration of the weight block itself [m]
   m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
-                            BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B), vd.initial_pitch_rad,
-                            btVector3(1, 0, 1));
+                            BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B),
+                            vd.initial_pitch_rad, btVector3(1, 0, 1));
   m.weight->setLinearVelocity(btVector3(U, 0, 0));
   const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
   const btTransform frame_in_vehicle(
@@ -147,9 +147,9 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
                                               vd.attach_B, sm.catenary, &m.impulses);
     cable_action = m.cable.get();
   }
-  m.drive = std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
-                                                sm.weight_neutral_B, sm.drive, &m.clock, dt,
-                                                m.impulses);
+  m.drive =
+      std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
+                                          sm.weight_neutral_B, sm.drive, &m.clock, dt, &m.impulses);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
            m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action,
@@ -175,6 +175,7 @@ StepStatus Simulation::Step() {
   st.t_s = m.clock.t_s;
   if (m.cable && m.cable->failed()) st.failure = StepFailure::kCableSolve;
   if (m.lumped && m.lumped->failed()) st.failure = StepFailure::kCableNonFinite;
+  if (m.drive->failed()) st.failure = StepFailure::kDriveStep;
   for (const auto& [name, body] :
        {std::pair{"ship", m.ship.get()}, std::pair{"vehicle", m.vehicle.get()},
         std::pair{"weight", m.weight.get()}}) {
@@ -206,6 +207,8 @@ std::string Simulation::FailureMessage(const StepStatus& st) const {
       return m.cable->failure() + "; try a smaller simulation.dt";
     case StepFailure::kCableNonFinite:
       return m.lumped->failure() + "; try a smaller simulation.dt";
+    case StepFailure::kDriveStep:
+      return m.drive->failure();
     case StepFailure::kBodyNonFinite:
     case StepFailure::kBodyLeftDomain:
     case StepFailure::kBodyTooFast:

@@ -21,6 +21,7 @@ enum class StepFailure {
   kNone,
   kCableSolve,      ///< the catenary found no shape for the span: reduce simulation.dt
   kCableNonFinite,  ///< the lumped cable's state became non-finite: reduce simulation.dt
+  kDriveStep,       ///< Bullet stepped by another length than the weight drive's fixed step
   kBodyNonFinite,   ///< a body's state became non-finite: reduce simulation.dt
   kBodyLeftDomain,  ///< a body went farther than 10 km from the surface: reduce simulation.dt
   kBodyTooFast,     ///< a body moved faster than 100 m/s: reduce simulation.dt

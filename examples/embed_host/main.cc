@@ -22,12 +22,16 @@ namespace {
 // The game's axes: y up, forward −z (where an OpenGL-style camera looks). A game body at the
 // identity orientation points its bow along −z; towsim's plane is the game's y–z plane.
 const btVector3 kUp(0, 1, 0), kForward(0, 0, -1);
+// towsim's view of the game's axes (x forward, z up, y = z × x), given once, on the buffer.
+const HostFrame kGameFrame = HostFrame::FromAxes(kForward, kUp);
 // Bullet's linear and angular factors are per game axis, 1 free and 0 locked (a −1 would reverse
-// every impulse along that axis): towsim bodies move in the plane of up and forward and pitch
-// about the axis across.
-const btVector3 kInPlane = (kUp + kForward).absolute(), kPitchAxis = kUp.cross(kForward).absolute();
+// every impulse along that axis); HostFrame::Factor turns towsim's into the game's: towsim
+// bodies move in the plane of up and forward and pitch about the axis across.
+const btVector3 kInPlane = kGameFrame.Factor(btVector3(1, 0, 1));
+const btVector3 kPitchAxis = kGameFrame.Factor(btVector3(0, 1, 0));
+const btVector3 kHeaveOnly = kGameFrame.Factor(btVector3(0, 0, 1));
 // g as a btScalar, as the world's gravity is: one g for the world and every adapter, exactly, in
-// either precision (the buffer checks to 1e-9; a float 9.80665 is 1.6e-8 off a double).
+// either precision.
 const double kG = btScalar(9.80665);
 constexpr double kRho = 1025.0;
 constexpr double kSpeed = 2.572;  // 5 kn
@@ -71,12 +75,7 @@ int Run() {
   std::unique_ptr<btRigidBody> quay, crates[2], ship_body, vehicle_body, weight_body;
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
   world.setGravity(-kUp * kG);  // for the game's bodies; must be the g towsim's adapters use
-  // towsim's axes (x forward, y = z × x, z up) as rows, in the game's coordinates.
-  btMatrix3x3 host_to_towsim;
-  host_to_towsim[0] = kForward;
-  host_to_towsim[1] = kUp.cross(kForward);
-  host_to_towsim[2] = kUp;
-  const HostFrame frame(host_to_towsim);
+  const HostFrame& frame = kGameFrame;
 
   // The game's own bodies: a quay whose top is 1 m above the water, two crates dropped on it.
   btRigidBody::btRigidBodyConstructionInfo quay_info(0.0, nullptr, &quay_shape);
@@ -126,7 +125,7 @@ int Run() {
   // change its surge (Bullet multiplies every impulse by the factor); heave and pitch are free.
   btRigidBody* ship =
       AddTowsimBody(world, ship_body, &marker, ship_split.bullet_mass_kg,
-                    ship_split.bullet_pitch_inertia_kgm2, GamePoint(0, ship_z0), kUp);
+                    ship_split.bullet_pitch_inertia_kgm2, GamePoint(0, ship_z0), kHeaveOnly);
 
   // The vehicle: an ellipsoid with a wing and a tail, with its shifting weight 7.16 kg heavier
   // than the water it displaces.
@@ -204,7 +203,7 @@ int Run() {
   drive_settings.period_s = btScalar(0.01);
   drive_settings.schedule = {{40.0, -14.5}, {100.0, -17.0}};  // free towing until 40 s
   WeightDriveAction drive(&slider, vehicle, weight, neutral_B, drive_settings, &clock, kSubstep,
-                          impulses);
+                          &impulses);
   const std::initializer_list<btActionInterface*> actions = {
       &clock_action, &ship_gravity, &veh_gravity, &weight_gravity, &ship_hydro,
       &veh_hydro,    &tow,          &drive,       &impulses};

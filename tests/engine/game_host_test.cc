@@ -138,6 +138,21 @@ TEST(GameHost, ReadsPitchInAForwardMinusZFrame) {
   EXPECT_NEAR(bow_towsim.x(), 2.0 * std::cos(5.0 * hydro::kPi / 180.0), 1e-12);
 }
 
+TEST(GameHost, FrameFromTheGamesAxesAndItsBodyFactors) {
+  // Built from the game's forward and up vectors, the frame is the forward −z one above.
+  const HostFrame f = HostFrame::FromAxes(btVector3(0, 0, -1), btVector3(0, 1, 0));
+  for (const btVector3& v : {btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)}) {
+    EXPECT_EQ(f.ToTowsim(v), ForwardMinusZ().ToTowsim(v));
+  }
+  // towsim's plane (x, z) is the game's (z, y); its pitch axis y is the game's x. Never −1.
+  EXPECT_EQ(f.Factor(btVector3(1, 0, 1)), btVector3(0, 1, 1));
+  EXPECT_EQ(f.Factor(btVector3(0, 1, 0)), btVector3(1, 0, 0));
+  EXPECT_THROW(HostFrame::FromAxes(btVector3(1, 0, 0), btVector3(1, 0, 0)), std::invalid_argument);
+  // A frame turned off the game's axes has no per-axis factors.
+  const HostFrame turned(btMatrix3x3(btQuaternion(btVector3(0, 0, 1), 0.3)));
+  EXPECT_THROW(turned.Factor(btVector3(1, 0, 1)), std::invalid_argument);
+}
+
 TEST(GameHost, SixtyHertzSubsteppedYUpWorldMovesAsTowsimsOwn) {
   // 20 s of waves on the box at zero speed: in the game's y-up, forward −z world at 60 Hz with 4
   // substeps per frame, with its own gravity, ground and crate, and the box left to Bullet's
@@ -172,14 +187,14 @@ TEST(GameHost, ControllerPeriodMustBeAWholeNumberOfSubsteps) {
   s.period_s = 0.01;  // 2.4 substeps of 1/240 s: an error, not a silent 1/120 s
   try {
     WeightDriveAction drive(&slider, w.box.get(), w.box.get(), {0, 0}, s, &w.clock, kSubstep,
-                            w.impulses);
+                            &w.impulses);
     FAIL() << "a period of 2.4 substeps was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not a whole number"), std::string::npos) << e.what();
   }
   s.period_s = 1.0 / 60.0;  // 4 substeps: fine
   WeightDriveAction drive(&slider, w.box.get(), w.box.get(), {0, 0}, s, &w.clock, kSubstep,
-                          w.impulses);
+                          &w.impulses);
   // Bullet stepping by another length than the drive was built for is reported, not ignored.
   drive.updateAction(&w.world, kSubstep);
   EXPECT_FALSE(drive.failed());

@@ -552,7 +552,7 @@ TEST(CatenaryTest, ShapeOfVerticalFoldedCable) {
   EXPECT_NEAR(pts.back().y(), 10.0, 1e-9);
 }
 
-// Invalid input: kInvalidInput with zero (finite) forces; ValidateCatenaryParams names the field.
+// Invalid input: kInvalidInput with zero (finite) forces; CheckCatenaryParams names the field.
 TEST(CatenaryTest, InvalidInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -577,7 +577,6 @@ TEST(CatenaryTest, InvalidInput) {
       msg = e.what();
     }
     EXPECT_NE(msg.find(b.field), std::string::npos) << msg;
-    EXPECT_EQ(ValidateCatenaryParams(b.p), msg);  // the transitional form, same message
     CatenaryWarmStart warm;
     const CatenarySolution sol = SolveCatenary(b.p, 5.0, 5.0, &warm);
     EXPECT_EQ(sol.status, CatenaryStatus::kInvalidInput);
@@ -586,7 +585,6 @@ TEST(CatenaryTest, InvalidInput) {
     EXPECT_FALSE(warm.valid);
   }
   EXPECT_NO_THROW(CheckCatenaryParams(ReferenceParams()));
-  EXPECT_EQ(ValidateCatenaryParams(ReferenceParams()), "");
   EXPECT_EQ(SolveCatenary(ReferenceParams(), nan, 1.0, nullptr).status,
             CatenaryStatus::kInvalidInput);
   EXPECT_EQ(SolveCatenary(ReferenceParams(), 1.0, inf, nullptr).status,
