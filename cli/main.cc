@@ -84,7 +84,12 @@ int RunCommand(const std::string& scene_path, const std::string& out,
               << " (summary.json says complete: false)\n";
     return g_stop.load() ? kExitInterrupted : kExitNumerical;
   }
-  if (!quiet) std::cerr << "towsim: wrote " << r.rows << " rows to " << out << "/timeseries.csv\n";
+  if (!quiet) {
+    std::cerr << "towsim: wrote " << r.rows << " rows to " << out
+              << "/timeseries.csv, with summary.json and scene.yaml"
+              << (scene.cable.model == towsim::CableModel::kLumped ? " and cable_nodes.csv" : "")
+              << "\n";
+  }
   return 0;
 }
 
@@ -164,7 +169,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run",
                                      "run a scene and write timeseries.csv, summary.json, "
-                                     "scene.yaml");
+                                     "scene.yaml (and cable_nodes.csv for the lumped cable)");
   run->add_option("scene", scene_path, "scene file (YAML)")->required();
   run->add_option("--out,-o", out_dir, "output folder (created if missing)")->required();
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");

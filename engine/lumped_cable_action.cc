@@ -25,9 +25,12 @@ hydro::LumpedCable CreateCable(const hydro::LumpedCableParams& p) {
   }
 }
 
-// World velocity of a body's point p_W.
-Eigen::Vector2d PointVelocity(const btRigidBody& body, const btVector3& p_W) {
-  return Planar(body.getVelocityInLocalPoint(p_W - body.getCenterOfMassPosition()));
+// Velocity in towsim's world (x, z) of a body's point at p_W (towsim's world), the body in the
+// host's world of `frame`.
+Eigen::Vector2d PointVelocity(const btRigidBody& body, const btVector3& p_W,
+                              const HostFrame& frame) {
+  const btVector3 r_host = frame.ToHost(p_W) - body.getCenterOfMassPosition();
+  return Planar(frame.ToTowsim(body.getVelocityInLocalPoint(r_host)));
 }
 
 }  // namespace
@@ -61,8 +64,9 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
                                 " m/s); use fewer segments");
   }
   // Start on the elastic catenary through the two attachment points.
-  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_);
-  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_);
+  const HostFrame& frame = buffer_->frame();
+  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, frame);
+  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_, frame);
   const Eigen::Vector2d span = Planar(p_top) - Planar(p_bot);
   hydro::CatenaryParams cp;
   cp.unstretched_length_m = params.unstretched_length_m;
@@ -79,19 +83,20 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
   }
   points[0] = Planar(p_bot);
   points[n] = Planar(p_top);
-  state_ = cable_.MakeState(points.data(), PointVelocity(*bottom_, p_bot),
-                            PointVelocity(*top_, p_top), clock_->t_s, &water_);
+  state_ = cable_.MakeState(points.data(), PointVelocity(*bottom_, p_bot, frame),
+                            PointVelocity(*top_, p_top, frame), clock_->t_s, &water_);
 }
 
 void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   if (failed_) return;
-  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_);
-  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_);
+  const HostFrame& frame = buffer_->frame();
+  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, frame);
+  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_, frame);
   // Advance only when the clock has (the set-up call at t = 0 only applies the forces).
   if (clock_->t_s > state_.t_s + 0.5 * dt) {
     const hydro::LumpedCableStatus status =
-        cable_.Advance(dt, Planar(p_bot), PointVelocity(*bottom_, p_bot), Planar(p_top),
-                       PointVelocity(*top_, p_top), &water_, &state_);
+        cable_.Advance(dt, Planar(p_bot), PointVelocity(*bottom_, p_bot, frame), Planar(p_top),
+                       PointVelocity(*top_, p_top, frame), &water_, &state_);
     state_.t_s = clock_->t_s;
     if (status != hydro::LumpedCableStatus::kOk) {
       failed_ = true;

@@ -5,14 +5,15 @@
 #include <memory>
 
 #include "towsim/engine/adapters.h"
+#include "towsim/hydro/sea.h"
 
 namespace towsim {
 namespace {
 
-// A box floating in waves, towed on a catenary by a kinematic point moving at 1 m/s, in a world
-// whose up axis is `up` (z: towsim's own frame, y: a y-up host). Returns the box's state in
-// towsim's frame after `steps` steps.
-hydro::PlanarState RunTowedBox(bool y_up, int steps) {
+// A box floating in waves, towed on a catenary (or the lumped cable) by a kinematic point moving
+// at 1 m/s, in a world whose up axis is `up` (z: towsim's own frame, y: a y-up host). Returns
+// the box's state in towsim's frame after `steps` steps.
+hydro::PlanarState RunTowedBox(bool y_up, int steps, bool lumped = false) {
   const HostFrame frame = y_up ? HostFrame::YUp() : HostFrame::ZUp();
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
@@ -58,9 +59,21 @@ hydro::PlanarState RunTowedBox(bool y_up, int steps) {
   GravityAction gravity(&box, mass, 9.80665, &impulses);
   HydroBodyAction hydro_action(&box, &model, &waves, &clock, split, &impulses);
   hydro::CatenaryParams cable{12.5, 1e5, 2.0};
-  CatenaryCableAction tow(&tug, {0, 0}, &box, {2.0, 0.3}, cable, &impulses);
+  CatenaryCableAction catenary(&tug, {0, 0}, &box, {2.0, 0.3}, cable, &impulses);
+  hydro::LumpedCableParams lp;
+  lp.unstretched_length_m = 12.5;
+  lp.segments = 10;
+  lp.axial_stiffness_N = 1e5;
+  lp.mass_per_length_kgpm = 0.2;
+  lp.weight_per_length_N_per_m = 2.0;
+  lp.diameter_m = 0.01;
+  lp.normal_drag_coefficient = 1.2;
+  lp.internal_damping_Ns = 50.0;
+  const hydro::Sea sea(waves);
+  LumpedCableAction lumped_cable(&tug, {0, 0}, &box, {2.0, 0.3}, lp, &sea, &clock, 0.01, &impulses);
+  btActionInterface* tow = lumped ? static_cast<btActionInterface*>(&lumped_cable) : &catenary;
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
-           &clock_action, &gravity, &hydro_action, &tow, &impulses}) {
+           &clock_action, &gravity, &hydro_action, tow, &impulses}) {
     world.addAction(a);
   }
   const btVector3 v_tug = frame.ToHost(btVector3(1, 0, 0));
@@ -71,10 +84,11 @@ hydro::PlanarState RunTowedBox(bool y_up, int steps) {
     tug.setLinearVelocity(v_tug);
     world.stepSimulation(0.01, 0, 0.01);
   }
-  EXPECT_FALSE(tow.failed()) << tow.failure();
+  EXPECT_FALSE(catenary.failed()) << catenary.failure();
+  EXPECT_FALSE(lumped_cable.failed()) << lumped_cable.failure();
   const hydro::PlanarState s = ReadPlanarState(box, frame);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
-           &clock_action, &gravity, &hydro_action, &tow, &impulses}) {
+           &clock_action, &gravity, &hydro_action, tow, &impulses}) {
     world.removeAction(a);
   }
   world.removeRigidBody(&box);
@@ -93,6 +107,17 @@ TEST(HostFrame, AYUpWorldMovesExactlyAsTowsimsOwn) {
   EXPECT_NEAR(y.pitch_rad, z.pitch_rad, 1e-9);
   EXPECT_NEAR(y.velocity_W.y(), z.velocity_W.y(), 1e-9);
   EXPECT_NE(z.pitch_rad, 0.0);  // it pitched, so the pitch axis mapping is exercised
+}
+
+TEST(HostFrame, TheLumpedCableTowsAYUpWorldAsTowsimsOwn) {
+  // The same with the lumped cable, whose nodes move in towsim's plane: its attachment points
+  // and their velocities are read through the world's frame (10 s; tolerance as above).
+  const hydro::PlanarState z = RunTowedBox(false, 1000, true), y = RunTowedBox(true, 1000, true);
+  EXPECT_GT(z.position_W.x(), 2.0);  // it was towed
+  EXPECT_NEAR(y.position_W.x(), z.position_W.x(), 1e-9);
+  EXPECT_NEAR(y.position_W.y(), z.position_W.y(), 1e-9);
+  EXPECT_NEAR(y.pitch_rad, z.pitch_rad, 1e-9);
+  EXPECT_NE(z.pitch_rad, 0.0);
 }
 
 TEST(HostFrame, RefusesWhatIsNotARotation) {
