@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "towsim/hydro/waves.h"
 
@@ -38,6 +39,23 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
                   "theory the model uses loses accuracy; waves break at 1/7)",
                   w.key.c_str(), w.steepness, w.length_m);
     out.emplace_back(buf);
+  }
+  return out;
+}
+
+std::vector<SceneProblem> MeshHullProblems(const SceneDef& scene) {
+  std::vector<SceneProblem> out;
+  for (const auto& [key, hull] :
+       {std::pair<std::string, const hydro::StripBodyDef*>{"ship.hull", &scene.ship.hull},
+        std::pair<std::string, const hydro::StripBodyDef*>{"vehicle.hull", &scene.vehicle.hull}}) {
+    if (hull->shape == hydro::HullShape::kMesh && hull->mesh_path.empty()) {
+      out.push_back({key + ".shape", "mesh needs " + key + ".mesh, the hull's mesh file"});
+    }
+  }
+  if (scene.vehicle.match_displacement && scene.vehicle.hull.shape == hydro::HullShape::kMesh) {
+    out.push_back({"vehicle.hull.shape",
+                   "mesh needs vehicle.match_displacement: false (the file fixes the hull's "
+                   "volume)"});
   }
   return out;
 }

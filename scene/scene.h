@@ -144,6 +144,16 @@ struct SceneDef {
 /// m0 g − ρ g π d²/4, which is negative for a buoyant cable.
 double CableWeightPerLength(const CableDef& cable, double water_density_kgpm3, double g_mps2);
 
+/// A rule of the scene broken, with the key it names.
+struct SceneProblem {
+  std::string key;      ///< e.g. "ship.hull.shape"
+  std::string message;  ///< what is wrong and what to set
+};
+/// The mesh-hull rules, written once (the scene reader and the model builder both apply them):
+/// a mesh hull needs its mesh file; a mesh vehicle is not scaled to its displacement (its file
+/// fixes its volume).
+std::vector<SceneProblem> MeshHullProblems(const SceneDef& scene);
+
 /// Default scene: the paper's Section-5 setup with towsim's default geometry choices.
 SceneDef DefaultScene();
 

@@ -478,17 +478,7 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
     }
   }
   const VehicleDef& v = scene.vehicle;
-  for (auto [key, hull] :
-       {std::pair{"ship.hull", &scene.ship.hull}, std::pair{"vehicle.hull", &scene.vehicle.hull}}) {
-    if (hull->shape == hydro::HullShape::kMesh && hull->mesh_path.empty()) {
-      fail((std::string(key) + ".shape").c_str(),
-           "mesh needs " + std::string(key) + ".mesh, the hull's mesh file");
-    }
-  }
-  if (v.match_displacement && v.hull.shape == hydro::HullShape::kMesh) {
-    fail("vehicle.hull.shape",
-         "mesh needs vehicle.match_displacement: false (the file fixes the hull's volume)");
-  }
+  for (const SceneProblem& p : MeshHullProblems(scene)) fail(p.key.c_str(), p.message);
   if (v.mass_in_air_kg <= v.weight.mass_kg) {
     fail("vehicle.mass_in_air", "must exceed vehicle.weight.mass");
   }

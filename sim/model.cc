@@ -9,6 +9,7 @@
 
 #include "towsim/hydro/frames.h"
 #include "towsim/hydro/hull_mesh.h"
+#include "towsim/hydro/require.h"
 #include "towsim/hydro/section_radiation.h"
 #include "towsim/meshio/hull_mesh_io.h"
 
@@ -173,9 +174,8 @@ double EncounterFrequencyOf(const SceneDef& scene) {
 
 hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key) {
   if (def.shape != hydro::HullShape::kMesh) return def;
-  if (def.mesh_path.empty()) {
-    throw std::invalid_argument(key + ".mesh: hull.shape mesh needs the hull's mesh file");
-  }
+  Require(!def.mesh_path.empty(),
+          key + ".shape: mesh needs " + key + ".mesh, the hull's mesh file");
   try {
     def.mesh_strips = hydro::StripsFromMesh(meshio::LoadHullMesh(def.mesh_path), def.strips);
   } catch (const std::exception& e) {
@@ -212,6 +212,10 @@ hydro::LumpedCableParams LumpedCableParamsOf(const SceneDef& scene) {
 }
 
 std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
+  // The rules a scene from code (not through the scene reader) may still break.
+  for (const SceneProblem& p : MeshHullProblems(scene)) {
+    throw std::invalid_argument(p.key + ": " + p.message);
+  }
   auto m = std::make_shared<SystemModel>();
   m->scene = scene;
   const double g = scene.simulation.gravity_mps2;
@@ -260,11 +264,6 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   // Vehicle hull, scaled to its displacement if asked.
   const VehicleDef& vd = scene.vehicle;
   hydro::StripBodyDef veh_def = WithMeshStrips(vd.hull, "vehicle.hull");
-  if (vd.match_displacement && veh_def.shape == hydro::HullShape::kMesh) {
-    throw std::invalid_argument(
-        "vehicle.match_displacement: scales a parametric hull's beam and height; set it false "
-        "for a mesh hull (vehicle.hull.shape: mesh), whose file fixes its volume");
-  }
   if (vd.match_displacement) {
     const double target_volume = (vd.mass_in_air_kg - vd.mass_in_water_kg) / rho;
     const double f = std::sqrt(target_volume / hydro::StripBody::Create(veh_def).Volume());
