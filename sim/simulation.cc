@@ -121,7 +121,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   m.world.addConstraint(m.slider.get(), true);
 
   // Adapters, in the order Bullet will call them.
-  m.clock_action = std::make_unique<ClockAction>(&m.clock);
+  m.clock_action = std::make_unique<ClockAction>(&m.clock, dt);
   m.ship_gravity =
       std::make_unique<GravityAction>(m.ship.get(), scene.ship.mass_kg, g, &m.impulses);
   m.vehicle_gravity =

@@ -184,8 +184,8 @@ int Run() {
 
   // --- towsim's adapters, in the order Bullet calls them --------------------------------------
   SimClock clock;
-  ClockAction clock_action(&clock);  // first: the clock's one writer
-  ImpulseBuffer impulses(frame);     // the game's axes, given once; added last
+  ClockAction clock_action(&clock, kSubstep);  // first: the clock's one writer
+  ImpulseBuffer impulses(frame);               // the game's axes, given once; added last
   GravityAction ship_gravity(ship, ship_split.dry_mass_kg, kG, &impulses);
   GravityAction veh_gravity(vehicle, veh_split.dry_mass_kg, kG, &impulses);
   GravityAction weight_gravity(weight, weight_mass, kG, &impulses);

@@ -65,7 +65,7 @@ struct HostWorld {
   Box b;
   SimClock clock;
   ImpulseBuffer impulses;
-  ClockAction clock_action{&clock};
+  ClockAction clock_action{&clock, kSubstep};
   std::unique_ptr<GravityAction> gravity;
   std::unique_ptr<HydroBodyAction> hydro_action;
 
@@ -124,18 +124,20 @@ struct HostWorld {
 
 TEST(GameHost, ReadsPitchInAForwardMinusZFrame) {
   // A body pitched 5° nose up, built in the host's axes, reads 5° (the host's local forward axis
-  // is −z, not x).
+  // is −z, not x). To round-off: 1e-12 with double Bullet; single Bullet's quaternion holds the
+  // rotation to a float epsilon (1.2e-7), which the readers carry: 1e-6.
+  const double tol = sizeof(btScalar) == sizeof(double) ? 1e-12 : 1e-6;
   HostWorld w(ForwardMinusZ(), false, false, 5.0 * hydro::kPi / 180.0);
-  EXPECT_NEAR(ReadPlanarState(*w.box, w.frame).pitch_rad * 180.0 / hydro::kPi, 5.0, 1e-12);
+  EXPECT_NEAR(ReadPlanarState(*w.box, w.frame).pitch_rad * 180.0 / hydro::kPi, 5.0, tol);
   // Its forward axis in the host's world is −z turned 5° up toward +y.
   const btVector3 f = BodyForwardInHost(*w.box, w.frame);
-  EXPECT_NEAR(f.z(), -std::cos(5.0 * hydro::kPi / 180.0), 1e-12);
-  EXPECT_NEAR(f.y(), std::sin(5.0 * hydro::kPi / 180.0), 1e-12);
+  EXPECT_NEAR(f.z(), -std::cos(5.0 * hydro::kPi / 180.0), tol);
+  EXPECT_NEAR(f.y(), std::sin(5.0 * hydro::kPi / 180.0), tol);
   // A body point reads in the host's world and in towsim's, one the other's rotation.
   const btVector3 bow_host = BodyPointInHost(*w.box, {2.0, 0.0}, w.frame);
   const btVector3 bow_towsim = BodyPointInTowsim(*w.box, {2.0, 0.0}, w.frame);
-  EXPECT_NEAR((w.frame.ToTowsim(bow_host) - bow_towsim).length(), 0.0, 1e-12);
-  EXPECT_NEAR(bow_towsim.x(), 2.0 * std::cos(5.0 * hydro::kPi / 180.0), 1e-12);
+  EXPECT_NEAR((w.frame.ToTowsim(bow_host) - bow_towsim).length(), 0.0, tol);
+  EXPECT_NEAR(bow_towsim.x(), 2.0 * std::cos(5.0 * hydro::kPi / 180.0), tol);
 }
 
 TEST(GameHost, FrameFromTheGamesAxesAndItsBodyFactors) {
