@@ -1,4 +1,4 @@
-// Benchmarks of the dynamic lumped-mass cable (issue 5): one 0.01 s world step of the cable alone
+// Benchmarks of the dynamic lumped-mass cable: one 0.01 s world step of the cable alone
 // against its segment count, and a step of the whole reference world with cable.model: lumped.
 // The counter `realtime_x` is simulated seconds per wall-clock second (target: >= 100 at 20
 // segments). The warm-started catenary solve is BM_CatenaryWarm in bench_main.cc.

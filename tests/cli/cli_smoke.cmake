@@ -40,7 +40,7 @@ expect_run(2 ${TOWSIM} validate ${WORK}/bad.yaml)
 if(NOT LAST_ERR MATCHES "bad.yaml:3:3: waves.lenght: unknown key; did you mean 'length'")
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
-# Sea states and hulls from files (issue 4): a JONSWAP run and a mesh hull run; a missing mesh
+# Sea states and hulls from files: a JONSWAP run and a mesh hull run; a missing mesh
 # file is bad input for validate and run alike, named with its key and path.
 expect_run(0 ${TOWSIM} run ${SCENE} --out ${WORK}/jonswap --set simulation.duration=5 --quiet
            --set waves.type=jonswap --set waves.hs=0.5 --set waves.tp=4.8 --set waves.seed=3)
@@ -129,7 +129,7 @@ if(NOT LAST_ERR MATCHES "the run covers 5.0 s; the paper's windows need 0-400 s"
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
 
-# Sweeps (issue 10) on a 20 s scene with one target at 5 s.
+# Sweeps on a 20 s scene with one target at 5 s.
 set(SHORT --set simulation.duration=20 --set "controller.schedule=[{t: 5, z: -15.8}]")
 expect_run(0 ${TOWSIM} sweep ${SCENE} --out ${WORK}/sweep --grid controller.kp=-0.03,-0.06
            --grid "vehicle.attach=[0.2,0.4],[0.25,0.4]" ${SHORT} --jobs 2 --quiet)
@@ -200,7 +200,7 @@ if(NOT r0 MATCHES "^case_0000,ok,-8.5," OR NOT r1 MATCHES "^case_0001,not run,-4
   message(FATAL_ERROR "collect:\n${r0}\n${r1}")
 endif()
 
-# Tuning (issue 10), two simulations of the short scene: the files appear.
+# Tuning, two simulations of the short scene: the files appear.
 expect_run(0 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune --budget 2 ${SHORT} --quiet)
 foreach(f tuned.yaml tune_history.csv tune_report.md)
   if(NOT EXISTS ${WORK}/tune/${f})
@@ -210,7 +210,7 @@ endforeach()
 expect_run(0 ${TOWSIM} validate ${WORK}/tune/tuned.yaml)
 expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune --objective ise)
 
-# RAOs (issue 4): two periods, a CSV with the closed form beside the time domain.
+# RAOs: two periods, a CSV with the closed form beside the time domain.
 expect_run(0 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --periods 5,8)
 file(STRINGS ${WORK}/rao/rao.csv rows)
 list(LENGTH rows n)

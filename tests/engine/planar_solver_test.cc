@@ -105,7 +105,7 @@ using TowsimWorld = SliderWorld<PlanarJointSolver, ContactFreeWorld>;
 
 TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolverAndWorld) {
   if (sizeof(btScalar) != sizeof(double)) {
-    GTEST_SKIP() << "single-precision Bullet: the planar loop is off (bullet_adapters.cc)";
+    GTEST_SKIP() << "single-precision Bullet: the planar loop is off (engine/planar_joint_solver.cc)";
   }
   BulletWorld bullet(btVector3(1, 0, 1));
   TowsimWorld planar(btVector3(1, 0, 1));

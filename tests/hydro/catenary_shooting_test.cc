@@ -1,7 +1,7 @@
 // The elastic catenary solver against an answer found without its closed forms: the cable's
 // equilibrium ODE integrated numerically (RK4 in unstretched arc length, with its sensitivities)
 // and the end forces found by shooting (damped Newton on the end-position conditions). Covers
-// every regime of issue 5 and a property test over random geometries, buoyant ones included.
+// every regime of the catenary and a property test over random geometries, buoyant ones included.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Sea states through the whole simulation (issue 4): a JONSWAP run against the linear response
+// Sea states through the whole simulation: a JONSWAP run against the linear response
 // the closed form predicts component by component, the radiation memory against the frequency-
 // domain coefficients it stands for, and a hull cut from a mesh file against the parametric box.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `towsim rao` (issue 4): the time-domain RAOs of the reference ship against the linear closed
+// `towsim rao`: the time-domain RAOs of the reference ship against the linear closed
 // form of a box barge, and their long- and short-wave limits.
 #include "towsim/study/rao.h"
 

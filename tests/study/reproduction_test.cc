@@ -1,4 +1,4 @@
-// Issue 3: the reference scenario against the paper's Section 5 (items 1-9), plus the window
+// The reference scenario against the paper's Section 5 (items 1-9), plus the window
 // tools the check is built on. Label `reproduction` in ctest.
 #include "towsim/study/reproduction.h"
 

@@ -245,7 +245,7 @@ TEST(Run, UnwritableOutputIsReported) {
 namespace towsim {
 namespace {
 
-// Embedding (issue 7): several worlds in one process do not share state. Two simulations
+// Embedding: several worlds in one process do not share state. Two simulations
 // stepped alternately give, bit for bit, what each gives alone.
 TEST(Run, InterleavedWorldsAreIndependent) {
   SceneDef a = Short(6.0), b = Short(6.0);

@@ -1,4 +1,4 @@
-// `towsim tune`'s optimiser on the reference schedule (issue 10). Each test simulates the
+// `towsim tune`'s optimiser on the reference schedule. Each test simulates the
 // 400 s scenario tens of times (about 0.6 s each), so they carry the label `tuning`.
 #include "towsim/study/tuning.h"
 
