@@ -13,6 +13,26 @@
 
 namespace towsim::render {
 
+namespace {
+
+// The two rows around t (rows ascending in t_s, t strictly inside their range): the earlier
+// one's index and how far t is from it to the next, in [0, 1).
+struct Bracket {
+  std::size_t lo = 0;
+  double fraction = 0.0;
+};
+template <typename Row>
+Bracket BracketOf(const std::vector<Row>& rows, double t_s) {
+  std::size_t lo = 0, hi = rows.size() - 1;
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    (rows[mid].t_s <= t_s ? lo : hi) = mid;
+  }
+  return {lo, (t_s - rows[lo].t_s) / (rows[hi].t_s - rows[lo].t_s)};
+}
+
+}  // namespace
+
 std::vector<Sample> ReadRunSamples(const std::string& path) {
   const Timeseries ts = ReadTimeseriesCsv(path);
   std::vector<Sample> rows(ts.rows());
@@ -28,14 +48,10 @@ std::vector<Sample> ReadRunSamples(const std::string& path) {
 Sample InterpolateSample(const std::vector<Sample>& rows, double t_s) {
   if (t_s <= rows.front().t_s) return rows.front();
   if (t_s >= rows.back().t_s) return rows.back();
-  std::size_t lo = 0, hi = rows.size() - 1;
-  while (hi - lo > 1) {
-    const std::size_t mid = (lo + hi) / 2;
-    (rows[mid].t_s <= t_s ? lo : hi) = mid;
-  }
-  const Sample& a = rows[lo];
-  const Sample& b = rows[hi];
-  const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+  const Bracket k = BracketOf(rows, t_s);
+  const Sample& a = rows[k.lo];
+  const Sample& b = rows[k.lo + 1];
+  const double f = k.fraction;
   Sample s;
   for (const SampleColumn& c : SampleColumns())
     s.*c.field = a.*c.field + f * (b.*c.field - a.*c.field);
@@ -107,14 +123,10 @@ std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesR
                                                    double t_s) {
   if (t_s <= rows.front().t_s) return rows.front().nodes;
   if (t_s >= rows.back().t_s) return rows.back().nodes;
-  std::size_t lo = 0, hi = rows.size() - 1;
-  while (hi - lo > 1) {
-    const std::size_t mid = (lo + hi) / 2;
-    (rows[mid].t_s <= t_s ? lo : hi) = mid;
-  }
-  const CableNodesRow& a = rows[lo];
-  const CableNodesRow& b = rows[hi];
-  const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+  const Bracket k = BracketOf(rows, t_s);
+  const CableNodesRow& a = rows[k.lo];
+  const CableNodesRow& b = rows[k.lo + 1];
+  const double f = k.fraction;
   std::vector<Eigen::Vector2d> out(a.nodes.size());
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = a.nodes[i] + f * (b.nodes[i] - a.nodes[i]);
   return out;
