@@ -16,7 +16,7 @@
 
 namespace towsim::render {
 
-/// Reads a timeseries.csv written by `towsim run` (columns by name, engine/runner.h). Throws
+/// Reads a timeseries.csv written by `towsim run` (columns by name, sim/sample.h). Throws
 /// std::runtime_error "PATH:LINE: ..." if the file cannot be read, a column is missing or a
 /// value is not a number, or there are no rows.
 std::vector<Sample> ReadRunSamples(const std::string& path);

@@ -1,6 +1,6 @@
 // The one list of scene keys. Each Describe() names every field of a settings struct with its
 // key, unit and meaning; the reader, the writer and the key reference all walk these lists, so
-// a key is declared exactly once. Internal to engine/ (included by scene_io.cc only).
+// a key is declared exactly once. Internal to scene/ (included by scene_io.cc only).
 #pragma once
 
 #include <utility>
