@@ -16,6 +16,7 @@
 #include "towsim/cli/exit_codes.h"
 #include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
+#include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/sim/timeseries.h"
 #include "towsim/study/rao.h"
@@ -365,10 +366,11 @@ void WriteShipCoefficients(const SceneDef& scene, const std::vector<study::RaoPo
   std::string csv = "period_s,encounter_frequency_radps,A33_kg,B33_Nspm,A55_kgm2,B55_Nms";
   for (const char* n : names) csv += std::string(",") + n + "_reference";
   csv += "\n";
+  const std::shared_ptr<const SystemModel> model = BuildSystemModel(scene);
   for (const study::RaoPoint& p : raos) {
     if (!(p.encounter_period_s > 0.0)) continue;
     const double we = 2.0 * hydro::kPi / p.encounter_period_s;
-    const study::StripSums sums = study::ShipStripSums(scene, we);
+    const study::StripSums sums = study::ShipStripSums(*model, we);
     for (double v : {p.period_s, we, sums.a33_kg, sums.b33_Nspm, sums.a55_kgm2, sums.b55_Nms}) {
       csv += Cell(v) + ",";
     }

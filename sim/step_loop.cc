@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace towsim {
 
@@ -53,8 +54,12 @@ StepLoopOptions SceneStepLoop(const SceneDef& scene) {
 }
 
 std::vector<Sample> SimulateSamples(const SceneDef& scene, std::string* error) {
-  Simulation sim(scene);
-  const StepLoopOptions loop = SceneStepLoop(scene);
+  return SimulateSamples(BuildSystemModel(scene), error);
+}
+
+std::vector<Sample> SimulateSamples(std::shared_ptr<const SystemModel> model, std::string* error) {
+  Simulation sim(std::move(model));
+  const StepLoopOptions loop = SceneStepLoop(sim.scene());
   std::vector<Sample> out;
   out.reserve(static_cast<std::size_t>(loop.steps / loop.sample_every + 2));
   const StepLoopResult r = RunSteps(sim, loop, [&out](const Sample& s) { out.push_back(s); });

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,8 @@ StepLoopOptions SceneStepLoop(const SceneDef& scene);
 /// Runs the scene in memory and returns its samples at its output interval (all of them up to
 /// a failure). `error` (if given) receives why a run stopped early, or is cleared.
 std::vector<Sample> SimulateSamples(const SceneDef& scene, std::string* error = nullptr);
+/// The same for a model already built.
+std::vector<Sample> SimulateSamples(std::shared_ptr<const SystemModel> model,
+                                    std::string* error = nullptr);
 
 }  // namespace towsim

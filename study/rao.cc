@@ -57,15 +57,15 @@ void BoxRao(const BoxRaoInput& in, double k, double omega, double we, double* he
   *pitch_rao = std::abs(f5 / z5) / k;  // per unit wave slope k ζa
 }
 
-BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
+BoxRaoInput ShipBoxRaoInput(const SystemModel& m, double omega_e_radps) {
   // The box at its calm-water draft, with the strip model's own section coefficients at ω_e:
   // a33 in the mass and, in relative-motion form, on the water's acceleration too.
-  hydro::StripBodyDef def = s.ship.hull;
+  const SceneDef& s = m.scene;
+  hydro::StripBodyDef def = m.ship_hull->def();
   def.radiation_frequency_radps = omega_e_radps;
   const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
-  const hydro::StripBody probe = hydro::StripBody::Create(def);
-  const double z_eq = probe.FloatingHeave(s.ship.mass_kg, rho);
-  const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
+  const double z_eq = m.ship_equilibrium_z_m;
+  const hydro::StripBody model = hydro::StripBody::Create(def).WithSectionRadiation(z_eq, rho, g);
   const double draft = s.ship.mass_kg / (rho * s.ship.hull.length_m * s.ship.hull.beam_m);
   hydro::PlanarState eq;
   eq.position_W = {0.0, z_eq};
@@ -88,13 +88,12 @@ BoxRaoInput ShipBoxRaoInput(const SceneDef& s, double omega_e_radps) {
   return in;
 }
 
-StripSums ShipStripSums(const SceneDef& s, double omega) {
-  hydro::StripBodyDef def = WithMeshStrips(s.ship.hull, "ship.hull");
+StripSums ShipStripSums(const SystemModel& m, double omega) {
+  hydro::StripBodyDef def = m.ship_hull->def();  // mesh strips already loaded
   def.radiation_frequency_radps = omega;
-  const double rho = s.water.density_kgpm3, g = s.simulation.gravity_mps2;
-  const hydro::StripBody probe = hydro::StripBody::Create(def);
+  const double rho = m.scene.water.density_kgpm3, g = m.scene.simulation.gravity_mps2;
   const hydro::StripBody model =
-      probe.WithSectionRadiation(probe.FloatingHeave(s.ship.mass_kg, rho), rho, g);
+      hydro::StripBody::Create(def).WithSectionRadiation(m.ship_equilibrium_z_m, rho, g);
   StripSums sums;
   const std::span<const hydro::SectionRadiation> c = model.strip_section_radiation();
   for (size_t i = 0; i < model.strips().size(); ++i) {
@@ -141,8 +140,10 @@ std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<doubl
     s.simulation.duration_s =
         std::ceil((settings.settle_cycles + settings.measure_cycles) * Te / s.simulation.dt_s) *
         s.simulation.dt_s;
+    // One model per period: the world runs on it, and the closed form reads it.
+    const std::shared_ptr<const SystemModel> model = BuildSystemModel(s);
     std::string error;
-    const Timeseries ts = TimeseriesFromSamples(SimulateSamples(s, &error));
+    const Timeseries ts = TimeseriesFromSamples(SimulateSamples(model, &error));
     if (!error.empty()) {
       p.ok = false;
       p.message = error;
@@ -162,7 +163,7 @@ std::vector<RaoPoint> ComputeRaos(const SceneDef& scene, const std::vector<doubl
     p.pitch_rao = p.pitch_amplitude_deg / (k * za * kDeg);
     p.heave_rao_closed_form = p.pitch_rao_closed_form = kNaN;
     if (ship && s.ship.hull.shape == hydro::HullShape::kBox) {
-      const BoxRaoInput in = ShipBoxRaoInput(s, we);
+      const BoxRaoInput in = ShipBoxRaoInput(*model, we);
       BoxRao(in, k, w.frequency_radps(), we, &p.heave_rao_closed_form, &p.pitch_rao_closed_form);
     }
     out.push_back(p);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "towsim/scene/scene.h"
+#include "towsim/sim/model.h"
 
 namespace towsim::study {
 
@@ -58,9 +59,9 @@ struct BoxRaoInput {
 void BoxRao(const BoxRaoInput& in, double k_radpm, double omega_radps, double omega_e_radps,
             double* heave_rao, double* pitch_rao, std::complex<double>* heave_transfer = nullptr);
 
-/// The BoxRaoInput of the scene's box ship at its calm-water draft: the strip model's own added
-/// mass (A33, A55) and b33 at ω_e. Throws std::invalid_argument if the hull cannot float.
-BoxRaoInput ShipBoxRaoInput(const SceneDef& scene, double omega_e_radps);
+/// The BoxRaoInput of the model's box ship at its calm-water draft (the model's floating
+/// heave): the strip model's own added mass (A33, A55) and b33 with its sections solved at ω_e.
+BoxRaoInput ShipBoxRaoInput(const SystemModel& model, double omega_e_radps);
 
 /// The strip sums of the ship's section coefficients at frequency ω [rad/s], about its centre
 /// of gravity (the body origin), as the time-domain model takes them at that radiation
@@ -70,7 +71,7 @@ BoxRaoInput ShipBoxRaoInput(const SceneDef& scene, double omega_e_radps);
 struct StripSums {
   double a33_kg = 0.0, b33_Nspm = 0.0, a55_kgm2 = 0.0, b55_Nms = 0.0;
 };
-StripSums ShipStripSums(const SceneDef& scene, double omega_radps);
+StripSums ShipStripSums(const SystemModel& model, double omega_radps);
 
 /// RAO points of `scene`'s `body` at each wave period. Throws std::invalid_argument for an
 /// unknown body or a period <= 0.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "towsim/hydro/strip_body.h"
 #include "towsim/meshio/hull_mesh_io.h"
 #include "towsim/scene/scene_io.h"
+#include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/study/rao.h"
 #include "towsim/study/tuning.h"
@@ -70,8 +72,10 @@ ShipMemory ShipSectionMemory(const SceneDef& s) {
 // Kronig). Every added-mass part acts on the motion relative to the water (the diffraction
 // inertia takes a∞, the memory convolves the relative velocity), so the water's acceleration
 // excites through all of it. This checks the time integration of the memory, not the physics.
-std::complex<double> HeaveTransfer(const SceneDef& s, const ShipMemory& memory, double omega) {
-  study::BoxRaoInput in = study::ShipBoxRaoInput(s, omega);
+std::complex<double> HeaveTransfer(const SystemModel& model, const ShipMemory& memory,
+                                   double omega) {
+  const SceneDef& s = model.scene;
+  study::BoxRaoInput in = study::ShipBoxRaoInput(model, omega);
   const double a = memory.a_inf_per_length + memory.kernel.AddedMassChangeAt(omega);
   in.a33_kg = a * in.length_m;
   in.relative_added_mass_per_length_kgpm = a;
@@ -97,9 +101,10 @@ TEST(SeaState, JonswapHeaveIsTheSumOfTheComponentsLinearResponses) {
   const hydro::Sea sea = SeaOf(s);
   ASSERT_TRUE(sea.is_irregular());
   const ShipMemory memory = ShipSectionMemory(s);
+  const std::shared_ptr<const SystemModel> model = BuildSystemModel(s);
   std::vector<std::complex<double>> h;
   for (const hydro::WaveComponent& c : sea.irregular().components()) {
-    h.push_back(HeaveTransfer(s, memory, c.omega_radps) * c.amplitude_m);
+    h.push_back(HeaveTransfer(*model, memory, c.omega_radps) * c.amplitude_m);
   }
   std::string error;
   const std::vector<Sample> a = SimulateSamples(s, &error);
@@ -136,11 +141,12 @@ TEST(SeaState, RadiationMemoryGivesTheFrequencyDependentHeaveRao) {
   const SceneDef s = LinearShip(
       {ParseOverride("ship.radiation_frequency=memory"), ParseOverride("waves.height=0.05")});
   const ShipMemory memory = ShipSectionMemory(s);
+  const std::shared_ptr<const SystemModel> model = BuildSystemModel(s);  // the ship's, any period
   const std::vector<study::RaoPoint> r = study::ComputeRaos(s, {2.5, 3.0, 4.0, 6.0}, {});
   for (const study::RaoPoint& p : r) {
     SCOPED_TRACE("T = " + std::to_string(p.period_s) + " s");
     ASSERT_TRUE(p.ok) << p.message;
-    const double expected = std::abs(HeaveTransfer(s, memory, 2 * hydro::kPi / p.period_s));
+    const double expected = std::abs(HeaveTransfer(*model, memory, 2 * hydro::kPi / p.period_s));
     std::printf("T = %.1f s: heave RAO %.4f, closed form with A(w), B(w) %.4f\n", p.period_s,
                 p.heave_rao, expected);
     EXPECT_NEAR(p.heave_rao, expected, 0.04 * expected);

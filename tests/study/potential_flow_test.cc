@@ -71,10 +71,11 @@ TEST(PotentialFlow, StripSumsBesideTheTable) {
   // strip sums must follow the table's trend (A33 rising with the period, as ln ω in 2-D).
   const Timeseries table = ReadTimeseriesCsv(kTable);
   const SceneDef s = TableScene();
+  const std::shared_ptr<const SystemModel> model = BuildSystemModel(s);
   double last_a33 = 0.0;
   for (size_t i = 0; i < table.rows(); ++i) {
     const double t = table["period_s"][i], w = 2 * hydro::kPi / t;
-    const study::StripSums x = study::ShipStripSums(s, w);
+    const study::StripSums x = study::ShipStripSums(*model, w);
     std::printf(
         "T = %5.2f s: A33 %6.0f vs %6.0f kg (%+.0f %%), B33 %6.0f vs %6.0f N s/m (%+.0f %%), "
         "A55 %+.0f %%, B55 %+.0f %%\n",
