@@ -31,7 +31,6 @@ StepLoopResult RunSteps(Simulation& sim, const StepLoopOptions& opt,
       result.message = sim.FailureMessage(st);
       return result;
     }
-    result.steps = i;
     if (sampled(i)) on_sample(sim.CurrentSample());
     if (opt.should_stop && opt.should_stop(sim)) {
       if (i == opt.steps) break;

@@ -29,7 +29,6 @@ struct StepLoopResult {
   bool completed = false;  ///< all steps ran
   StepStatus status;       ///< the failure, if a step failed
   std::string message;     ///< why it ended early (the failure in words, or the interruption)
-  long steps = 0;          ///< steps run
 };
 
 /// Steps `sim` per `options`, handing each sample to `on_sample` as it is taken.
