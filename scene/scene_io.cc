@@ -22,6 +22,23 @@ constexpr double kMaxRows = 1e7;   // simulation.duration / simulation.output_in
 using scene_keys::Check;
 constexpr double kDegToRad = hydro::kPi / 180.0;
 
+// An override's error: "--set path: [key: ]message"; no line or column.
+[[noreturn]] void FailOverride(const std::string& override_path, const std::string& key,
+                               const std::string& message) {
+  throw SceneError("--set " + override_path + ": " +
+                       (key.empty() || key == override_path ? "" : key + ": ") + message,
+                   "--set", 0, 0, key.empty() ? override_path : key, message);
+}
+
+// A file's error: "file[:line:col]: key: message" ("(root)" for the whole file).
+[[noreturn]] void FailInFile(const std::string& file, int line, int column, const std::string& key,
+                             const std::string& message) {
+  std::string where = file;
+  if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
+  throw SceneError(where + ": " + (key.empty() ? "(root)" : key) + ": " + message, file, line,
+                   column, key, message);
+}
+
 bool IsDegrees(const char* unit) { return std::string(unit) == "deg"; }
 
 // Shortest text that reads back to the same double.
@@ -67,16 +84,12 @@ class Reader {
     // Overridden values have no position in the file: name the override instead.
     for (const std::string& o : src_.override_paths) {
       if (key_path == o || key_path.rfind(o + ".", 0) == 0 || key_path.rfind(o + "[", 0) == 0) {
-        throw SceneError("--set " + o + ": " + (key_path == o ? "" : key_path + ": ") + msg);
+        FailOverride(o, key_path, msg);
       }
     }
-    std::ostringstream s;
-    s << src_.name;
-    if (at.IsDefined() && at.Mark().line >= 0) {
-      s << ":" << at.Mark().line + 1 << ":" << at.Mark().column + 1;
-    }
-    s << ": " << (key_path.empty() ? "(root)" : key_path) << ": " << msg;
-    throw SceneError(s.str());
+    const bool marked = at.IsDefined() && at.Mark().line >= 0;
+    FailInFile(src_.name, marked ? at.Mark().line + 1 : 0, marked ? at.Mark().column + 1 : 0,
+               key_path, msg);
   }
 
   std::string Path(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -344,7 +357,7 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw SceneError("--set " + o.path + ": value is not valid YAML: " + e.msg);
+    FailOverride(o.path, "", "value is not valid YAML: " + e.msg);
   }
   // Components are map keys, each optionally followed by list indices: a.b[0].c
   struct Part {
@@ -357,13 +370,13 @@ void ApplyOverride(YAML::Node root, const Override& o) {
     Part part;
     const size_t br = text.find('[');
     part.key = text.substr(0, br);
-    if (part.key.empty()) throw SceneError("--set " + o.path + ": empty component in key path");
+    if (part.key.empty()) FailOverride(o.path, "", "empty component in key path");
     for (size_t pos = br; pos != std::string::npos; pos = text.find('[', pos + 1)) {
       const size_t close = text.find(']', pos);
       const std::string idx =
           close == std::string::npos ? "" : text.substr(pos + 1, close - pos - 1);
       if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) {
-        throw SceneError("--set " + o.path + ": bad list index in '" + text + "'");
+        FailOverride(o.path, "", "bad list index in '" + text + "'");
       }
       part.indices.push_back(std::stoul(idx));
     }
@@ -375,8 +388,7 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   for (size_t i = 0; i < parts.size(); ++i) {
     const Part& part = parts[i];
     const bool last = i + 1 == parts.size();
-    if (!node.IsMap())
-      throw SceneError("--set " + o.path + ": '" + part.key + "' is not in a section");
+    if (!node.IsMap()) FailOverride(o.path, "", "'" + part.key + "' is not in a section");
     if (last && part.indices.empty()) {
       node[part.key] = value;
       return;
@@ -385,15 +397,16 @@ void ApplyOverride(YAML::Node root, const Override& o) {
     child.reset(node[part.key]);
     if (!child.IsDefined() || child.IsNull()) {
       if (!part.indices.empty()) {
-        throw SceneError("--set " + o.path + ": '" + part.key + "' has no list to index");
+        FailOverride(o.path, "", "'" + part.key + "' has no list to index");
       }
       node[part.key] = YAML::Node(YAML::NodeType::Map);
       child.reset(node[part.key]);
     }
     for (size_t j = 0; j < part.indices.size(); ++j) {
       if (!child.IsSequence() || part.indices[j] >= child.size()) {
-        throw SceneError("--set " + o.path + ": index " + std::to_string(part.indices[j]) +
-                         " is out of range for '" + part.key + "'");
+        FailOverride(
+            o.path, "",
+            "index " + std::to_string(part.indices[j]) + " is out of range for '" + part.key + "'");
       }
       if (last && j + 1 == part.indices.size()) {
         child[part.indices[j]] = value;
@@ -406,7 +419,10 @@ void ApplyOverride(YAML::Node root, const Override& o) {
 }
 
 SceneDef ParseScene(YAML::Node root, const Source& src) {
-  if (!root.IsMap()) throw SceneError(src.name + ": the scene must be a YAML map of sections");
+  if (!root.IsMap()) {
+    throw SceneError(src.name + ": the scene must be a YAML map of sections", src.name, 0, 0, "",
+                     "the scene must be a YAML map of sections");
+  }
   SceneDef scene = DefaultScene();
   Reader r(root, "", src);
   scene_keys::Describe(r, scene);
@@ -502,10 +518,10 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
 Override ParseOverride(const std::string& text) {
   const size_t eq = text.find('=');
   if (eq == std::string::npos) {
-    throw SceneError("--set " + text + ": expected key.path=value");
+    FailOverride(text, "", "expected key.path=value");
   }
   Override o{text.substr(0, eq), text.substr(eq + 1)};
-  if (o.path.empty()) throw SceneError("--set " + text + ": empty key path");
+  if (o.path.empty()) FailOverride(text, "", "empty key path");
   return o;
 }
 
@@ -515,8 +531,10 @@ SceneDef LoadSceneFromString(const std::string& yaml, const std::string& source_
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::ParserException& e) {
-    throw SceneError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
+    const std::string where = source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                              std::to_string(e.mark.column + 1);
+    throw SceneError(where + ": invalid YAML: " + e.msg, source_name, e.mark.line + 1,
+                     e.mark.column + 1, "", "invalid YAML: " + e.msg);
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   Source src{source_name, {}};
@@ -530,7 +548,8 @@ SceneDef LoadSceneFromString(const std::string& yaml, const std::string& source_
 
 SceneDef LoadSceneFile(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open scene file");
+  if (!in)
+    throw SceneError(path + ": cannot open scene file", path, 0, 0, "", "cannot open scene file");
   std::stringstream buf;
   buf << in.rdbuf();
   SceneDef scene = LoadSceneFromString(buf.str(), path, overrides);

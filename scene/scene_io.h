@@ -11,10 +11,34 @@
 namespace towsim {
 
 /// A scene that cannot be used: `what()` is one line, "file:line:col: key.path: message"
-/// (or "--set key.path: message" for overrides).
+/// (or "--set key.path: message" for overrides). The parts are kept as fields, so a caller
+/// (the Python module's `towsim.SceneError`) can point at the place without parsing the text.
 class SceneError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// `file` is the scene's source name, or "--set" for an override (then there is no line and
+  /// column); line and column are 1-based, 0 when unknown; `key` is the dotted key path ("" for
+  /// the whole file); `message` what is wrong, without the location.
+  SceneError(const std::string& what, std::string file, int line, int column, std::string key,
+             std::string message)
+      : std::runtime_error(what),
+        file_(std::move(file)),
+        line_(line),
+        column_(column),
+        key_(std::move(key)),
+        message_(std::move(message)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }      ///< 1-based; 0: no line (an override, a missing file)
+  int column() const { return column_; }  ///< 1-based; 0: no column
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_ = 0;
+  int column_ = 0;
+  std::string key_;
+  std::string message_;
 };
 
 /// One `--set` override: a dotted key path and a YAML value ("waves.height", "1.0").

@@ -124,6 +124,39 @@ TEST(SceneIo, MissingFileIsNamed) {
   }
 }
 
+// The error's parts are fields as well as text (the Python module raises them as attributes).
+TEST(SceneIo, ErrorCarriesFileLineColumnKeyAndMessage) {
+  try {
+    LoadSceneFromString("waves:\n  height: -1\n", "t.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "t.yaml");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 11);
+    EXPECT_EQ(e.key(), "waves.height");
+    EXPECT_EQ(std::string(e.what()), "t.yaml:2:11: waves.height: " + e.message());
+  }
+  try {
+    LoadSceneFromString("", "t.yaml", {{"waves.height", "-1"}});
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.column(), 0);
+    EXPECT_EQ(e.key(), "waves.height");
+    EXPECT_EQ(std::string(e.what()), "--set waves.height: " + e.message());
+  }
+  try {
+    LoadSceneFromString("waves: [1\n", "t.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "t.yaml");
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.key(), "");
+    EXPECT_EQ(e.message().rfind("invalid YAML", 0), 0u) << e.message();
+  }
+}
+
 TEST(SceneIo, KeyReferenceListsEveryKey) {
   const std::string md = SceneKeysMarkdown();
   for (const char* key : {"simulation.duration", "simulation.dt", "waves.height", "waves.length",
