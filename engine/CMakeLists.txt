@@ -13,6 +13,7 @@ add_library(towsim_engine
   lumped_cable_action.cc
   weight_drive_action.cc
   pid.cc
+  depth_sensor.cc
 )
 add_library(towsim::engine ALIAS towsim_engine)
 towsim_layer_includes(towsim_engine)

@@ -78,6 +78,10 @@ struct WeightDef {
   double travel_limit_m = 0.4;  ///< hard stops at ±limit
   double max_force_N = 500.0;   ///< drive force limit of the slider motor
   double max_speed_mps = 0.2;   ///< drive speed limit (commands are clipped to it)
+  /// The servo's speed changes by at most this; infinite: at once (the paper's servo).
+  double max_acceleration_mps2 = std::numeric_limits<double>::infinity();
+  double dead_band_mps = 0.0;  ///< commands smaller than this in magnitude leave the weight still
+  double delay_s = 0.0;        ///< a command reaches the servo this late (a multiple of dt)
 };
 
 /// The towed vehicle: free in surge, heave, pitch. Its body excludes the shifting weight;
@@ -117,10 +121,31 @@ struct CableDef {
   double internal_damping_Ns = 50.0;  ///< lumped: Kelvin–Voigt C, axial force EA ε + C dε/dt
 };
 
-/// PID depth controller, paper eq. (10).
+/// The depth sensor the controller reads (engine/depth_sensor.h). The defaults are ideal: the
+/// controller reads the true depth, as in the paper.
+struct DepthSensorDef {
+  double noise_std_m = 0.0;      ///< white Gaussian noise per reading, standard deviation
+  double bias_m = 0.0;           ///< constant offset of the reading (+: reads shallower)
+  double resolution_m = 0.0;     ///< readings rounded to multiples of this; 0: exact
+  double sample_period_s = 0.0;  ///< a reading every this long, held between; 0: every step
+  double lag_s = 0.0;            ///< first-order time constant on the truth; 0: none
+  int seed = 1;                  ///< seed of the noise
+};
+
+/// The controller's sensors.
+struct SensorDef {
+  DepthSensorDef depth;
+};
+
+/// PID depth controller, paper eq. (10), and the options beyond it (engine/pid.h).
 struct ControllerDef {
   bool enabled = true;
-  double kp = -0.045;         ///< [m/s per m]
+  ControllerMode mode = ControllerMode::kPid;  ///< external: a caller commands the weight
+  AntiWindup anti_windup = AntiWindup::kNone;
+  double anti_windup_gain_ps = 0.1;  ///< back_calculation: rate 1/T_t
+  double derivative_filter_s = 0.0;  ///< > 0: derivative on the measurement, filtered
+  double setpoint_rate_mps = std::numeric_limits<double>::infinity();  ///< ramp; inf: steps
+  double kp = -0.045;                                                  ///< [m/s per m]
   double ki = -0.000015;      ///< [m/s per m], on the running sum of errors
   double kd = -8.5;           ///< [m/s per m], on the change of error per control period
   double period_s = 0.01;     ///< control period
@@ -137,6 +162,7 @@ struct SceneDef {
   ShipDef ship;
   CableDef cable;
   VehicleDef vehicle;
+  SensorDef sensor;
   ControllerDef controller;
 };
 

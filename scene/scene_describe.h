@@ -146,6 +146,14 @@ void Describe(V& v, WeightDef& d) {
            Check::kPositive);
   v.Number("max_force", d.max_force_N, "N", "drive force limit", Check::kPositive);
   v.Number("max_speed", d.max_speed_mps, "m/s", "drive speed limit", Check::kPositive);
+  v.Number("max_acceleration", d.max_acceleration_mps2, "m/s^2",
+           "the servo's speed changes by at most this; inf: at once (the paper)",
+           Check::kPositiveOrInf);
+  v.Number("dead_band", d.dead_band_mps, "m/s",
+           "commands smaller than this in magnitude leave the weight still", Check::kNonNegative);
+  v.Number("delay", d.delay_s, "s",
+           "a command reaches the servo this late (a multiple of simulation.dt)",
+           Check::kNonNegative);
 }
 
 template <class V>
@@ -201,8 +209,48 @@ void Describe(V& v, ScheduleEntry& d) {
 }
 
 template <class V>
+void Describe(V& v, DepthSensorDef& d) {
+  v.Number("noise_std", d.noise_std_m, "m", "standard deviation of the white noise per reading",
+           Check::kNonNegative);
+  v.Number("bias", d.bias_m, "m", "constant offset of the reading (+: reads shallower)",
+           Check::kAny);
+  v.Number("resolution", d.resolution_m, "m", "readings rounded to multiples of this; 0: exact",
+           Check::kNonNegative);
+  v.Number("sample_period", d.sample_period_s, "s",
+           "a new reading every this long, held between (a multiple of simulation.dt); 0: every "
+           "step",
+           Check::kNonNegative);
+  v.Number("lag", d.lag_s, "s", "time constant of the first-order lag; 0: none",
+           Check::kNonNegative);
+  v.Integer("seed", d.seed, "seed of the noise", 0, 2147483647);
+}
+
+template <class V>
+void Describe(V& v, SensorDef& d) {
+  v.Section("depth", d.depth, "depth sensor the controller reads (defaults: ideal)");
+}
+
+template <class V>
 void Describe(V& v, ControllerDef& d) {
   v.Boolean("enabled", d.enabled, "false: the weight stays at L = 0");
+  v.Choice(
+      "mode", d.mode,
+      "pid (eq. (10)) or external (a caller commands the weight speed, e.g. from Python)",
+      {std::pair{"pid", ControllerMode::kPid}, std::pair{"external", ControllerMode::kExternal}});
+  v.Choice("anti_windup", d.anti_windup,
+           "none (eq. (10)), clamp (no integration while limited) or back_calculation",
+           {std::pair{"none", AntiWindup::kNone}, std::pair{"clamp", AntiWindup::kClamp},
+            std::pair{"back_calculation", AntiWindup::kBackCalculation}});
+  v.Number("anti_windup_gain", d.anti_windup_gain_ps, "1/s",
+           "back_calculation: rate 1/T_t at which the integral follows the limited command",
+           Check::kNonNegative);
+  v.Number("derivative_filter", d.derivative_filter_s, "s",
+           "0: eq. (10)'s derivative on the error; > 0: on the measurement, first-order filtered "
+           "with this time constant",
+           Check::kNonNegative);
+  v.Number("setpoint_rate", d.setpoint_rate_mps, "m/s",
+           "the setpoint ramps to each target at this rate; inf: it steps (eq. (10))",
+           Check::kPositiveOrInf);
   v.Number("kp", d.kp, "m/s/m", "proportional gain of eq. (10)", Check::kAny);
   v.Number("ki", d.ki, "m/s/m", "gain on the running sum of errors", Check::kAny);
   v.Number("kd", d.kd, "m/s/m", "gain on the change of error per control period", Check::kAny);
@@ -221,6 +269,7 @@ void Describe(V& v, SceneDef& d) {
   v.Section("ship", d.ship, "towing ship");
   v.Section("cable", d.cable, "towing cable");
   v.Section("vehicle", d.vehicle, "towed vehicle");
+  v.Section("sensor", d.sensor, "sensors the controller reads");
   v.Section("controller", d.controller, "PID depth controller");
 }
 

@@ -452,6 +452,15 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   if (std::abs(cratio - std::round(cratio)) > 1e-9 * cratio || cratio < 1.0 - 1e-9) {
     fail("controller.period", "must be a whole multiple of simulation.dt");
   }
+  // Zero (none, every step) or whole steps: the world can only act at its steps.
+  for (const auto& [key, seconds] :
+       {std::pair{"sensor.depth.sample_period", scene.sensor.depth.sample_period_s},
+        std::pair{"vehicle.weight.delay", scene.vehicle.weight.delay_s}}) {
+    const double steps = seconds / sim.dt_s;
+    if (seconds > 0 && (std::abs(steps - std::round(steps)) > 1e-9 * steps || steps < 1.0 - 1e-9)) {
+      fail(key, "must be 0 or a whole multiple of simulation.dt");
+    }
+  }
   // Sizes that would exhaust time or memory are refused before anything runs. The runner keeps
   // every output row in memory for summary.json (16 doubles each): 1e7 rows are 1.3 GB.
   if (sim.duration_s / sim.dt_s > kMaxSteps) {

@@ -86,9 +86,21 @@ std::string BlowupAdvice(const SceneDef& scene, double vehicle_bullet_mass_kg) {
   return buf;
 }
 
-WeightDriveSettings DriveSettingsOf(const ControllerDef& c, const WeightDef& w) {
+WeightDriveSettings DriveSettingsOf(const ControllerDef& c, const WeightDef& w,
+                                    const DepthSensorDef& sensor) {
   WeightDriveSettings d;
   d.enabled = c.enabled;
+  d.mode = c.mode;
+  d.pid.anti_windup = c.anti_windup;
+  d.pid.anti_windup_gain_ps = c.anti_windup_gain_ps;
+  d.pid.derivative_filter_s = c.derivative_filter_s;
+  d.pid.setpoint_rate_mps = c.setpoint_rate_mps;
+  d.sensor.noise_std_m = sensor.noise_std_m;
+  d.sensor.bias_m = sensor.bias_m;
+  d.sensor.resolution_m = sensor.resolution_m;
+  d.sensor.sample_period_s = sensor.sample_period_s;
+  d.sensor.lag_s = sensor.lag_s;
+  d.sensor.seed = static_cast<std::uint64_t>(sensor.seed);
   d.kp = c.kp;
   d.ki = c.ki;
   d.kd = c.kd;
@@ -98,6 +110,9 @@ WeightDriveSettings DriveSettingsOf(const ControllerDef& c, const WeightDef& w) 
   d.travel_limit_m = w.travel_limit_m;
   d.max_force_N = w.max_force_N;
   d.max_speed_mps = w.max_speed_mps;
+  d.max_acceleration_mps2 = w.max_acceleration_mps2;
+  d.dead_band_mps = w.dead_band_mps;
+  d.delay_s = w.delay_s;
   return d;
 }
 
@@ -298,7 +313,7 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   const double x_t = p_s.x() - std::sqrt(chord * chord - dz * dz);
   m->vehicle_start_W = {x_t - attach_W.x(), vd.initial_depth_m};
   m->weight_neutral_B = {0.0, vd.weight.z_B_m};
-  m->drive = DriveSettingsOf(scene.controller, vd.weight);
+  m->drive = DriveSettingsOf(scene.controller, vd.weight, scene.sensor.depth);
 
   // Cable.
   m->catenary = CatenaryParamsOf(scene);

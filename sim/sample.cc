@@ -20,8 +20,9 @@ const std::vector<SampleColumn>& SampleColumns() {
       {"tension_vehicle_N", &Sample::tension_vehicle_N},
       {"target_z_m", &Sample::target_z_m},
       {"weight_command_mps", &Sample::weight_command_mps},
+      {"measured_z_m", &Sample::measured_z_m},
   };
-  static_assert(sizeof(Sample) == 16 * sizeof(double), "a Sample member without a column");
+  static_assert(sizeof(Sample) == 17 * sizeof(double), "a Sample member without a column");
   return columns;
 }
 

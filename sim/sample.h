@@ -25,6 +25,7 @@ struct Sample {
   double tension_vehicle_N = 0.0;
   double target_z_m = 0.0;          ///< NaN while no target is set
   double weight_command_mps = 0.0;  ///< controller output after the drive's speed limit
+  double measured_z_m = 0.0;        ///< the depth the controller reads (sensor.depth)
 };
 
 /// A column of timeseries.csv: its name (part of the interface) and the Sample member it holds.

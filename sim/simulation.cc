@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <stdexcept>
 #include <utility>
 
 #include "towsim/engine/adapters.h"
@@ -250,7 +251,46 @@ Sample Simulation::CurrentSample() const {
       m.cable ? m.cable->last_solution().tension_bottom_N : m.lumped->tension_bottom_N();
   s.target_z_m = m.drive->target_z_m();
   s.weight_command_mps = m.drive->command_mps();
+  s.measured_z_m = m.drive->measured_z_m();
   return s;
+}
+
+BodyState Simulation::StateOf(Body body) const {
+  const Impl& m = *impl_;
+  const btRigidBody& b = body == Body::kShip      ? *m.ship
+                         : body == Body::kVehicle ? *m.vehicle
+                                                  : *m.weight;
+  const auto v3 = [](const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
+  const btQuaternion q = b.getOrientation();
+  BodyState s;
+  s.position_m = v3(b.getCenterOfMassPosition());
+  s.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  s.velocity_mps = v3(b.getLinearVelocity());
+  s.angular_velocity_radps = v3(b.getAngularVelocity());
+  return s;
+}
+
+CableEndForces Simulation::CableForces() const {
+  const Impl& m = *impl_;
+  const auto xz = [](const Eigen::Vector2d& f) { return Eigen::Vector3d(f.x(), 0.0, f.y()); };
+  CableEndForces f;
+  if (m.cable) {
+    f.on_ship_N = xz(m.cable->last_solution().force_on_top_N);
+    f.on_vehicle_N = xz(m.cable->last_solution().force_on_bottom_N);
+  } else {
+    f.on_ship_N = xz(m.lumped->state().force_on_top_N);
+    f.on_vehicle_N = xz(m.lumped->state().force_on_bottom_N);
+  }
+  return f;
+}
+
+void Simulation::SetWeightCommand(double mps) {
+  if (impl_->model->drive.mode != ControllerMode::kExternal) {
+    throw std::logic_error(
+        "Simulation::SetWeightCommand: the scene's controller.mode is pid; set controller.mode: "
+        "external to command the weight");
+  }
+  impl_->drive->SetExternalCommand(mps);
 }
 
 double Simulation::time_s() const { return impl_->clock.t_s; }

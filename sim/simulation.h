@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <span>
 #include <string>
@@ -35,6 +36,23 @@ struct StepStatus {
   bool ok() const { return failure == StepFailure::kNone; }
 };
 
+/// The system's bodies.
+enum class Body { kShip, kVehicle, kWeight };
+
+/// A body's state in towsim's world frame (hydro/frames.h: z up, x the towing direction).
+struct BodyState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< centre of mass (the frame origin)
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   ///< body to world
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();            ///< of the centre of mass
+  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();  ///< world axes
+};
+
+/// The cable's forces on its two ends [N], world axes.
+struct CableEndForces {
+  Eigen::Vector3d on_ship_N = Eigen::Vector3d::Zero();     ///< at the towing point P_s
+  Eigen::Vector3d on_vehicle_N = Eigen::Vector3d::Zero();  ///< at the attachment P_t
+};
+
 class Simulation {
  public:
   /// Builds the world of a model; the model is shared (and may be shared with other worlds).
@@ -61,6 +79,16 @@ class Simulation {
   /// attachment points of CurrentSample's instant); empty with the catenary, which has no
   /// nodes. Valid until the next Step.
   std::span<const Eigen::Vector2d> LumpedCableNodes_W() const;
+  /// A body's pose and velocities now.
+  BodyState StateOf(Body body) const;
+  /// The cable's end forces of the last step (at t = 0: those the first step starts with).
+  CableEndForces CableForces() const;
+  /// controller.mode external: the weight speed [m/s, positive aft] to command from the next
+  /// control period on; the drive limits it as it limits the PID (speed, travel, soft limit) and
+  /// the servo delays it, applies its dead band and acceleration limit. The weight is held at
+  /// L = 0 until the schedule's first target, as with the PID. Throws std::logic_error in PID
+  /// mode.
+  void SetWeightCommand(double mps);
   const SystemModel& model() const;
   const SceneDef& scene() const { return model().scene; }
 

@@ -57,7 +57,7 @@ TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
   EXPECT_EQ(header,
             "t_s,ship_heave_m,ship_pitch_deg,wave_at_ship_m,towpoint_z_m,vehicle_x_m,vehicle_z_m,"
             "vehicle_pitch_deg,weight_pos_m,weight_moment_Nm,vehicle_lift_N,vehicle_drag_N,"
-            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps");
+            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps,measured_z_m");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
   const std::string summary = Read(dir / "summary.json");
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
@@ -126,11 +126,12 @@ TEST(Run, SameSceneSameBytes) {
   // Pinned hash of the reference short run. It changes whenever the physics or the output
   // format changes on purpose: then update it in the same commit and say why. It is the
   // double-precision build's: single-precision Bullet rounds differently (the runs above must
-  // still agree with each other). Last changed when the clock got one writer (engine/clock.h):
-  // the adapters see t = n dt instead of (n − 1) dt + dt, a last-bit change; the reference run's
-  // stage means moved by less than 1e-12 relative (the free stage's L, 0 to 1e-11 m, by 4e-16 m).
+  // still agree with each other). Last changed when the column measured_z_m (the depth sensor,
+  // ideal by default) was added: the first 16 columns of the 12 s run are byte for byte those of
+  // the build before it (checked with `cmp` against that build's CLI output), and measured_z_m
+  // equals vehicle_z_m in every row. Before that, when the clock got one writer.
 #if TOWSIM_BULLET_DOUBLE
-  EXPECT_EQ(Fnv1a(csv), 0xac47209558f394afull) << std::hex << "hash is 0x" << Fnv1a(csv);
+  EXPECT_EQ(Fnv1a(csv), 0xffcd7651f048fa95ull) << std::hex << "hash is 0x" << Fnv1a(csv);
 #endif
 }
 
