@@ -41,14 +41,12 @@ double DepthPid::Update(double z, double z_target, double weight_pos, double lo,
       break;
     }
     case AntiWindup::kClamp: {
-      const double v = kp_ * e + ki_ * (error_sum_ + e) + kd_ * derivative;
-      u = std::clamp(v, lo, hi);
-      // Integrate unless the command is limited and this error would push it further out.
-      if (u == v || ki_ * e * (v - u) <= 0.0) {
-        error_sum_ += e;
-      } else {
-        u = std::clamp(kp_ * e + ki_ * error_sum_ + kd_ * derivative, lo, hi);
-      }
+      // Integrate unless the command is already limited and this error would push it further
+      // past the limit (conditional integration).
+      const double v0 = kp_ * e + ki_ * error_sum_ + kd_ * derivative;
+      const double u0 = std::clamp(v0, lo, hi);
+      if (u0 == v0 || ki_ * e * (v0 - u0) <= 0.0) error_sum_ += e;
+      u = std::clamp(kp_ * e + ki_ * error_sum_ + kd_ * derivative, lo, hi);
       break;
     }
     case AntiWindup::kBackCalculation: {

@@ -40,6 +40,12 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
                   w.key.c_str(), w.steepness, w.length_m);
     out.emplace_back(buf);
   }
+  if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
+    out.emplace_back(
+        "controller.mode: external: the weight is commanded only by a caller of "
+        "Simulation::SetWeightCommand (e.g. towsim.Simulation in Python); a run without one "
+        "leaves it still");
+  }
   return out;
 }
 

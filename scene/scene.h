@@ -198,7 +198,8 @@ inline constexpr double kSteepWaveSteepness = 1.0 / 20.0;
 /// Every regular wave of the scene that is enabled and has a height (none for a calm sea).
 std::vector<WaveSteepness> RegularWaveSteepnesses(const SceneDef& scene);
 /// Warnings a run of this scene carries (summary.json "warnings", and the CLI's stderr): each
-/// regular wave steeper than kSteepWaveSteepness, with its key and steepness.
+/// regular wave steeper than kSteepWaveSteepness, with its key and steepness; an external
+/// controller, which a run without a caller leaves idle.
 std::vector<std::string> SceneWarnings(const SceneDef& scene);
 
 }  // namespace towsim

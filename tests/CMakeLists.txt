@@ -23,6 +23,8 @@ gtest_discover_tests(towsim_hydro_tests DISCOVERY_TIMEOUT 60)
 # The layers above hydro, each folder mirroring its source folder.
 add_executable(towsim_engine_tests
   engine/pid_test.cc
+  engine/control_test.cc
+  sim/control_sim_test.cc
   engine/bullet_test.cc
   engine/host_frame_test.cc
   engine/game_host_test.cc

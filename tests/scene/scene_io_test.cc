@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -155,6 +156,25 @@ TEST(SceneIo, ErrorCarriesFileLineColumnKeyAndMessage) {
     EXPECT_EQ(e.key(), "");
     EXPECT_EQ(e.message().rfind("invalid YAML", 0), 0u) << e.message();
   }
+}
+
+TEST(SceneIo, SensorSamplePeriodAndServoDelayAreWholeSteps) {
+  EXPECT_EQ(ErrorOf("sensor:\n  depth:\n    sample_period: 0.015\n"),
+            "t.yaml:3:20: sensor.depth.sample_period: must be 0 or a whole multiple of "
+            "simulation.dt");
+  EXPECT_EQ(ErrorOf("", {{"vehicle.weight.delay", "0.005"}}),
+            "--set vehicle.weight.delay: must be 0 or a whole multiple of simulation.dt");
+  EXPECT_EQ(ErrorOf("controller: {mode: manual}\n").rfind("t.yaml:1:20: controller.mode:", 0), 0u)
+      << ErrorOf("controller: {mode: manual}\n");
+  const SceneDef s = LoadSceneFromString(
+      "sensor: {depth: {sample_period: 0.5, noise_std: 0.015}}\n"
+      "vehicle: {weight: {delay: 0.05, max_acceleration: 0.5}}\n"
+      "controller: {anti_windup: back_calculation, setpoint_rate: .inf}\n",
+      "t.yaml");
+  EXPECT_EQ(s.sensor.depth.sample_period_s, 0.5);
+  EXPECT_EQ(s.vehicle.weight.max_acceleration_mps2, 0.5);
+  EXPECT_EQ(s.controller.anti_windup, AntiWindup::kBackCalculation);
+  EXPECT_TRUE(std::isinf(s.controller.setpoint_rate_mps));
 }
 
 TEST(SceneIo, KeyReferenceListsEveryKey) {
