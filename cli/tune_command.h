@@ -1,5 +1,5 @@
 // `towsim tune`: finds PID gains for a scene's schedule (study/tuning.h) and reports them
-// against the paper's.
+// against the paper's: on the scene, or robustly over seeds, and on held-out seeds.
 #pragma once
 
 #include <string>
@@ -13,10 +13,14 @@ struct TuneOptions {
   int budget = 60;
   std::string objective = "iae";
   std::string algorithm = "bobyqa";
+  /// Seed lists (study::ParseSeeds: "1:8", "1,3,5"); empty: none.
+  std::string seeds, holdout;
+  std::string aggregate = "mean";  ///< over the seeds: mean or worst
   bool quiet = false;
 };
 
-/// Writes out_dir/tuned.yaml, tune_history.csv and tune_report.md; returns an exit code.
+/// Writes out_dir/tuned.yaml, tune_history.csv and tune_report.md, and with seeds or holdout
+/// seeds tune_seeds.json; returns an exit code (cli/exit_codes.h).
 int TuneCommand(const TuneOptions& options);
 
 }  // namespace towsim::cli
