@@ -13,6 +13,8 @@ option(TOWSIM_BUILD_BENCHMARKS "Build tests/bench (Google Benchmark; not run by 
 option(TOWSIM_WERROR "Treat warnings as errors" OFF)
 option(TOWSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOWSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
+option(TOWSIM_PYTHON "Build the Python module `import towsim` (python/; skipped with a message \
+when pybind11 or the Python headers are missing; docs/python.md)" ON)
 if(TOWSIM_SANITIZE)
   # Every target of ours; the system libraries (Bullet, Mesa) stay uninstrumented. UBSan
   # findings abort, so a test that triggers one fails.
@@ -85,6 +87,11 @@ add_subdirectory(cli)
 if(TOWSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/: python/ registers its pytest files with ctest (label `python`).
+if(TOWSIM_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installation: headers under include/towsim/<layer>/, the libraries, a CMake package and

@@ -1,0 +1,88 @@
+"""towsim.Simulation: stepping, states, forces, and a controller in Python."""
+
+import math
+
+import numpy as np
+import pytest
+
+import towsim
+from conftest import SHORT
+
+
+def test_stepping_to_the_end_gives_the_run(scene_path):
+    sim = towsim.Simulation(scene_path, set=SHORT)
+    assert sim.t_s == 0.0 and sim.step_count == 0 and sim.scene_steps == 3000
+    sim.step()
+    assert sim.t_s == 0.01
+    sim.step(1234)
+    sim.step(3000 - 1235)
+    assert sim.t_s == pytest.approx(30.0, abs=1e-12)
+    got, want = sim.result(), towsim.run(scene_path, set=SHORT)
+    assert got.complete and got.summary == want.summary
+    for c in towsim.COLUMNS:
+        np.testing.assert_array_equal(got.timeseries[c], want.timeseries[c])
+
+
+def test_sample_states_and_forces_agree(scene_path):
+    sim = towsim.Simulation(scene_path, set=SHORT)
+    sim.step(500)
+    s = sim.sample()
+    assert list(s) == list(towsim.COLUMNS)
+    assert np.array_equal(sim.sample_array(), [s[c] for c in towsim.COLUMNS])
+    v = sim.vehicle
+    assert v.position[2] == s["vehicle_z_m"]
+    assert np.linalg.norm(v.orientation) == pytest.approx(1.0)
+    # Pitch from the quaternion (rotation about y; nose up is negative about y, z up).
+    w, x, y, z = v.orientation
+    pitch = -math.degrees(2 * math.atan2(y, w))
+    assert pitch == pytest.approx(s["vehicle_pitch_deg"], abs=1e-9)
+    f = sim.cable_forces()
+    assert np.linalg.norm(f.on_vehicle) == pytest.approx(s["tension_vehicle_N"], rel=1e-9)
+    assert np.linalg.norm(f.on_ship) == pytest.approx(s["tension_towpoint_N"], rel=1e-9)
+    assert sim.ship.position.shape == (3,) and sim.weight.velocity.shape == (3,)
+    assert sim.state(towsim.Body.vehicle).position[0] == v.position[0]
+    assert sim.cable_nodes().shape == (0, 2)  # the catenary has no nodes
+
+
+def test_lumped_cable_nodes(scene_path):
+    sim = towsim.Simulation(scene_path, set={**SHORT, "cable.model": "lumped"})
+    sim.step(10)
+    nodes = sim.cable_nodes()
+    assert nodes.shape == (21, 2)
+    assert nodes[-1, 0] == 0.0  # x relative to the towing point, as cable_nodes.csv
+
+
+def test_weight_command_needs_external_mode(scene_path):
+    sim = towsim.Simulation(scene_path, set=SHORT)
+    with pytest.raises(RuntimeError, match="controller.mode"):
+        sim.set_weight_command(0.1)
+    ext = towsim.Simulation(scene_path, set={**SHORT, "controller.mode": "external"})
+    with pytest.raises(ValueError):
+        ext.set_weight_command(float("nan"))
+    with pytest.raises(ValueError):
+        ext.step(-1)
+
+
+def test_external_command_moves_the_weight_within_its_limits(scene_path):
+    sim = towsim.Simulation(scene_path, set={**SHORT, "controller.mode": "external"})
+    sim.set_weight_command(0.15)
+    sim.step(400)  # to t = 4 s: before the first target the weight is held at 0
+    assert sim.sample()["weight_pos_m"] == pytest.approx(0.0, abs=1e-6)
+    sim.step(200)  # control from t = 5 s: 1 s at 0.15 m/s aft
+    s = sim.sample()
+    assert s["weight_command_mps"] == pytest.approx(0.15)
+    assert s["weight_pos_m"] == pytest.approx(0.15, abs=0.01)
+    sim.set_weight_command(5.0)  # beyond the speed limit: clipped to 0.2 m/s
+    sim.step(10)
+    assert sim.sample()["weight_command_mps"] == pytest.approx(0.2)
+
+
+def test_numerical_trouble_raises_simulation_error(scene_path):
+    sim = towsim.Simulation(scene_path, set={**SHORT, "simulation.dt": 0.1,
+                                             "controller.period": 0.1})
+    with pytest.raises(towsim.SimulationError, match="simulation.dt"):
+        sim.step(300)
+    assert not sim.ok and "simulation.dt" in sim.failure
+    with pytest.raises(towsim.SimulationError):
+        sim.step()  # the world stays failed
+    assert not sim.result().complete
