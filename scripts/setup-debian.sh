@@ -19,6 +19,9 @@ packages=(
   ffmpeg                 # `towsim render --video`
   libnlopt-cxx-dev       # `towsim tune`: derivative-free optimisers
   clang libclang-rt-dev  # scripts/fuzz.sh: libFuzzer
+  pybind11-dev python3-dev   # python/: the module `import towsim` (docs/python.md)
+  python3-numpy python3-pandas python3-pytest  # its arrays, DataFrames and tests
+  python3-matplotlib     # examples/python/run_and_plot.py
 )
 
 missing=()
