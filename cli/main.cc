@@ -232,12 +232,20 @@ int main(int argc, char** argv) {
   tune->add_option("scene", tune_opt.scene_path, "scene file (YAML)")->required();
   tune->add_option("--out,-o", tune_opt.out_dir, "output folder (created if missing)")->required();
   tune->add_option("--set", tune_opt.sets, "override a scene key: key.path=value (repeatable)");
-  tune->add_option("--budget", tune_opt.budget, "simulations at most (default 60)")
+  tune->add_option("--budget", tune_opt.budget,
+                   "sets of gains tried at most (default 60; with --seeds, a run per seed each)")
       ->check(CLI::Range(2, 100000));
   tune->add_option("--objective", tune_opt.objective,
                    "iae (integral |e| dt), itae (integral t|e| dt) or max-dev (largest stage "
                    "deviation, %)");
   tune->add_option("--algorithm", tune_opt.algorithm, "bobyqa (default), neldermead or sbplx");
+  tune->add_option("--seeds", tune_opt.seeds,
+                   "tune over these seeds of waves.seed and sensor.depth.seed: A:B (inclusive) or "
+                   "a,b,c; needs an irregular sea or sensor noise");
+  tune->add_option("--aggregate", tune_opt.aggregate,
+                   "with --seeds: minimise the mean (default) or the worst seed's objective");
+  tune->add_option("--holdout", tune_opt.holdout,
+                   "after tuning, compare the start and tuned gains on these seeds (not tuned on)");
   tune->add_flag("--quiet,-q", tune_opt.quiet, "no progress output");
 
   towsim::cli::SweepOptions sweep_opt;

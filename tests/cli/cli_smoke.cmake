@@ -210,6 +210,46 @@ endforeach()
 expect_run(0 ${TOWSIM} validate ${WORK}/tune/tuned.yaml)
 expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune --objective ise)
 
+# Robust tuning: the worst of two seeds of a JONSWAP sea with a noisy sensor, one seed held out.
+# The report says by how much the tuned gains change the held-out mean; tune_seeds.json holds
+# every seed's value.
+set(IRREGULAR --set waves.type=jonswap --set waves.spectrum_components=4
+    --set sensor.depth.noise_std=0.015)
+expect_run(0 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune_seeds --budget 2 ${SHORT} ${IRREGULAR}
+           --seeds 1:2 --holdout 9 --aggregate worst --quiet)
+if(NOT LAST_OUT MATCHES "the worst over 2 seeds \\(1:2;"
+   OR NOT LAST_OUT MATCHES "the tuned gains (lower|raise) the held-out mean iae by [0-9.]+ %")
+  message(FATAL_ERROR "tune --seeds report:\n${LAST_OUT}")
+endif()
+file(READ ${WORK}/tune_seeds/tune_seeds.json json)
+string(JSON n_tuning LENGTH "${json}" gains tuned tuning per_seed)
+string(JSON held_seed GET "${json}" gains start holdout per_seed 0 seed)
+string(JSON pct GET "${json}" holdout_improvement_pct against_start mean)
+if(NOT n_tuning EQUAL 2 OR NOT held_seed EQUAL 9 OR NOT pct MATCHES "^-?[0-9]")
+  message(FATAL_ERROR "tune_seeds.json: ${json}")
+endif()
+file(STRINGS ${WORK}/tune_seeds/tune_history.csv rows)
+list(LENGTH rows n)
+list(GET rows 0 header)
+if(NOT n EQUAL 5 OR NOT header MATCHES "^evaluation,seed,kp,ki,kd,objective,aggregate,ok,")
+  message(FATAL_ERROR "tune_history.csv with seeds: ${rows}")
+endif()
+# Bad seed lists, an unknown aggregate, and seeds of a scene they do not change: exit 2, the
+# option or the keys to set named.
+expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune_bad --seeds 8:1)
+if(NOT LAST_ERR MATCHES "--seeds: '8:1': a range A:B needs A <= B")
+  message(FATAL_ERROR "tune --seeds 8:1: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune_bad --holdout 101,x)
+if(NOT LAST_ERR MATCHES "--holdout: 'x': a seed is a whole number")
+  message(FATAL_ERROR "tune --holdout 101,x: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune_bad --seeds 1:2 --aggregate median)
+expect_run(2 ${TOWSIM} tune ${SCENE} --out ${WORK}/tune_bad --seeds 1:2 ${SHORT})
+if(NOT LAST_ERR MATCHES "waves.type" OR NOT LAST_ERR MATCHES "sensor.depth.noise_std")
+  message(FATAL_ERROR "tune --seeds in a regular sea: ${LAST_ERR}")
+endif()
+
 # RAOs: two periods, a CSV with the closed form beside the time domain.
 expect_run(0 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --periods 5,8)
 file(STRINGS ${WORK}/rao/rao.csv rows)
