@@ -100,8 +100,27 @@ void WeightDriveAction::updateAction(btCollisionWorld*, btScalar dt) {
   // The sensor reads the vehicle every step (its lag and sample-and-hold run on the world's
   // step); the controller reads the sensor.
   sensor_.Update(buffer_->frame().ToTowsim(vehicle_->getCenterOfMassPosition()).z());
-  if (step % steps_per_control_ == 0) Control();
+  if (settings_.mode == ControllerMode::kPid) {
+    if (step % steps_per_control_ == 0) Control();
+    if (active_) Servo();
+  } else {
+    // The caller reads this step's state and answers between steps: PrepareStep acts on it.
+    // The target in force is known now, and reported as the PID mode reports it.
+    pending_control_ = step % steps_per_control_ == 0;
+    pending_servo_ = true;
+    double z_target = 0.0;
+    if (pending_control_ && settings_.enabled &&
+        TargetAt(settings_.schedule, clock_->t_s, &z_target)) {
+      target_ = z_target;
+    }
+  }
+}
+
+void WeightDriveAction::PrepareStep() {
+  if (settings_.mode != ControllerMode::kExternal || !pending_servo_) return;
+  if (pending_control_) Control();
   if (active_) Servo();
+  pending_control_ = pending_servo_ = false;
 }
 
 void WeightDriveAction::Control() {

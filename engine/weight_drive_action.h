@@ -84,6 +84,12 @@ class WeightDriveAction : public btActionInterface {
   /// controller.mode external: the weight speed [m/s] asked for from the next control period on
   /// (limited like the PID's). Ignored in PID mode.
   void SetExternalCommand(double mps) { external_command_ = mps; }
+  /// controller.mode external: call before each world step, after the caller has read the last
+  /// step's state and set its command. It does what the PID mode does at the end of a step
+  /// (the control period's command, then the servo), so a command computed from the state at
+  /// the end of step k moves the weight during step k + 1, as the built-in PID's does and
+  /// an external controller written as eq. (10) gives the PID's run. No-op in PID mode.
+  void PrepareStep();
   const WeightDriveSettings& settings() const { return settings_; }
   /// Target depth in force now; NaN before the schedule starts.
   double target_z_m() const { return target_; }
@@ -110,6 +116,8 @@ class WeightDriveAction : public btActionInterface {
   bool active_ = false;
   double command_ = 0.0;
   double external_command_ = 0.0;
+  bool pending_control_ = false;  // external mode: the last step was a control instant
+  bool pending_servo_ = false;    // external mode: a step has ended since the last PrepareStep
   double servo_speed_ = 0.0;
   // The commands on their way to the servo: a ring of delay/step entries (allocated once).
   std::vector<double> delay_line_;

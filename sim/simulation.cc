@@ -170,6 +170,7 @@ StepStatus Simulation::Step() {
   Impl& m = *impl_;
   if (!m.failed.ok()) return m.failed;
   const double dt = m.model->scene.simulation.dt_s;
+  m.drive->PrepareStep();  // controller.mode external: the caller's command for this step
   m.world.stepSimulation(dt, 0, dt);
   ++m.step;
   StepStatus st;

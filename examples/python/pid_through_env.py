@@ -4,9 +4,8 @@ towsim.DepthControlEnv, against `towsim run` with the PID inside (docs/python.md
     python3 examples/python/pid_through_env.py [SCENE] [--set key=value ...]
 
 The environment's actions are in m/s here (action_scale=1), so the command is the PID's value
-to the last bit. The two runs differ by one thing: a command from Python is applied one physics
-step (simulation.dt) later than the built-in PID's, which reads the state inside the step. The
-summary's stage means agree to about a millimetre (tests/python/test_env.py says how closely).
+to the last bit, and the drive applies it at the same instant and within the same limits as the
+built-in PID's: the two runs are the same run, byte for byte (tests/python/test_env.py).
 """
 
 import argparse

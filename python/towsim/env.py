@@ -161,17 +161,20 @@ class DepthControlEnv:
         return z
 
     def _start_steps(self):
-        """Steps run in reset(): to the first control period whose command meets a target
-        (the drive applies a command at the end of the next step, at t + dt), or to ``start``."""
+        """Steps run in reset(): to the first control instant whose command meets a target, or
+        to the first control instant at or after ``start``. The drive's control instants are
+        after steps 1, 1 + n, 1 + 2n, … (n steps per control period), as for the built-in PID,
+        whose first command follows the first step; a command set there acts over the next
+        step, as the PID's does."""
         spc = self.steps_per_control
         if self.start == "control":
             t0 = self._schedule[0][0]
             k = max(0, math.ceil((t0 / self.dt - 1.0) / spc - 1e-9))
-            return k * spc
-        k = math.floor(float(self.start) / self.dt / spc + 1e-9)
-        if k < 0:
+            return k * spc + 1
+        if float(self.start) < 0:
             raise ValueError(f"start must be 'control' or a time >= 0, got {self.start!r}")
-        return k * spc
+        k = max(0, math.ceil((float(self.start) / self.dt - 1.0) / spc - 1e-9))
+        return k * spc + 1
 
     def reset(self, seed=None, options=None):
         scene = self.scene
@@ -225,7 +228,7 @@ class DepthControlEnv:
         return self._observation(sample, rate), reward, terminated, truncated, self._info(sample)
 
     def _observation(self, sample, weight_rate):
-        target = self.target_at(sample["t_s"] + self.dt)
+        target = self.target_at(sample["t_s"])
         if target is None:
             target = self._schedule[0][1]
         vehicle = self.sim.vehicle
@@ -244,7 +247,7 @@ class DepthControlEnv:
         return np.clip(obs, -self.obs_clip, self.obs_clip).astype(np.float32)
 
     def _info(self, sample):
-        target = self.target_at(sample["t_s"] + self.dt)
+        target = self.target_at(sample["t_s"])
         return {"t_s": sample["t_s"], "sample": sample,
                 "target_z_m": self._schedule[0][1] if target is None else target,
                 "failure": self._failure}

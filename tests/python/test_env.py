@@ -24,7 +24,7 @@ def test_api_contract(scene_path):
     obs, info = env.reset(seed=3)
     assert env.observation_space.contains(obs)
     # reset ran the free towing: the first action meets the first target (t = 5 s).
-    assert info["t_s"] == pytest.approx(4.99) and info["target_z_m"] == -15.5
+    assert info["t_s"] == pytest.approx(5.0) and info["target_z_m"] == -15.5
     steps, rewards = 0, []
     truncated = terminated = False
     while not (terminated or truncated):
@@ -34,7 +34,7 @@ def test_api_contract(scene_path):
         rewards.append(reward)
         steps += 1
     assert truncated and not terminated  # at the scene's 30 s
-    assert steps == 3000 - 499 and info["t_s"] == pytest.approx(30.0)
+    assert steps == 3000 - 500 and info["t_s"] == pytest.approx(30.0)  # after reset's 500
     with pytest.raises(RuntimeError, match="reset"):
         env.step([0.0])
     r = env.result()
@@ -128,20 +128,14 @@ def test_the_pid_through_the_env_gets_the_cli_result(scene_path):
     python_pid = example.run_pid_episode(scene_path, set=SHORT)
     builtin = towsim.run(scene_path, set=SHORT)
     assert python_pid.complete
-    for a, b in zip(python_pid.summary["stages"], builtin.summary["stages"], strict=True):
-        if a["name"] == "free":
-            # Before control the two runs are the same run, to the bit.
-            assert a == b
-            continue
-        # A command from Python reaches the drive one physics step (0.01 s) later than the
-        # built-in PID's: on a vehicle whose depth changes on a scale of seconds that moves the
-        # stage means by < 1 mm (measured 0.8 mm at most) and the largest deviation by < 0.01
-        # points of %; the bounds leave a factor of ~3.
-        assert a["vehicle_z_m"]["mean"] == pytest.approx(b["vehicle_z_m"]["mean"], abs=3e-3)
-        assert a["vehicle_z_m"]["amplitude"] == pytest.approx(b["vehicle_z_m"]["amplitude"],
-                                                              abs=2e-3)
-        assert a["deviation_max_pct"] == pytest.approx(b["deviation_max_pct"], abs=0.03)
-        assert a["weight_pos_m"]["mean"] == pytest.approx(b["weight_pos_m"]["mean"], abs=2e-3)
+    # The same PID arithmetic, the same limits, applied at the same instant: the same run. Only
+    # weight_command_mps differs: a row of the built-in PID's run shows the command it has just
+    # computed from that row's state, a row of an external run the command in force, set before
+    # the last step (the caller answers after the row is taken).
+    assert python_pid.summary["stages"] == builtin.summary["stages"]
+    for name, values in builtin.timeseries.items():
+        if name != "weight_command_mps":
+            np.testing.assert_array_equal(python_pid.timeseries[name], values, err_msg=name)
 
 
 def test_render_returns_an_rgb_image(scene_path):
