@@ -4,6 +4,7 @@ add_library(towsim_hydro
   waves.cc
   added_mass.cc
   irregular_waves.cc
+  directional_sea.cc
   sections.cc
   section_radiation.cc
   hull_mesh.cc
