@@ -5,6 +5,7 @@ add_library(towsim_hydro
   added_mass.cc
   irregular_waves.cc
   directional_sea.cc
+  attitude.cc
   sections.cc
   section_radiation.cc
   hull_mesh.cc

@@ -15,6 +15,11 @@
 // The shifting weight's position L is measured along −x_B from its neutral point: positive aft.
 //
 // Moments in the x–z plane are reported positive nose up: M = r_x F_z − r_z F_x, i.e. −M_y.
+//
+// In three dimensions (hydro/attitude.h): y_B to port; roll positive starboard side down (right-
+// handed about x_B), pitch positive nose up (as above), yaw positive to port (counter-clockwise
+// seen from above); the orientation is a quaternion inside, Euler angles (yaw, then pitch, then
+// roll: R = R_z(ψ) R_y(−θ) R_x(φ)) only at the edges.
 #pragma once
 
 #include <Eigen/Core>

@@ -5,6 +5,7 @@ add_executable(towsim_hydro_tests
   hydro/waves_test.cc
   hydro/irregular_waves_test.cc
   hydro/directional_sea_test.cc
+  hydro/attitude_test.cc
   hydro/sections_test.cc
   hydro/section_radiation_test.cc
   hydro/section_reference.cc
