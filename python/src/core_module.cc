@@ -486,6 +486,9 @@ PYBIND11_MODULE(_core, m) {
   });
 
   m.attr("COLUMNS") = SampleColumnNames();
+  // The Bullet precision the module was built with (engine/bullet_precision.h): body states
+  // carry single precision's rounding when false.
+  m.attr("BULLET_DOUBLE") = static_cast<bool>(TOWSIM_BULLET_DOUBLE);
 
   py::class_<Scene, std::shared_ptr<Scene>>(m, "Scene")
       .def_static("_load", &LoadScene, py::arg("path"), py::arg("sets"))

@@ -12,7 +12,7 @@ Importing loads the simulation only; the off-screen renderer (OSMesa) loads with
 towsim.Renderer or env.render().
 """
 
-from ._core import COLUMNS, Body, BodyState, CableForces
+from ._core import BULLET_DOUBLE, COLUMNS, Body, BodyState, CableForces
 from ._errors import SceneError, SimulationError
 from ._scene import Scene
 from ._run import RunResult, run

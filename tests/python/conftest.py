@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+import towsim
+
 SOURCE_DIR = Path(os.environ.get("TOWSIM_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 REFERENCE_SCENE = SOURCE_DIR / "scenes" / "paper_head_waves.yaml"
 
@@ -17,6 +19,14 @@ SHORT = {
     "simulation.summary_window": 8,
     "controller.schedule": [{"t": 5, "z": -15.5}, {"t": 18, "z": -15.0}],
 }
+
+
+# How closely a body state can be read: with single-precision Bullet a position carries float
+# rounding, ε = 1.19e-7 of coordinates that reach 15-30 m here (2-4e-6 m), and the slider holds
+# the weight to a few of those; angles from its quaternion to ~1e-7 rad (6e-6 deg). Double
+# precision: the solver's own tolerance (~1e-8 m) and round-off.
+HELD_M = 1e-6 if towsim.BULLET_DOUBLE else 2e-5
+ANGLE_DEG = 1e-9 if towsim.BULLET_DOUBLE else 1e-4
 
 
 @pytest.fixture

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import towsim
-from conftest import SHORT
+from conftest import HELD_M, SHORT
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "python"
 
@@ -48,7 +48,7 @@ def test_observation_scaling_and_the_default_reward(scene_path):
     f = dict(zip(env.features, obs))
     assert f["depth_error"] == pytest.approx((s["measured_z_m"] + 15.5) / 2, rel=1e-6)
     assert f["target_depth"] == pytest.approx(-15.5 / 15.5)
-    assert f["weight_position"] == pytest.approx(0.0, abs=1e-6)
+    assert f["weight_position"] == pytest.approx(0.0, abs=HELD_M / 0.4)  # scaled by the 0.4 m limit
     obs, reward, *_ , info = env.step([1.0])
     s = info["sample"]
     assert s["weight_command_mps"] == pytest.approx(0.2)  # a = 1: the speed limit

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import towsim
-from conftest import SHORT
+from conftest import ANGLE_DEG, HELD_M, SHORT
 
 
 def test_stepping_to_the_end_gives_the_run(scene_path):
@@ -35,7 +35,7 @@ def test_sample_states_and_forces_agree(scene_path):
     # Pitch from the quaternion (rotation about y; nose up is negative about y, z up).
     w, x, y, z = v.orientation
     pitch = -math.degrees(2 * math.atan2(y, w))
-    assert pitch == pytest.approx(s["vehicle_pitch_deg"], abs=1e-9)
+    assert pitch == pytest.approx(s["vehicle_pitch_deg"], abs=ANGLE_DEG)
     f = sim.cable_forces()
     assert np.linalg.norm(f.on_vehicle) == pytest.approx(s["tension_vehicle_N"], rel=1e-9)
     assert np.linalg.norm(f.on_ship) == pytest.approx(s["tension_towpoint_N"], rel=1e-9)
@@ -67,7 +67,7 @@ def test_external_command_moves_the_weight_within_its_limits(scene_path):
     sim = towsim.Simulation(scene_path, set={**SHORT, "controller.mode": "external"})
     sim.set_weight_command(0.15)
     sim.step(400)  # to t = 4 s: before the first target the weight is held at 0
-    assert sim.sample()["weight_pos_m"] == pytest.approx(0.0, abs=1e-6)
+    assert sim.sample()["weight_pos_m"] == pytest.approx(0.0, abs=HELD_M)
     sim.step(200)  # control from t = 5 s: 1 s at 0.15 m/s aft
     s = sim.sample()
     assert s["weight_command_mps"] == pytest.approx(0.15)

@@ -25,6 +25,11 @@ SceneDef Calm(ControllerMode mode) {
   return s;
 }
 
+// How still a held weight stays: the slider's limits hold it to the solver's tolerance, ~1e-8 m
+// in double precision; single-precision Bullet rounds positions to ε = 1.19e-7 of coordinates
+// that reach 15-30 m here (2-4e-6 m), and holds it to a few of those.
+constexpr double kHeldM = TOWSIM_BULLET_DOUBLE ? 1e-6 : 2e-5;
+
 // Steps `sim` until time t (a whole number of steps).
 void RunTo(Simulation& sim, double t_s) {
   while (sim.time_s() < t_s - 1e-9) ASSERT_TRUE(sim.Step().ok());
@@ -85,8 +90,7 @@ TEST(ControlInTheWorld, ExternalModeHoldsTheWeightBeforeTheScheduleAndPidModeRef
   Simulation sim(s);
   sim.SetWeightCommand(0.1);
   RunTo(sim, 0.9);
-  // Held by the slider's limits at 0: the constraint solver keeps it to ~1e-8 m.
-  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, 1e-6);
+  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, kHeldM);
   RunTo(sim, 2.0);
   EXPECT_GT(sim.CurrentSample().weight_pos_m, 0.09);
   Simulation pid(Calm(ControllerMode::kPid));
@@ -99,7 +103,7 @@ TEST(ControlInTheWorld, ServoDelayShiftsTheMotion) {
   Simulation sim(s);
   sim.SetWeightCommand(0.1);
   RunTo(sim, 0.3);  // the first command (t = 0.01 s) reaches the servo at 0.31 s
-  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, 1e-6);
+  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, kHeldM);
   RunTo(sim, 1.31);
   EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.1 * 1.0, 1e-3);
 }
@@ -125,7 +129,7 @@ TEST(ControlInTheWorld, ServoDeadBandSwallowsSmallCommands) {
   Simulation sim(s);
   sim.SetWeightCommand(0.015);
   RunTo(sim, 1.0);
-  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, 1e-6);
+  EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.0, kHeldM);
   sim.SetWeightCommand(0.03);
   RunTo(sim, 2.0);
   EXPECT_NEAR(sim.CurrentSample().weight_pos_m, 0.03 * 1.0, 1e-3);
