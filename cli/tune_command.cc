@@ -257,7 +257,7 @@ int TuneCommand(const TuneOptions& o) {
               << "' is not one of iae, itae, max-dev\n";
     return kExitBadInput;
   }
-  if (!study::ParseAggregate(o.aggregate, &ts.aggregate)) {
+  if (!study::ParseAggregate(o.aggregate.empty() ? "mean" : o.aggregate, &ts.aggregate)) {
     std::cerr << "towsim tune: --aggregate: '" << o.aggregate << "' is not one of mean, worst\n";
     return kExitBadInput;
   }
@@ -270,6 +270,11 @@ int TuneCommand(const TuneOptions& o) {
       std::cerr << "towsim tune: " << option << ": " << e.what() << "\n";
       return kExitBadInput;
     }
+  }
+  if (!o.aggregate.empty() && ts.seeds.empty()) {
+    std::cerr << "towsim tune: --aggregate: needs --seeds (it chooses how the seeds' objectives "
+                 "combine)\n";
+    return kExitBadInput;
   }
   ts.budget = o.budget;
   ts.algorithm = o.algorithm;

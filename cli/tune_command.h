@@ -15,7 +15,7 @@ struct TuneOptions {
   std::string algorithm = "bobyqa";
   /// Seed lists (study::ParseSeeds: "1:8", "1,3,5"); empty: none.
   std::string seeds, holdout;
-  std::string aggregate = "mean";  ///< over the seeds: mean or worst
+  std::string aggregate;  ///< over the seeds: mean (default, when empty) or worst; needs seeds
   bool quiet = false;
 };
 

@@ -166,7 +166,12 @@ TuneResult TuneGains(const SceneDef& scene, const TuneSettings& settings) {
         "or sensor.depth.noise_std above 0");
   }
   for (int seed : settings.holdout) {
-    if (std::find(settings.seeds.begin(), settings.seeds.end(), seed) != settings.seeds.end()) {
+    // Without --seeds the tuning runs the scene's own seeds: a held-out seed equal to both is
+    // the same run.
+    const bool own =
+        settings.seeds.empty() && scene.waves.seed == seed && scene.sensor.depth.seed == seed;
+    if (own ||
+        std::find(settings.seeds.begin(), settings.seeds.end(), seed) != settings.seeds.end()) {
       throw std::invalid_argument("tuning over seeds: seed " + std::to_string(seed) +
                                   " is both tuned on and held out; hold out seeds not tuned on");
     }

@@ -153,6 +153,12 @@ TEST(RobustTuning, RefusesSeedsThatChangeNothingOrAreBothTunedAndHeldOut) {
   ts.seeds = {1, 2, 3};
   ts.holdout = {3, 4};
   EXPECT_THROW(study::TuneGains(ShortIrregularSea(), ts), std::invalid_argument);
+  // Without --seeds the tuning runs the scene's own seeds: holding out the same seed is refused.
+  SceneDef own = ShortIrregularSea();
+  own.waves.seed = own.sensor.depth.seed = 5;
+  ts.seeds = {};
+  ts.holdout = {5};
+  EXPECT_THROW(study::TuneGains(own, ts), std::invalid_argument);
 }
 
 TEST(RobustTuning, WithSeedSetsTheSeaAndTheSensor) {
