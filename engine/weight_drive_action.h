@@ -43,6 +43,8 @@ struct WeightDriveSettings {
   double max_acceleration_mps2 = std::numeric_limits<double>::infinity();
   double dead_band_mps = 0.0;  ///< commands smaller than this in magnitude do not move the weight
   double delay_s = 0.0;        ///< a command reaches the servo this late: a whole number of steps
+  // The travel limit is applied to the command; with a delay or an acceleration limit the servo
+  // can still carry the weight into its stop, where the slider's hard limit holds it.
 };
 
 /// Drives the shifting weight's slider from the depth PID every control period. Before the

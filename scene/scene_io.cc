@@ -460,9 +460,11 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
     if (seconds > 0 && (std::abs(steps - std::round(steps)) > 1e-9 * steps || steps < 1.0 - 1e-9)) {
       fail(key, "must be 0 or a whole multiple of simulation.dt");
     }
+    // The servo keeps one command per step of its delay: no longer than the run.
+    if (seconds > sim.duration_s) fail(key, "must not exceed simulation.duration");
   }
   // Sizes that would exhaust time or memory are refused before anything runs. The runner keeps
-  // every output row in memory for summary.json (16 doubles each): 1e7 rows are 1.3 GB.
+  // every output row in memory for summary.json (17 doubles each): 1e7 rows are 1.3 GB.
   if (sim.duration_s / sim.dt_s > kMaxSteps) {
     fail("simulation.duration",
          "duration / dt = " + std::to_string(static_cast<long long>(sim.duration_s / sim.dt_s)) +

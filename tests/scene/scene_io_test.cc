@@ -164,6 +164,9 @@ TEST(SceneIo, SensorSamplePeriodAndServoDelayAreWholeSteps) {
             "simulation.dt");
   EXPECT_EQ(ErrorOf("", {{"vehicle.weight.delay", "0.005"}}),
             "--set vehicle.weight.delay: must be 0 or a whole multiple of simulation.dt");
+  // One command is kept per step of the delay: a delay beyond the run would only exhaust memory.
+  EXPECT_EQ(ErrorOf("", {{"vehicle.weight.delay", "1e7"}}),
+            "--set vehicle.weight.delay: must not exceed simulation.duration");
   EXPECT_EQ(ErrorOf("controller: {mode: manual}\n").rfind("t.yaml:1:20: controller.mode:", 0), 0u)
       << ErrorOf("controller: {mode: manual}\n");
   const SceneDef s = LoadSceneFromString(
