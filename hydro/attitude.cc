@@ -19,9 +19,9 @@ EulerAngles EulerFromOrientation(const Eigen::Quaterniond& q_in) {
   // R = R_z(ψ) R_y(β) R_x(φ) with β = −θ: R(2,0) = −sin β = sin θ, R(2,1) = cos β sin φ,
   // R(2,2) = cos β cos φ, R(1,0) = sin ψ cos β, R(0,0) = cos ψ cos β.
   EulerAngles a;
-  const double s_theta = std::clamp(R(2, 0), -1.0, 1.0);
-  a.pitch_rad = std::asin(s_theta);
+  // atan2 keeps full precision near ±90°, where asin(R(2,0)) loses half the digits.
   const double cos_beta = std::hypot(R(2, 1), R(2, 2));
+  a.pitch_rad = std::atan2(R(2, 0), cos_beta);
   if (cos_beta > 1e-12) {
     a.roll_rad = std::atan2(R(2, 1), R(2, 2));
     a.yaw_rad = std::atan2(R(1, 0), R(0, 0));

@@ -78,7 +78,7 @@ TEST(Attitude, GimbalLockGivesTheSameOrientation) {
     const Eigen::Quaterniond q = OrientationFromEuler({0.4, theta * kDeg, 1.1});
     const EulerAngles a = EulerFromOrientation(q);
     EXPECT_EQ(a.roll_rad, 0.0);
-    EXPECT_NEAR(a.pitch_rad, theta * kDeg, 1e-7);  // asin near ±1 loses half the digits
+    EXPECT_NEAR(a.pitch_rad, theta * kDeg, 1e-12);
     EXPECT_NEAR(q.angularDistance(OrientationFromEuler(a)), 0.0, 1e-7);
   }
 }
