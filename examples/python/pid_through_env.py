@@ -5,7 +5,9 @@ towsim.DepthControlEnv, against `towsim run` with the PID inside (docs/python.md
 
 The environment's actions are in m/s here (action_scale=1), so the command is the PID's value
 to the last bit, and the drive applies it at the same instant and within the same limits as the
-built-in PID's: the two runs are the same run, byte for byte (tests/python/test_env.py).
+built-in PID's: the two runs are the same run, every column and summary figure to the bit
+except weight_command_mps, whose row in an external run shows the command in force (set before
+the last step) rather than the one just computed (tests/python/test_env.py).
 """
 
 import argparse

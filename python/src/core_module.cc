@@ -209,7 +209,14 @@ py::dict Run(const Scene& scene, const std::string& out) {
     {
       py::gil_scoped_release release;
       const std::shared_ptr<const SystemModel> model = scene.Model();
-      Simulation sim(model);
+      // What only a world can check raises SceneError, as towsim.Simulation does.
+      std::unique_ptr<Simulation> world;
+      try {
+        world = std::make_unique<Simulation>(model);
+      } catch (const std::invalid_argument& e) {
+        throw BuildError(scene.source(), e.what());
+      }
+      Simulation& sim = *world;
       StepLoopOptions loop = SceneStepLoop(scene.def());
       loop.should_stop = [&poll](const Simulation&) { return poll(); };
       samples.reserve(static_cast<std::size_t>(loop.steps / loop.sample_every + 2));

@@ -78,8 +78,12 @@ class DepthControlEnv:
     - **terminated**: numerical trouble (reward ``failure_reward``; info["failure"] says what)
       or the vehicle outside ``depth_band`` (z_min, z_max) [m] (default: the targets ± 5 m,
       below the surface). **truncated**: at the scene's ``simulation.duration``.
-    - ``reset(seed)`` sets ``waves.seed`` and ``sensor.depth.seed`` to seed (the scene's own
-      seeds when None); ``options={"set": {...}}`` overrides more keys for the episode.
+    - ``reset(seed)`` sets ``waves.seed`` and ``sensor.depth.seed`` to seed (in [0, 2^31 − 1])
+      and seeds the episode generator with it; ``reset()`` draws the next episode's seed from
+      that generator (seeded 0 until a seed is given), so unseeded episodes differ and repeat
+      from run to run, as Gymnasium expects. The very first unseeded reset keeps the scene's
+      own seeds (the scene's ``towsim run``). info["seed"] is the seed used (None: the scene's).
+      ``options={"set": {...}}`` overrides more keys for the episode.
       ``start="control"`` (default) runs the free towing before the first target inside
       reset(), where commands have no effect; a number starts at that time instead.
     - ``render()``: an RGB array (towsim.Renderer, OSMesa); ``result()``: the episode as a
@@ -151,6 +155,9 @@ class DepthControlEnv:
         self.sim = None
         self._renderer = None
         self._done = True
+        self._seed_rng = np.random.default_rng(0)  # draws the seeds of unseeded episodes
+        self._episodes = 0
+        self._seed = None
 
     # The target the drive applies at time t (engine/pid.h TargetAt), or None.
     def target_at(self, t):
@@ -179,6 +186,14 @@ class DepthControlEnv:
     def reset(self, seed=None, options=None):
         scene = self.scene
         sets = {}
+        if seed is not None:
+            if not 0 <= int(seed) <= 2**31 - 1:
+                raise ValueError(f"reset(): seed must be in [0, 2^31 - 1], got {seed!r}")
+            self._seed_rng = np.random.default_rng(int(seed))
+        elif self._episodes > 0:
+            seed = int(self._seed_rng.integers(0, 2**31 - 1, endpoint=True))
+        self._episodes += 1
+        self._seed = None if seed is None else int(seed)
         if seed is not None:
             sets = {"waves.seed": int(seed), "sensor.depth.seed": int(seed)}
         if options and options.get("set"):
@@ -250,7 +265,7 @@ class DepthControlEnv:
         target = self.target_at(sample["t_s"])
         return {"t_s": sample["t_s"], "sample": sample,
                 "target_z_m": self._schedule[0][1] if target is None else target,
-                "failure": self._failure}
+                "failure": self._failure, "seed": self._seed}
 
     def render(self):
         """The system now as an RGB array (height x width x 3, uint8)."""

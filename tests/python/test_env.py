@@ -109,6 +109,19 @@ def test_bad_input(scene_path):
         env.step([0.1, 0.2])
 
 
+def test_unseeded_resets_draw_new_seeds_reproducibly(scene_path):
+    env, other = make(scene_path), make(scene_path)
+    assert env.reset()[1]["seed"] is None  # the first: the scene's own seeds
+    drawn = [env.reset()[1]["seed"] for _ in range(3)]
+    assert len(set(drawn)) == 3 and all(0 <= s <= 2**31 - 1 for s in drawn)
+    assert env.reset(seed=5)[1]["seed"] == 5
+    after = [env.reset()[1]["seed"] for _ in range(2)]
+    other.reset(seed=5)
+    assert [other.reset()[1]["seed"] for _ in range(2)] == after  # reproducible from the seed
+    with pytest.raises(ValueError, match="seed"):
+        env.reset(seed=2**31)
+
+
 def test_leaving_the_depth_band_terminates(scene_path):
     env = make(scene_path, depth_band=(-15.6, -15.4))
     env.reset()
