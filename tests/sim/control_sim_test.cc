@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "towsim/scene/scene.h"
@@ -148,6 +149,7 @@ TEST(ControlInTheWorld, ClampAntiWindupLowersTheStageTwoOvershoot) {
     EXPECT_TRUE(error.empty()) << error;
     const study::RunMetrics m = study::ComputeRunMetrics(s, TimeseriesFromSamples(samples));
     EXPECT_GE(m.stages.size(), 2u);
+    if (m.stages.size() < 2) return std::numeric_limits<double>::quiet_NaN();  // fails below
     EXPECT_GT(m.stages[1].weight_at_stop_s, 1.0);  // it does rest on the stop
     return m.stages[1].overshoot_m;
   };
