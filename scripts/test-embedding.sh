@@ -10,8 +10,9 @@ precision=${1:-double}
 bullet_pc=$([ "$precision" = double ] && echo bullet-float64 || echo bullet)
 work=$(mktemp -d /tmp/towsim-embed-XXXXXX)
 cmake -S . -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DTOWSIM_BULLET_PRECISION="$precision" \
-  -DTOWSIM_BUILD_TESTS=OFF -DTOWSIM_BUILD_BENCHMARKS=OFF -DTOWSIM_WERROR=ON
-# The installed libraries only: what a host links.
+  -DTOWSIM_BUILD_TESTS=OFF -DTOWSIM_BUILD_BENCHMARKS=OFF -DTOWSIM_PYTHON=OFF -DTOWSIM_WERROR=ON
+# The installed libraries only: what a host links (the Python module is not built here, so it
+# must not be installed either: TOWSIM_PYTHON=OFF).
 cmake --build "$work/build" -j2 --target towsim_hydro towsim_engine towsim_scene towsim_meshio
 cmake --install "$work/build" --prefix "$work/prefix"
 
