@@ -260,16 +260,9 @@ DirectionalSea::Point DirectionalSea::Sum(double z, double eta, const CosSin& co
   const int n = size();
   for (int i = 0; i < n; ++i) {
     double ch, sh, pc, ps;
-    if (inv_sinh_[i] == 0.0) {
-      const double kz = k_[i] * zd;
-      if (kz < -40.0) break;  // e^{−40} = 4e-18: this and every shorter component are gone
-      ch = sh = pc = ps = std::exp(kz);
-    } else {
-      const double c = std::cosh(k_[i] * (zs + depth_)), s = std::sinh(k_[i] * (zs + depth_));
-      ch = c * inv_sinh_[i];
-      sh = s * inv_sinh_[i];
-      pc = c * inv_cosh_[i];
-      ps = s * inv_cosh_[i];
+    // e^{−40} = 4e-18: this and every shorter component are gone.
+    if (!DepthDecayAt(k_[i], zd, zs, depth_, inv_sinh_[i], inv_cosh_[i], &ch, &sh, &pc, &ps)) {
+      break;
     }
     double cs, sn;
     cos_sin(i, &cs, &sn);

@@ -191,16 +191,9 @@ IrregularWave::Point IrregularWave::PointAt(const Column& col, double z) const {
   double u = 0, w = 0, ax = 0, az = 0, pd = 0, gx = 0, gz = 0, ux = 0, wx = 0;
   for (int i = 0; i < col.n; ++i) {
     double ch, sh, pc, ps;
-    if (inv_sinh_[i] == 0.0) {
-      const double kz = k_[i] * zd;
-      if (kz < -40.0) break;  // e^{−40} = 4e-18: this and every shorter component are gone
-      ch = sh = pc = ps = std::exp(kz);
-    } else {
-      const double c = std::cosh(k_[i] * (zs + depth_)), s = std::sinh(k_[i] * (zs + depth_));
-      ch = c * inv_sinh_[i];
-      sh = s * inv_sinh_[i];
-      pc = c * inv_cosh_[i];
-      ps = s * inv_cosh_[i];
+    // e^{−40} = 4e-18: this and every shorter component are gone.
+    if (!DepthDecayAt(k_[i], zd, zs, depth_, inv_sinh_[i], inv_cosh_[i], &ch, &sh, &pc, &ps)) {
+      break;
     }
     const double aw = a_[i] * omega_[i], aw2 = aw * omega_[i];
     const double cs = col.cos_theta[i], sn = col.sin_theta[i];

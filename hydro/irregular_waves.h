@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -72,6 +73,27 @@ std::vector<WaveComponent> DiscretiseSpectrum(const SpectrumSettings& s);
 
 /// An immutable irregular wave field: the sum of its components. Thread-safe to query.
 /// Same query interface as RegularWave, so the strip kernels take either.
+/// The depth decay of one Airy component at a point, shared by the planar and the 3-D seas:
+/// ch = cosh k(z'+h)/sinh kh, sh = sinh k(z'+h)/sinh kh, pc = cosh k(z'+h)/cosh kh,
+/// ps = sinh k(z'+h)/cosh kh at the stretched depth z' = zs; a deep component (inv_sinh = 0)
+/// decays as e^{k zd} in all four. Returns false when k zd < −40 (e^{−40} = 4e-18): components
+/// ordered by increasing k are all gone from there on.
+inline bool DepthDecayAt(double k, double zd, double zs, double depth, double inv_sinh,
+                         double inv_cosh, double* ch, double* sh, double* pc, double* ps) {
+  if (inv_sinh == 0.0) {
+    const double kz = k * zd;
+    if (kz < -40.0) return false;
+    *ch = *sh = *pc = *ps = std::exp(kz);
+  } else {
+    const double c = std::cosh(k * (zs + depth)), s = std::sinh(k * (zs + depth));
+    *ch = c * inv_sinh;
+    *sh = s * inv_sinh;
+    *pc = c * inv_cosh;
+    *ps = s * inv_cosh;
+  }
+  return true;
+}
+
 class IrregularWave {
  public:
   static constexpr int kMaxComponents = 512;
