@@ -9,6 +9,7 @@ add_library(towsim_hydro
   sections.cc
   section_radiation.cc
   hull_mesh.cc
+  section_clip.cc
   strip_body.cc
   lifting_surface.cc
   catenary.cc
