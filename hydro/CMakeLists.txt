@@ -11,6 +11,7 @@ add_library(towsim_hydro
   hull_mesh.cc
   section_clip.cc
   strip_body.cc
+  strip_body_3d.cc
   lifting_surface.cc
   catenary.cc
   lumped_cable.cc

@@ -232,14 +232,20 @@ void DirectionalSea::ColumnAt(double x, double y, double t, Column* column) cons
     column->cos_theta.resize(n);
     column->sin_theta.resize(n);
   }
-  double eta = 0.0;
+  double eta = 0.0, slope_x = 0.0, slope_y = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const double th = Phase(static_cast<int>(i), x, y, t);
     column->cos_theta[i] = std::cos(th);
     column->sin_theta[i] = std::sin(th);
     eta += a_[i] * column->cos_theta[i];
+    // η = Σ ζ cos θ with ∂θ/∂x = kx, ∂θ/∂y = ky.
+    const double a_sin = a_[i] * column->sin_theta[i];
+    slope_x -= a_sin * kx_[i];
+    slope_y -= a_sin * ky_[i];
   }
   column->eta_m = eta;
+  column->slope_x = slope_x;
+  column->slope_y = slope_y;
 }
 
 template <class CosSin>

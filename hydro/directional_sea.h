@@ -148,6 +148,8 @@ class DirectionalSea {
   /// the total elevation. Keep one per line of queries and refill it.
   struct Column {
     double eta_m = 0.0;
+    /// The surface's slope on the line, ∂η/∂x and ∂η/∂y (from the same phases) [-].
+    double slope_x = 0.0, slope_y = 0.0;
     std::vector<double> cos_theta;
     std::vector<double> sin_theta;
   };

@@ -8,7 +8,12 @@
 
 namespace towsim::hydro {
 
-/// One lifting surface (a wing or a horizontal fin pair), in its body's frame.
+/// How a surface lies in its body: horizontal (a wing or a horizontal tail: its normal is z_B,
+/// its lift acts in the x_B–z_B plane from the angle of attack) or vertical (a fin: its normal
+/// is y_B, its side force acts in the x_B–y_B plane from the sideslip).
+enum class SurfaceOrientation { kHorizontal, kVertical };
+
+/// One lifting surface (a wing, a horizontal tail or a vertical fin), in its body's frame.
 struct LiftingSurfaceDef {
   double area_m2 = 0.0;                                ///< planform area S (> 0)
   double span_m = 0.0;                                 ///< span b (> 0); aspect ratio A = b²/S
@@ -18,6 +23,8 @@ struct LiftingSurfaceDef {
   double zero_lift_drag = 0.0;                    ///< C_D0 on S
   double oswald_efficiency = 0.9;                 ///< e in C_Di = C_L²/(π e A)
   double stall_angle_rad = 0.35;  ///< |α| beyond which C_L stays at its stall value
+  SurfaceOrientation orientation = SurfaceOrientation::kHorizontal;
+  double center_y_B_m = 0.0;  ///< y_B of the aerodynamic centre (0: on the centre plane) [m]
 };
 
 /// Helmbold's lift slope of a finite wing: a = a0 / (√(1 + (a0/(πA))²) + a0/(πA)) [1/rad].
@@ -39,5 +46,28 @@ LiftingSurfaceForce ComputeLiftingSurfaceForce(const LiftingSurfaceDef& s, doubl
                                                const Eigen::Vector2d& velocity_W,
                                                const Eigen::Vector2d& fluid_velocity_W,
                                                double density_kgpm3);
+
+/// Lift and drag on one surface in three dimensions.
+struct LiftingSurfaceForce3 {
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  ///< lift + drag, world [N]
+  double lift_N = 0.0;  ///< along the lift direction (toward +normal for positive α)
+  double drag_N = 0.0;  ///< along the relative flow (>= 0)
+  double angle_of_attack_rad = 0.0;
+};
+
+/// The same in three dimensions, on a body whose orientation (body to world) is R: the surface's
+/// chord axis is x_B and its normal n is z_B (horizontal) or y_B (vertical). The flow is the
+/// relative velocity with its spanwise part (along x_B × n) removed (the independence principle
+/// of a wing in sideslip: only the flow in the chord–normal plane makes lift); α = atan2(−v·n,
+/// v·x_B) + incidence for the relative velocity v of the surface through the water, lift
+/// perpendicular to that flow in the chord–normal plane, drag along it, both on the in-plane
+/// dynamic pressure. A level horizontal surface with no lateral flow gives the planar
+/// ComputeLiftingSurfaceForce's force (its x and z), and a vertical fin in sideslip β the
+/// horizontal surface's force at α = β turned into the x_B–y_B plane.
+LiftingSurfaceForce3 ComputeLiftingSurfaceForce3(const LiftingSurfaceDef& s,
+                                                 const Eigen::Matrix3d& orientation,
+                                                 const Eigen::Vector3d& velocity_W,
+                                                 const Eigen::Vector3d& fluid_velocity_W,
+                                                 double density_kgpm3);
 
 }  // namespace towsim::hydro

@@ -176,6 +176,15 @@ double HeaveAddedMassPerLength(const Section& s, double h, double rho) {
   return LewisHeaveCoefficient(B / (2.0 * T), sigma) * rho * kPi * B * B / 8.0;
 }
 
+double SwayAddedMassPerLength(const Section& s, double rho) {
+  if (s.beam_m <= 0.0 || s.height_m <= 0.0) return 0.0;
+  const double a = 0.5 * s.height_m;  // the half-"beam" of the section on its side
+  if (s.shape == SectionShape::kEllipse) return rho * kPi * a * a;
+  const double sigma =
+      s.shape == SectionShape::kTabulated ? SectionArea(s) / (s.beam_m * s.height_m) : 1.0;
+  return rho * kPi * a * a * LewisHeaveCoefficient(s.height_m / s.beam_m, sigma);
+}
+
 double HeaveRadiationDampingPerLength(double B, double T, double omega, double rho, double g) {
   if (B <= 0.0 || T <= 0.0 || omega <= 0.0) return 0.0;
   return HeaveRadiationDamping(B, omega, rho, g).PerLength(T);
@@ -193,6 +202,12 @@ double HeaveRadiationDamping::PerLength(double T) const {
   // b33 = ρ g² Ā² / ω³ with Ā = 2 sin(k B/2) e^{−k T}.
   const double ratio = beam_sin_ * std::exp(-k_ * T);
   return rho_ * g_ * g_ * ratio * ratio / (omega_ * omega_ * omega_);
+}
+
+double HeaveRadiationDamping::PerLengthAt(double waterline_beam_m, double draft_m) const {
+  return waterline_beam_m == beam_
+             ? PerLength(draft_m)
+             : HeaveRadiationDampingPerLength(waterline_beam_m, draft_m, omega_, rho_, g_);
 }
 
 }  // namespace towsim::hydro

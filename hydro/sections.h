@@ -72,6 +72,12 @@ double LewisHeaveCoefficient(double half_beam_to_draft, double area_coefficient,
 /// the ellipse gives ρ π R² (submerged) and ρ π R²/2 (floating at its centre).
 double HeaveAddedMassPerLength(const Section& s, double waterline_zeta_m, double density_kgpm3);
 
+/// Sectional sway added mass [kg/m] of a fully submerged section in fluid of density ρ: the
+/// double-body value of HeaveAddedMassPerLength with the section turned on its side (beam and
+/// height exchanged): ellipse ρ π (D/2)², rectangle and tabulated sections ρ π (D/2)² ·
+/// C33(D/B, σ = A/(B D)). A circle gives ρ π R², as in heave.
+double SwayAddedMassPerLength(const Section& s, double density_kgpm3);
+
 /// Heave radiation damping [N s/m per m] of a surface-piercing section of waterline beam B and
 /// draft T at frequency ω, b33 = ρ g² Ā² / ω³, with the wave amplitude ratio approximated as
 /// Ā = 2 sin(k B/2) e^{−k T}, k = ω²/g (Journée & Massie, Offshore Hydromechanics §6.3, the
@@ -89,6 +95,9 @@ class HeaveRadiationDamping {
   double waterline_beam_m() const { return beam_; }
   /// Damping [N s/m per m] at draft T; 0 for T <= 0, B <= 0 or ω <= 0.
   double PerLength(double draft_m) const;
+  /// Damping at waterline beam B' and draft T: PerLength(T) when B' is this beam, else
+  /// HeaveRadiationDampingPerLength(B', T, ω, ρ, g).
+  double PerLengthAt(double waterline_beam_m, double draft_m) const;
 
  private:
   double beam_ = 0.0;

@@ -149,16 +149,6 @@ double ForwardSpeedMoment(double added_mass_per_length, double u, double w_rel) 
 // ApproximateHeaveDamping's) and w_rel the strip's velocity relative to the water along z_B.
 double RadiationDampingForce(double b33, double w_rel) { return -b33 * w_rel; }
 
-// The approximate sections' heave damping b33 [N s/m²] at the strip's present waterline beam and
-// draft (Tasai's low-frequency value, HeaveRadiationDampingPerLength); the hull's widest
-// waterline, shared by every surface-piercing strip of a box, is precomputed in `at_beam`.
-double ApproximateHeaveDamping(const HeaveRadiationDamping& at_beam, const ImmersedSection& im,
-                               double omega, double rho, double g) {
-  return im.waterline_beam_m == at_beam.waterline_beam_m()
-             ? at_beam.PerLength(im.draft_m)
-             : HeaveRadiationDampingPerLength(im.waterline_beam_m, im.draft_m, omega, rho, g);
-}
-
 // Radiation by the memory model (StripRadiationIO) [N/m along z_B]: −μ_i, the caller's
 // convolution of the strip's relative-velocity history.
 double RadiationMemoryForce(double force_per_length) { return -force_per_length; }
@@ -208,10 +198,19 @@ SurfaceLoad LiftingSurfaceLoad(const LiftingSurfaceDef& ls, const PlanarState& s
   return out;
 }
 
+}  // namespace
+
+double PlateAddedMass(double area, double span, double rho) {
+  if (area <= 0.0 || span <= 0.0) return 0.0;
+  const double chord = area / span;
+  const double aspect = span / chord;
+  return rho * kPi * chord * chord * span / 4.0 * aspect / std::sqrt(1.0 + aspect * aspect);
+}
+
 // The radiation exchange of the memory model: checks one entry per strip (without building the
 // message unless it fails: Forces must not allocate) and clears the relative velocities (0 for
 // strips that stay dry or fully submerged). True when the caller supplies the memory force.
-bool ResetRadiationExchange(StripRadiationIO* radiation, size_t strips) {
+bool StripBody::ResetRadiationExchange(StripRadiationIO* radiation, size_t strips) {
   if (!radiation) return false;
   const bool memory = !radiation->force_per_length.empty();
   if (radiation->relative_velocity.size() != strips ||
@@ -221,15 +220,6 @@ bool ResetRadiationExchange(StripRadiationIO* radiation, size_t strips) {
   }
   for (double& v : radiation->relative_velocity) v = 0.0;
   return memory;
-}
-
-}  // namespace
-
-double PlateAddedMass(double area, double span, double rho) {
-  if (area <= 0.0 || span <= 0.0) return 0.0;
-  const double chord = area / span;
-  const double aspect = span / chord;
-  return rho * kPi * chord * chord * span / 4.0 * aspect / std::sqrt(1.0 + aspect * aspect);
 }
 
 StripBody StripBody::Create(const StripBodyDef& def) {
@@ -272,12 +262,17 @@ StripBody StripBody::Create(const StripBodyDef& def) {
           "radiation frequency must be >= 0");
   Require(Finite(d.surface_added_mass_factor) && d.surface_added_mass_factor >= 0.0,
           "surface added_mass_factor must be >= 0");
+  Require(Finite(d.roll_damping_linear_Nms) && d.roll_damping_linear_Nms >= 0.0,
+          "roll_damping_linear must be >= 0");
+  Require(Finite(d.roll_damping_quadratic_Nms2) && d.roll_damping_quadratic_Nms2 >= 0.0,
+          "roll_damping_quadratic must be >= 0");
   for (size_t i = 0; i < d.surfaces.size(); ++i) {
     const LiftingSurfaceDef& s = d.surfaces[i];
     const std::string at = "surfaces[" + std::to_string(i) + "].";
     Require(Finite(s.area_m2) && s.area_m2 > 0.0, at + "area must be > 0");
     Require(Finite(s.span_m) && s.span_m > 0.0, at + "span must be > 0");
-    Require(Finite(s.center_B.x()) && Finite(s.center_B.y()), at + "position must be finite");
+    Require(Finite(s.center_B.x()) && Finite(s.center_B.y()) && Finite(s.center_y_B_m),
+            at + "position must be finite");
     Require(Finite(s.incidence_rad), at + "incidence must be finite");
     Require(Finite(s.section_lift_slope_per_rad) && s.section_lift_slope_per_rad > 0.0,
             at + "section_lift_slope must be > 0");
@@ -318,6 +313,8 @@ StripBody StripBody::Create(const StripBodyDef& def) {
     // The submerged value does not depend on depth: any waterline above the section will do.
     s.submerged_added_mass_per_density_m2 =
         HeaveAddedMassPerLength(s.section, s.section.height_m, 1.0);
+    s.submerged_sway_added_mass_per_density_m2 = SwayAddedMassPerLength(s.section, 1.0);
+    b.strip_polygons_.push_back(MakeSectionPolygon(s.section));
   }
   return b;
 }
@@ -375,10 +372,10 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& wave, double 
         radiation->relative_velocity[i] = w_rel;  // this step's, for the memory's history
         if (memory) f_n += RadiationMemoryForce(radiation->force_per_length[i]);
       } else if (radiating) {
-        const double b33 = model == SectionModel::kSolved
-                               ? strip_radiation_[i].b33
-                               : ApproximateHeaveDamping(b33_at_beam, S.immersed,
-                                                         def_.radiation_frequency_radps, rho, g);
+        const double b33 =
+            model == SectionModel::kSolved
+                ? strip_radiation_[i].b33
+                : b33_at_beam.PerLengthAt(S.immersed.waterline_beam_m, S.immersed.draft_m);
         f_n += RadiationDampingForce(b33, w_rel);
       }
     }
@@ -484,9 +481,11 @@ StripBody StripBody::WithSectionRadiation(double heave_z, double rho, double g) 
   b.strip_radiation_.assign(strips_.size(), SectionRadiation{});
   b.strip_radiation_infinite_.assign(strips_.size(), SectionRadiation{});
   b.strip_pierces_.assign(strips_.size(), 0);
+  b.strip_waterline_zeta_.assign(strips_.size(), 0.0);
   for (size_t i = 0; i < strips_.size(); ++i) {
     const int k = sections.strip_section[i];
     if (k < 0) continue;
+    b.strip_waterline_zeta_[i] = -(heave_z + strips_[i].center_z_B);
     b.strip_radiation_[i] = at_w[k];
     b.strip_radiation_infinite_[i] = at_inf[k];
     b.strip_pierces_[i] = 1;

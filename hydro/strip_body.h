@@ -24,10 +24,13 @@
 #include <string>
 #include <vector>
 
+#include "towsim/hydro/directional_sea.h"
 #include "towsim/hydro/frames.h"
 #include "towsim/hydro/irregular_waves.h"
 #include "towsim/hydro/lifting_surface.h"
+#include "towsim/hydro/rigid_state.h"
 #include "towsim/hydro/sea.h"
+#include "towsim/hydro/section_clip.h"
 #include "towsim/hydro/section_radiation.h"
 #include "towsim/hydro/sections.h"
 #include "towsim/hydro/waves.h"
@@ -48,6 +51,8 @@ struct Strip {
   /// Heave added mass per length per unit fluid density when fully submerged [m²]
   /// (a33 = ρ · this); computed once at Create() for the diffraction term.
   double submerged_added_mass_per_density_m2 = 0.0;
+  /// The same in sway (SwayAddedMassPerLength), for the 3-D kernel.
+  double submerged_sway_added_mass_per_density_m2 = 0.0;
 };
 
 /// Everything a strip body is made of. Immutable once built.
@@ -72,6 +77,10 @@ struct StripBodyDef {
   /// default: without STF's transom terms and with no independent forward-speed solution to
   /// check them against, they are for study (docs/hydrodynamics.md).
   bool forward_speed_terms = false;
+  /// Viscous roll damping about x_B in the 3-D kernel: −(B1 p + B2 |p| p), p the roll rate
+  /// [rad/s]; B1 [N m s], B2 [N m s²] (both >= 0; 0 leaves roll to the sections' radiation).
+  double roll_damping_linear_Nms = 0.0;
+  double roll_damping_quadratic_Nms2 = 0.0;
   std::vector<LiftingSurfaceDef> surfaces;  ///< wings and fins
   double surface_added_mass_factor = 1.0;   ///< scales the plates' normal added mass
   /// kMesh: the hull's mesh file (body frame, metres). The hydro layer reads no files: whoever
@@ -96,6 +105,22 @@ struct StripForces {
   Eigen::Vector2d pressure_force_W = Eigen::Vector2d::Zero();  ///< hydrostatic + Froude–Krylov
   Eigen::Vector2d dynamic_force_W = Eigen::Vector2d::Zero();   ///< all the rest (lift, drag, …)
   double surfaces_lift_N = 0.0;                                ///< sum of lifting-surface lift
+  double immersed_volume_m3 = 0.0;
+};
+
+/// Rigid-body added mass about the body origin in body axes, the 6 × 6 matrix on (u, v, w, p, q,
+/// r): the origin's velocity along x_B, y_B, z_B and the angular velocity about them, all
+/// right-handed (so q = −the nose-up pitch rate). Symmetric.
+struct AddedMass6 {
+  Eigen::Matrix<double, 6, 6> matrix = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+/// The 3-D kernel's result: the wrench about the body origin in world components.
+struct StripForces3 {
+  Wrench total;  ///< all hydro forces, moment about the body origin
+  Eigen::Vector3d pressure_force_W = Eigen::Vector3d::Zero();  ///< hydrostatic + Froude–Krylov
+  Eigen::Vector3d dynamic_force_W = Eigen::Vector3d::Zero();   ///< all the rest
+  double surfaces_lift_N = 0.0;
   double immersed_volume_m3 = 0.0;
 };
 
@@ -155,6 +180,25 @@ class StripBody {
   StripForces Forces(const PlanarState& s, const Sea& sea, double t_s,
                      StripRadiationIO* radiation = nullptr) const;
 
+  /// Hydrodynamic forces in three dimensions on the body in state `s` at time t in the sea `sea`
+  /// (hydro/strip_body_3d.cc has the terms): each strip's section, normal to x_B, is cut by the
+  /// local incident surface as a straight waterline across it (the surface's height and slope
+  /// at the section centre's vertical), so heel and trim immerse it as they do; the pressure
+  /// force on the immersed part with a two-point rule in the vertical; cross-flow drag, the
+  /// diffraction inertia and the radiation damping in sway and heave (and roll for sections
+  /// with the solver's coefficients) on the velocity relative to the water (current included);
+  /// the axial resistance, the lifting surfaces in three dimensions and the viscous roll
+  /// damping. `column` is the caller's workspace for the sea (allocated once). At y = 0 with no
+  /// roll or yaw this is the planar Forces up to the differences its comment lists.
+  StripForces3 Forces(const RigidState& s, const DirectionalSea& sea, double t_s,
+                      DirectionalSea::Column* column, StripRadiationIO* radiation = nullptr) const;
+
+  /// The 6 × 6 added mass about the body origin at a pose in calm water (AddedMass6): heave as
+  /// AddedMassAt (planar), sway and roll from the solver's sections where the body has them
+  /// (WithSectionRadiation) and the submerged sections' double-body values, the plates' normal
+  /// added mass along their normals, surge k1 ρ V.
+  AddedMass6 AddedMass6At(const RigidState& s, double density_kgpm3) const;
+
   /// Added mass at a pose in calm water: strips use the waterline that pose gives them;
   /// lifting surfaces add their plates' normal added mass when their centre is submerged.
   AddedMass AddedMassAt(const PlanarState& s, double density_kgpm3) const;
@@ -186,6 +230,10 @@ class StripBody {
   }
 
  private:
+  // The memory model's exchange: checks one entry per strip (without building the message
+  // unless it fails: Forces must not allocate) and clears the relative velocities. True when
+  // the caller supplies the memory force.
+  static bool ResetRadiationExchange(StripRadiationIO* radiation, size_t strips);
   // The kernel, for either wave field type (both instantiated in strip_body.cc).
   template <class Wave>
   StripForces ForcesIn(const PlanarState& s, const Wave& wave, double t_s,
@@ -196,6 +244,8 @@ class StripBody {
   std::vector<SectionRadiation> strip_radiation_;           // at the radiation frequency
   std::vector<SectionRadiation> strip_radiation_infinite_;  // at infinite frequency
   std::vector<char> strip_pierces_;                         // 1: coefficients from the solver
+  std::vector<double> strip_waterline_zeta_;    // the calm waterline's ζ on piercing strips
+  std::vector<SectionPolygon> strip_polygons_;  // each strip's section as a polygon (3-D kernel)
   double axial_area_m2_ = 0.0;
   double volume_m3_ = 0.0;
 };

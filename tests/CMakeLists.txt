@@ -14,6 +14,7 @@ add_executable(towsim_hydro_tests
   hydro/hull_mesh_test.cc
   hydro/lifting_surface_test.cc
   hydro/strip_body_test.cc
+  hydro/strip_body_3d_test.cc
   hydro/catenary_test.cc
   hydro/catenary_shooting_test.cc
   hydro/lumped_cable_test.cc

@@ -617,6 +617,24 @@ TEST(DirectionalSea, CurrentIsSeenByTheFlowVelocityOnly) {
   EXPECT_EQ(calm.FlowVelocity(0.0, 0.0, 0.5, 1.0), Vec3::Zero());
 }
 
+TEST(DirectionalSea, ColumnSlopeIsTheElevationsGradient) {
+  // The column's slope against central differences of the elevation (step 1e-4 m: truncation
+  // (k h)²/6 ≈ 1e-9 of the slope for k ≈ 0.4 /m, round-off 1e-16 × η / 1e-4 m ≈ 1e-12).
+  DirectionalSpectrumSettings ds;
+  ds.spectrum = Jonswap(3.0, 10.0, 20, 1.0);
+  ds.directions = 5;
+  const DirectionalSea sea = DirectionalSea::ShortCrested(ds, 35.0, kRho, kG);
+  DirectionalSea::Column col;
+  const double h = 1e-4;
+  for (double t : {0.0, 7.7, 31.0}) {
+    sea.ColumnAt(-3.0, 8.0, t, &col);
+    const double dx = (sea.Elevation(-3.0 + h, 8.0, t) - sea.Elevation(-3.0 - h, 8.0, t)) / (2 * h);
+    const double dy = (sea.Elevation(-3.0, 8.0 + h, t) - sea.Elevation(-3.0, 8.0 - h, t)) / (2 * h);
+    EXPECT_NEAR(col.slope_x, dx, 1e-8);
+    EXPECT_NEAR(col.slope_y, dy, 1e-8);
+  }
+}
+
 TEST(DirectionalSea, ColumnAndDirectQueriesAgreeAndDryPointsAreDry) {
   DirectionalSpectrumSettings ds;
   ds.spectrum = Jonswap(3.0, 10.0, 20, 1.0);

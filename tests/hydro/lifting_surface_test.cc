@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "towsim/hydro/frames.h"
@@ -49,6 +50,49 @@ TEST(LiftingSurface, LiftAndDragInLevelFlow) {
   s.stall_angle_rad = 0.1;
   const LiftingSurfaceForce st = ComputeLiftingSurfaceForce(s, 0.5, {U, 0}, {0, 0}, rho);
   EXPECT_NEAR(st.lift_N, q * a * 0.1, 1e-9);
+}
+
+TEST(LiftingSurface, ThreeDimensionalForceIsThePlanarOneAndTheFinIsTheWingTurned) {
+  // A horizontal surface on a pitched body with no lateral flow: the planar function's force in
+  // x and z (the same expressions, 1e-12). A vertical fin on a level body sliding sideways at v:
+  // the wing's force at w = v, its z component now along y (the fin is the wing rolled by 90°
+  // about x_B, which takes z_B to y_B). A spanwise flow adds nothing (the independence
+  // principle the function states).
+  LiftingSurfaceDef s;
+  s.area_m2 = 0.4;
+  s.span_m = 0.8;
+  s.zero_lift_drag = 0.02;
+  s.incidence_rad = 0.03;
+  const double rho = 1025.0;
+  for (double pitch : {-0.2, 0.0, 0.15}) {
+    for (const Eigen::Vector2d& v : {Eigen::Vector2d(2.5, -0.3), Eigen::Vector2d(-1.0, 0.2)}) {
+      const Eigen::Vector2d u(0.1, 0.05);
+      const LiftingSurfaceForce f2 = ComputeLiftingSurfaceForce(s, pitch, v, u, rho);
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      const LiftingSurfaceForce3 f3 =
+          ComputeLiftingSurfaceForce3(s, R, {v.x(), 0.0, v.y()}, {u.x(), 0.0, u.y()}, rho);
+      EXPECT_NEAR(f3.force_W.x(), f2.force_W.x(), 1e-12 * f2.force_W.norm());
+      EXPECT_NEAR(f3.force_W.z(), f2.force_W.y(), 1e-12 * f2.force_W.norm());
+      EXPECT_EQ(f3.force_W.y(), 0.0);
+      EXPECT_NEAR(f3.lift_N, f2.lift_N, 1e-12 * f2.force_W.norm());
+      EXPECT_NEAR(f3.angle_of_attack_rad, f2.angle_of_attack_rad, 1e-15);
+      // The fin, sliding at v.y() to port.
+      LiftingSurfaceDef fin = s;
+      fin.orientation = SurfaceOrientation::kVertical;
+      const LiftingSurfaceForce3 wing = ComputeLiftingSurfaceForce3(
+          s, Eigen::Matrix3d::Identity(), {v.x(), 0.0, v.y()}, Eigen::Vector3d::Zero(), rho);
+      const LiftingSurfaceForce3 side = ComputeLiftingSurfaceForce3(
+          fin, Eigen::Matrix3d::Identity(), {v.x(), v.y(), 0.0}, Eigen::Vector3d::Zero(), rho);
+      EXPECT_NEAR(side.force_W.x(), wing.force_W.x(), 1e-12 * wing.force_W.norm());
+      EXPECT_NEAR(side.force_W.y(), wing.force_W.z(), 1e-12 * wing.force_W.norm());
+      EXPECT_EQ(side.force_W.z(), 0.0);
+      // Spanwise flow (along y for the wing) changes nothing.
+      const LiftingSurfaceForce3 swept = ComputeLiftingSurfaceForce3(
+          s, Eigen::Matrix3d::Identity(), {v.x(), 0.7, v.y()}, Eigen::Vector3d::Zero(), rho);
+      EXPECT_EQ(swept.force_W, wing.force_W);
+    }
+  }
 }
 
 }  // namespace

@@ -72,5 +72,22 @@ TEST(Sections, RadiationDampingFollowsAmplitudeRatio) {
   EXPECT_EQ(HeaveRadiationDampingPerLength(0.0, T, w, rho, g), 0.0);
 }
 
+TEST(Sections, SwayAddedMassIsTheHeaveValueOfTheSectionOnItsSide) {
+  // A circle: ρ π R² in sway as in heave (the classic 2-D value). An ellipse of beam B and
+  // height D: ρ π (D/2)² in sway (its heave value ρ π (B/2)² with the axes exchanged). A
+  // rectangle B × D: the heave value of the D × B rectangle, fully submerged.
+  const double rho = 1025.0;
+  const Section circle{SectionShape::kEllipse, 0.8, 0.8};
+  EXPECT_NEAR(SwayAddedMassPerLength(circle, rho), rho * kPi * 0.16, 1e-12);
+  EXPECT_NEAR(SwayAddedMassPerLength(circle, rho), HeaveAddedMassPerLength(circle, 10.0, rho),
+              1e-12);
+  const Section ellipse{SectionShape::kEllipse, 1.0, 0.4};
+  EXPECT_NEAR(SwayAddedMassPerLength(ellipse, rho), rho * kPi * 0.04, 1e-12);
+  const Section box{SectionShape::kRectangle, 2.0, 0.5};
+  const Section on_side{SectionShape::kRectangle, 0.5, 2.0};
+  EXPECT_NEAR(SwayAddedMassPerLength(box, rho), HeaveAddedMassPerLength(on_side, 10.0, rho),
+              1e-12 * rho);
+}
+
 }  // namespace
 }  // namespace towsim::hydro
