@@ -9,6 +9,7 @@ add_library(towsim_engine
   gravity_action.cc
   added_mass_split.cc
   hydro_body_action.cc
+  hydro_body_action_3d.cc
   catenary_cable_action.cc
   lumped_cable_action.cc
   weight_drive_action.cc

@@ -16,6 +16,7 @@
 #include "towsim/engine/gravity_action.h"
 #include "towsim/engine/host_frame.h"
 #include "towsim/engine/hydro_body_action.h"
+#include "towsim/engine/hydro_body_action_3d.h"
 #include "towsim/engine/impulse_buffer.h"
 #include "towsim/engine/lumped_cable_action.h"
 #include "towsim/engine/planar_joint_solver.h"

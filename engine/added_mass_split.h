@@ -2,7 +2,9 @@
 // inertia, and which is applied explicitly by its HydroBodyAction.
 #pragma once
 
-#include "towsim/hydro/strip_body.h"  // AddedMass
+#include <Eigen/Core>
+
+#include "towsim/hydro/strip_body.h"  // AddedMass, AddedMass6
 
 namespace towsim {
 
@@ -30,5 +32,34 @@ struct AddedMassSplit {
 /// Builds the split; throws std::invalid_argument if the explicit coupling would be unstable.
 AddedMassSplit SplitAddedMass(double dry_mass_kg, double dry_pitch_inertia_kgm2,
                               const hydro::AddedMass& a, bool surge_free);
+
+/// The split in six degrees of freedom, by the same rule: Bullet's scalar mass takes the
+/// largest translational added mass A_iso = max(A11, A22, A33), its principal inertia (about
+/// the body axes, which must be the body's principal axes) the rotational diagonal A44, A55,
+/// A66; the rest, R = A − diag(A_iso, A_iso, A_iso, A44, A55, A66) (translational deficits
+/// <= 0 and every coupling), is applied explicitly as −R a from the previous step's
+/// acceleration a = (u̇, v̇, ẇ, ṗ, q̇, ṙ) in body axes. That lagged iteration converges when the
+/// spectral radius of M^{-1/2} R M^{-1/2} (M the Bullet mass matrix) is below 1. The deficits
+/// alone always are (A_ii − A_iso > −A_iso > −(m + A_iso)) and converge monotonically, as in
+/// the planar split; the couplings, R's off-diagonal part scaled the same way, are checked to
+/// have a spectral radius below kMaxCouplingRatio, the planar split's |A35| < √(m I)/2.
+struct AddedMassSplit6 {
+  double dry_mass_kg = 0.0;
+  Eigen::Vector3d dry_inertia_B = Eigen::Vector3d::Zero();     ///< roll, pitch, yaw, about G
+  double bullet_mass_kg = 0.0;                                 ///< dry mass + A_iso
+  Eigen::Vector3d bullet_inertia_B = Eigen::Vector3d::Zero();  ///< dry + (A44, A55, A66)
+  Eigen::Matrix<double, 6, 6> remainder = Eigen::Matrix<double, 6, 6>::Zero();  ///< R
+  double explicit_ratio = 0.0;  ///< the spectral radius of the whole scaled remainder
+  double coupling_ratio = 0.0;  ///< that of its off-diagonal part
+};
+
+/// The largest spectral radius of the scaled explicit couplings SplitAddedMass6 accepts.
+inline constexpr double kMaxCouplingRatio = 0.5;
+
+/// Builds the 6-DOF split of the added mass `a` (about the centre of mass, body axes) of a body
+/// of dry mass m and principal inertia `dry_inertia_B`. Throws std::invalid_argument if the
+/// explicit part would be unstable (the message says which coupling dominates).
+AddedMassSplit6 SplitAddedMass6(double dry_mass_kg, const Eigen::Vector3d& dry_inertia_B,
+                                const hydro::AddedMass6& a);
 
 }  // namespace towsim

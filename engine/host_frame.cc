@@ -61,6 +61,23 @@ hydro::PlanarState ReadPlanarState(const btRigidBody& body, const HostFrame& fra
   return s;
 }
 
+hydro::RigidState ReadRigidState(const btRigidBody& body, const HostFrame& frame) {
+  const btTransform& tf = body.getCenterOfMassTransform();
+  const auto v3 = [](const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
+  // towsim's body frame in towsim's world: R Q Rᵀ, column by column R Q Rᵀ e_i.
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i) {
+    const btVector3 e(i == 0, i == 1, i == 2);
+    R.col(i) = v3(frame.ToTowsim(tf.getBasis() * frame.ToHost(e)));
+  }
+  hydro::RigidState s;
+  s.position_W = v3(frame.ToTowsim(tf.getOrigin()));
+  s.orientation = Eigen::Quaterniond(R).normalized();
+  s.velocity_W = v3(frame.ToTowsim(body.getLinearVelocity()));
+  s.angular_velocity_W = v3(frame.ToTowsim(body.getAngularVelocity()));
+  return s;
+}
+
 btVector3 BodyForwardInHost(const btRigidBody& body, const HostFrame& frame) {
   const btMatrix3x3& basis = body.getCenterOfMassTransform().getBasis();
   // The host body's local forward axis is the host's forward axis (for an x-forward host, the

@@ -6,6 +6,7 @@
 
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/hydro/frames.h"
+#include "towsim/hydro/rigid_state.h"
 #include "towsim/hydro/strip_body.h"
 
 namespace towsim {
@@ -55,6 +56,13 @@ class HostFrame {
 /// plane's own coordinates in any host: a host's heave is the returned z whatever axis is up.
 hydro::PlanarState ReadPlanarState(const btRigidBody& body,
                                    const HostFrame& frame = HostFrame::ZUp());
+
+/// Reads a Bullet body's full state at its centre of mass in towsim's world (z up,
+/// hydro/frames.h): position, the orientation of towsim's body frame (R Q Rᵀ for the host
+/// rotation Q), velocity and angular velocity. For a body in the x–z plane with pitch only it
+/// is ToRigid(ReadPlanarState(body, frame)) up to round-off.
+hydro::RigidState ReadRigidState(const btRigidBody& body,
+                                 const HostFrame& frame = HostFrame::ZUp());
 
 /// The body's forward axis x_B in the host's world (unit vector): the host's forward axis
 /// ToHost(x) turned by the body's rotation.

@@ -23,6 +23,12 @@ void ImpulseBuffer::AddWrench(btRigidBody* body, const Eigen::Vector2d& f, doubl
                       frame_.ToHost(btVector3(0.0, -moment_Nm * dt, 0.0))});
 }
 
+void ImpulseBuffer::AddWrench(btRigidBody* body, const hydro::Wrench& w, double dt) {
+  const btVector3 f(w.force_W.x(), w.force_W.y(), w.force_W.z());
+  const btVector3 m(w.moment_W.x(), w.moment_W.y(), w.moment_W.z());
+  entries_.push_back({body, frame_.ToHost(f * dt), frame_.ToHost(m * dt)});
+}
+
 void ImpulseBuffer::DeclareGravity(double g, const char* who) {
   if (g_mps2_ == 0.0) {
     g_mps2_ = g;

@@ -11,6 +11,7 @@
 
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/engine/host_frame.h"
+#include "towsim/hydro/rigid_state.h"
 
 namespace towsim {
 
@@ -26,6 +27,8 @@ class ImpulseBuffer : public btActionInterface {
                   double dt);
   /// A planar force at the centre of mass and a nose-up moment over a step dt.
   void AddWrench(btRigidBody* body, const Eigen::Vector2d& force_W, double moment_Nm, double dt);
+  /// A force at the centre of mass and a moment about it (towsim's world axes) over a step dt.
+  void AddWrench(btRigidBody* body, const hydro::Wrench& wrench, double dt);
   void updateAction(btCollisionWorld* world, btScalar) override;
   void debugDraw(btIDebugDraw*) override {}
 

@@ -1,0 +1,31 @@
+#include "towsim/engine/hydro_body_action_3d.h"
+
+namespace towsim {
+
+HydroBodyAction3::HydroBodyAction3(btRigidBody* body, const hydro::StripBody* model,
+                                   const hydro::DirectionalSea* sea, const SimClock* clock,
+                                   const AddedMassSplit6& split, ImpulseBuffer* buffer)
+    : body_(body), model_(model), sea_(sea), clock_(clock), split_(split), buffer_(buffer) {
+  buffer_->DeclareGravity(sea->gravity_mps2(), "HydroBodyAction3's sea");
+}
+
+void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
+  const hydro::RigidState s = ReadRigidState(*body_, buffer_->frame());
+  last_ = model_->Forces(s, *sea_, clock_->t_s, &column_);
+  hydro::Wrench w = last_.total;
+  // The explicit added-mass remainder from the acceleration over the last step, in body axes.
+  if (has_prev_ && dt > 0) {
+    const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
+    Eigen::Matrix<double, 6, 1> a_B;
+    a_B << R.transpose() * (s.velocity_W - prev_.velocity_W) / dt,
+        R.transpose() * (s.angular_velocity_W - prev_.angular_velocity_W) / dt;
+    const Eigen::Matrix<double, 6, 1> f_B = -split_.remainder * a_B;
+    w.force_W += R * f_B.head<3>();
+    w.moment_W += R * f_B.tail<3>();
+  }
+  prev_ = s;
+  has_prev_ = true;
+  buffer_->AddWrench(body_, w, dt);
+}
+
+}  // namespace towsim

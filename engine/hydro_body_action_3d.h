@@ -1,0 +1,49 @@
+// Strip-theory hydrodynamics of one body in six degrees of freedom (the 3-D kernel,
+// StripBody::Forces on a RigidState in a DirectionalSea) as a Bullet adapter, with the explicit
+// 6-DOF added-mass remainder (AddedMassSplit6).
+#pragma once
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include "towsim/engine/added_mass_split.h"
+#include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
+#include "towsim/engine/clock.h"
+#include "towsim/engine/impulse_buffer.h"
+#include "towsim/hydro/directional_sea.h"
+#include "towsim/hydro/rigid_state.h"
+#include "towsim/hydro/strip_body.h"
+
+namespace towsim {
+
+/// The 3-D strip forces on a free body, plus the explicit added-mass remainder −R a (a the
+/// body-axis acceleration over the last step). The body's Bullet mass and principal inertia
+/// must be the split's (bullet_mass_kg, bullet_inertia_B) and its centre of mass the strip
+/// model's body origin. The radiation of the piercing strips is the model's constant
+/// coefficients (no memory term yet in six degrees of freedom).
+class HydroBodyAction3 : public btActionInterface {
+ public:
+  /// `model`, `sea` and `clock` must outlive the action.
+  HydroBodyAction3(btRigidBody* body, const hydro::StripBody* model,
+                   const hydro::DirectionalSea* sea, const SimClock* clock,
+                   const AddedMassSplit6& split, ImpulseBuffer* buffer);
+  void updateAction(btCollisionWorld*, btScalar dt) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Forces of the last update (for outputs).
+  const hydro::StripForces3& last_forces() const { return last_; }
+
+ private:
+  btRigidBody* body_;
+  const hydro::StripBody* model_;
+  const hydro::DirectionalSea* sea_;
+  const SimClock* clock_;
+  AddedMassSplit6 split_;
+  ImpulseBuffer* buffer_;
+  hydro::DirectionalSea::Column column_;  // the sea's workspace, allocated on the first update
+  hydro::RigidState prev_;
+  bool has_prev_ = false;
+  hydro::StripForces3 last_;
+};
+
+}  // namespace towsim
