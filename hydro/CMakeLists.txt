@@ -12,6 +12,7 @@ add_library(towsim_hydro
   section_clip.cc
   strip_body.cc
   strip_body_3d.cc
+  hydrostatics.cc
   lifting_surface.cc
   catenary.cc
   lumped_cable.cc

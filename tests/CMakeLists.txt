@@ -8,6 +8,7 @@ add_executable(towsim_hydro_tests
   hydro/attitude_test.cc
   hydro/sections_test.cc
   hydro/section_clip_test.cc
+  hydro/hydrostatics_test.cc
   hydro/section_radiation_test.cc
   hydro/section_reference.cc
   hydro/tabulated_section_test.cc
