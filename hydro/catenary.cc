@@ -542,27 +542,91 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
   return sol;
 }
 
+namespace {
+
+// The parametric shape of a solution in the span frame, x on the side span_x >= 0.
+struct Shape {
+  double h = 0.0, v = 0.0, w = 0.0;  // scaled by EA, unmirrored in z
+  double len = 0.0;
+  double z_sign = 1.0;
+};
+
+// False for invalid params or a non-finite solution (no shape).
+bool ShapeOf(const CatenaryParams& p, const CatenarySolution& sol, Shape* sh) {
+  if (!ParamsValid(p) || !std::isfinite(sol.horizontal_tension_N) ||
+      !std::isfinite(sol.vertical_force_bottom_N)) {
+    return false;
+  }
+  const double ea = p.axial_stiffness_N;
+  sh->len = p.unstretched_length_m;
+  // Buoyant (w < 0): the shape of weight |w| with V mirrored, then z mirrored back.
+  sh->z_sign = p.weight_per_length_N_per_m < 0.0 ? -1.0 : 1.0;
+  sh->w = std::fabs(p.weight_per_length_N_per_m) / ea;
+  sh->h = std::max(0.0, sol.horizontal_tension_N / ea);
+  sh->v = sh->z_sign * sol.vertical_force_bottom_N / ea;
+  return true;
+}
+
+// Point i of n (n >= 2) at s_i = L i / (n - 1), z mirrored back, x >= 0.
+Eigen::Vector2d ShapePoint(const Shape& sh, int i, int n) {
+  const double s =
+      i == n - 1 ? sh.len : sh.len * static_cast<double>(i) / static_cast<double>(n - 1);
+  const Eigen::Vector2d pt = PositionAt(sh.h, sh.v, sh.w, s);
+  return {pt.x(), sh.z_sign * pt.y()};
+}
+
+}  // namespace
+
 void CatenaryShape(const CatenaryParams& p, const CatenarySolution& sol, double span_x_m, int n,
                    Eigen::Vector2d* out_points) noexcept {
   if (n < 2 || out_points == nullptr) return;
-  if (!ParamsValid(p) || !std::isfinite(sol.horizontal_tension_N) ||
-      !std::isfinite(sol.vertical_force_bottom_N)) {
+  Shape sh;
+  if (!ShapeOf(p, sol, &sh)) {
     for (int i = 0; i < n; ++i) out_points[i].setZero();
     return;
   }
-  const double ea = p.axial_stiffness_N;
-  const double len = p.unstretched_length_m;
-  // Buoyant (w < 0): the shape of weight |w| with V mirrored, then z mirrored back.
-  const double z_sign = p.weight_per_length_N_per_m < 0.0 ? -1.0 : 1.0;
-  const double w = std::fabs(p.weight_per_length_N_per_m) / ea;
-  const double h = std::max(0.0, sol.horizontal_tension_N / ea);
-  const double v = z_sign * sol.vertical_force_bottom_N / ea;
+  // Mirrored to the sign of span_x.
   const double sign_x = span_x_m < 0.0 ? -1.0 : 1.0;
-  // Parametric equations at s_i = L i / (n - 1), mirrored to the sign of span_x.
   for (int i = 0; i < n; ++i) {
-    const double s = i == n - 1 ? len : len * static_cast<double>(i) / static_cast<double>(n - 1);
-    const Eigen::Vector2d pt = PositionAt(h, v, w, s);
-    out_points[i] = Eigen::Vector2d(sign_x * pt.x(), z_sign * pt.y());
+    const Eigen::Vector2d pt = ShapePoint(sh, i, n);
+    out_points[i] = Eigen::Vector2d(sign_x * pt.x(), pt.y());
+  }
+}
+
+CatenarySolution3d SolveCatenary3d(const CatenaryParams& p, const Eigen::Vector3d& bottom_W,
+                                   const Eigen::Vector3d& top_W, CatenaryWarmStart* warm) noexcept {
+  CatenarySolution3d sol;
+  const Eigen::Vector3d d = top_W - bottom_W;
+  // hypot(x, 0) == |x| exactly, so a cable at y = 0 solves the planar span bit for bit.
+  sol.horizontal_span_m = std::hypot(d.x(), d.y());
+  sol.vertical_span_m = d.z();
+  const double hs = sol.horizontal_span_m;
+  // Ends on one vertical (hs == 0, or non-finite input): the default axis, H = 0 below.
+  if (hs > 0.0 && std::isfinite(hs)) {
+    sol.horizontal_W = Eigen::Vector3d(d.x() / hs, d.y() / hs, 0.0);
+  }
+  sol.planar = SolveCatenary(p, hs, sol.vertical_span_m, warm);
+  // span_x >= 0: the planar forces' x are +H (bottom) and -H (top).
+  const Eigen::Vector3d& e = sol.horizontal_W;
+  const Eigen::Vector2d& fb = sol.planar.force_on_bottom_N;
+  const Eigen::Vector2d& ft = sol.planar.force_on_top_N;
+  sol.force_on_bottom_N = Eigen::Vector3d(fb.x() * e.x(), fb.x() * e.y(), fb.y());
+  sol.force_on_top_N = Eigen::Vector3d(ft.x() * e.x(), ft.x() * e.y(), ft.y());
+  return sol;
+}
+
+void CatenaryShape3d(const CatenaryParams& p, const CatenarySolution3d& sol,
+                     const Eigen::Vector3d& bottom_W, int n, Eigen::Vector3d* out_points) noexcept {
+  if (n < 2 || out_points == nullptr) return;
+  Shape sh;
+  if (!ShapeOf(p, sol.planar, &sh)) {
+    for (int i = 0; i < n; ++i) out_points[i] = bottom_W;
+    return;
+  }
+  const Eigen::Vector3d& e = sol.horizontal_W;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d pt = ShapePoint(sh, i, n);
+    out_points[i] = bottom_W + Eigen::Vector3d(pt.x() * e.x(), pt.x() * e.y(), pt.y());
   }
 }
 

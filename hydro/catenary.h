@@ -5,6 +5,10 @@
 // Frame ("span frame"): the vertical plane of the cable, bottom end at the origin, top end at
 // (span_x, span_z), z up. span_x may be negative and span_z may have either sign. s is the
 // unstretched arc length measured from the bottom end; w is the weight per unstretched length.
+//
+// In three dimensions (SolveCatenary3d) the cable hangs in the vertical plane through its two
+// ends, whatever their azimuth: the span frame's x is the horizontal direction from the bottom
+// end to the top end, span_x the horizontal distance (>= 0), span_z the height difference.
 #pragma once
 
 #include <Eigen/Core>
@@ -96,5 +100,43 @@ CatenarySolution SolveCatenary(const CatenaryParams& p, double span_x_m, double 
 /// determined shape: all points are then written at the origin. Never throws, never allocates.
 void CatenaryShape(const CatenaryParams& p, const CatenarySolution& sol, double span_x_m, int n,
                    Eigen::Vector2d* out_points) noexcept;
+
+/// Result of SolveCatenary3d. Forces in N, world axes (hydro/frames.h).
+struct CatenarySolution3d {
+  /// The planar solve in the vertical plane through the two ends (span_x = horizontal_span_m,
+  /// span_z = vertical_span_m): status, H, V, tensions, iterations and residual are this one's.
+  CatenarySolution planar;
+  /// The plane's horizontal axis: the unit vector (x, y, 0) from the bottom end toward the top
+  /// end. When the ends are on one vertical (horizontal_span_m == 0) the plane is not
+  /// determined and this is (1, 0, 0); H is then 0 (SolveCatenary's vertical closed form), so
+  /// the forces have no horizontal part whatever the axis.
+  Eigen::Vector3d horizontal_W = Eigen::Vector3d::UnitX();
+  double horizontal_span_m = 0.0;  ///< |top - bottom| in the x-y plane, >= 0
+  double vertical_span_m = 0.0;    ///< top.z - bottom.z
+  /// Force the cable exerts on the bottom end: H horizontal_W + V z.
+  Eigen::Vector3d force_on_bottom_N = Eigen::Vector3d::Zero();
+  /// Force the cable exerts on the top end: -H horizontal_W - (V + w L) z.
+  Eigen::Vector3d force_on_top_N = Eigen::Vector3d::Zero();
+};
+
+/// The elastic catenary between two points in world coordinates [m] (z up): bottom_W (e.g. the
+/// towed vehicle's attachment) and top_W (the towing point), at any azimuth. Solves
+/// SolveCatenary in the vertical plane through the two ends (span_x = their horizontal distance,
+/// span_z = their height difference) and turns the end forces into world axes; the forces lie in
+/// that plane. warm works as for SolveCatenary (H and V do not depend on the azimuth, so a warm
+/// start survives the plane turning). With both ends at y = 0 the x and z of the forces are
+/// bit for bit SolveCatenary's at (top.x - bottom.x, top.z - bottom.z), and their y is 0.
+/// Non-finite input: kInvalidInput with zero forces. Never throws, never allocates.
+CatenarySolution3d SolveCatenary3d(const CatenaryParams& p, const Eigen::Vector3d& bottom_W,
+                                   const Eigen::Vector3d& top_W, CatenaryWarmStart* warm) noexcept;
+
+/// The solved cable's shape in world coordinates: n >= 2 points at equally spaced unstretched arc
+/// lengths, out_points[0] = bottom_W, out_points[n - 1] = the top end (up to the residual), in
+/// the plane of sol (CatenaryShape's points placed at bottom_W along sol.horizontal_W and z).
+/// Same rules as CatenaryShape otherwise (nothing for n < 2 or null out_points, bottom_W for
+/// invalid params or the undetermined shape of a slack weightless string). Never throws, never
+/// allocates.
+void CatenaryShape3d(const CatenaryParams& p, const CatenarySolution3d& sol,
+                     const Eigen::Vector3d& bottom_W, int n, Eigen::Vector3d* out_points) noexcept;
 
 }  // namespace towsim::hydro

@@ -19,6 +19,7 @@ add_executable(towsim_hydro_tests
   hydro/catenary_test.cc
   hydro/catenary_shooting_test.cc
   hydro/lumped_cable_test.cc
+  hydro/cable_3d_test.cc
   hydro/added_mass_test.cc
   hydro/radiation_memory_test.cc
 )

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cable_test_support.h"
 #include "towsim/hydro/catenary.h"
 #include "towsim/hydro/frames.h"
 
@@ -21,13 +22,7 @@ namespace {
 
 constexpr double kG = 9.80665;
 
-CatenaryParams Params(double length, double ea, double w) {
-  CatenaryParams p;
-  p.unstretched_length_m = length;
-  p.axial_stiffness_N = ea;
-  p.weight_per_length_N_per_m = w;
-  return p;
-}
+using testing::Params;  // cable_test_support.h
 
 // The elastic cable ODE in unstretched arc length s from the bottom end, state
 //   y = (x, z, Tx, Tz, dx/dH, dz/dH, dx/dV, dz/dV),

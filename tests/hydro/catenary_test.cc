@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cable_test_support.h"
 #include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
@@ -30,13 +31,7 @@ CatenaryParams ReferenceParams() {
   return p;
 }
 
-CatenaryParams Params(double length, double ea, double w) {
-  CatenaryParams p;
-  p.unstretched_length_m = length;
-  p.axial_stiffness_N = ea;
-  p.weight_per_length_N_per_m = w;
-  return p;
-}
+using testing::Params;  // cable_test_support.h
 
 // The solver's documented convergence bound: 1e-10 * max(L, chord, 1 m, w L^2 / EA).
 double SolverTol(const CatenaryParams& p, double x, double z) {
