@@ -33,6 +33,38 @@ PolygonSums Shoelace(const double* y, const double* z, int n) {
   return r;
 }
 
+// Drops the vertices that add nothing to a polygon: repeats of the one before, and those on the
+// straight line from the one before to the one after, going on (a tabulated side of constant
+// slope: a box's sides keep their two ends) — fewer for the clip to visit, the same polygon (the
+// area changes by at most 1e-12 of the product of the two edges, round-off). Spikes (a
+// zero-breadth keel, the line turning back) stay: they carry the section's lowest point.
+void DropStraightVertices(SectionPolygon& p) {
+  auto& y = p.y_m;
+  auto& z = p.zeta_m;
+  const auto straight = [&](int a, int b, int c) {
+    const double uy = y[b] - y[a], uz = z[b] - z[a], vy = y[c] - y[b], vz = z[c] - z[b];
+    if (uy == 0.0 && uz == 0.0) return true;  // b repeats a
+    const double cross = uy * vz - uz * vy, dot = uy * vy + uz * vz;
+    return dot > 0.0 && std::abs(cross) <= 1e-12 * std::hypot(uy, uz) * std::hypot(vy, vz);
+  };
+  int m = 0;
+  for (int i = 0; i < p.vertex_count; ++i) {
+    y[m] = y[i], z[m] = z[i], ++m;
+    while (m >= 3 && straight(m - 3, m - 2, m - 1)) {
+      y[m - 2] = y[m - 1], z[m - 2] = z[m - 1], --m;
+    }
+  }
+  // Around the closing corner: the last vertex between its neighbour and the first, then the
+  // first between the last and the second.
+  while (m >= 3 && straight(m - 2, m - 1, 0)) --m;
+  while (m >= 3 && straight(m - 1, 0, 1)) {
+    std::copy(y.begin() + 1, y.begin() + m, y.begin());
+    std::copy(z.begin() + 1, z.begin() + m, z.begin());
+    --m;
+  }
+  p.vertex_count = m;
+}
+
 void SetSums(SectionPolygon& p) {
   const PolygonSums s = Shoelace(p.y_m.data(), p.zeta_m.data(), p.vertex_count);
   p.area_m2 = s.area;
@@ -62,6 +94,7 @@ SectionPolygon MakeSectionPolygon(const Section& s) {
       p.y_m[2 * n - 1 - k] = -0.5 * s.breadth_m[k];
       p.zeta_m[2 * n - 1 - k] = zeta;
     }
+    DropStraightVertices(p);
   } else {
     // Regular N-gon with vertices at 2πk/N, scaled by √(2π / (N sin(2π/N))) so that its area
     // (N/2) r² sin(2π/N) is π a b. The first quadrant is computed and mirrored, so the polygon

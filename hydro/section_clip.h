@@ -12,8 +12,9 @@
 //
 // - kRectangle: its four corners. Exact.
 // - kTabulated: the breadth table, breadth/2 either side of y = 0 at each of the kTabulatedLevels
-//   levels: up the port side, down the starboard side (2 kTabulatedLevels vertices). Exact for
-//   the piecewise-linear breadth Immerse integrates.
+//   levels: up the port side, down the starboard side (2 kTabulatedLevels vertices, less those
+//   on a straight run of a side, which add nothing: a tabulated box has 4). Exact for the
+//   piecewise-linear breadth Immerse integrates.
 // - kEllipse: a regular kEllipsePolygonVertices-gon (vertices at angles 2πk/N, so at the keel,
 //   the deck and both sides), scaled about the centre so that its area is π a b. Its error,
 //   measured against the exact segment of the ellipse cut by the same line (the test

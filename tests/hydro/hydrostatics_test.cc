@@ -141,6 +141,44 @@ TEST(Hydrostatics, TabulatedBoxEqualsTheBox) {
   }
 }
 
+TEST(Hydrostatics, SmallHeelArmIsGMTransverseForAnyHull) {
+  // GZ(φ) → GM_T sin φ as φ → 0 on any hull: the arm from clipping the heeled sections, GM_T
+  // from the upright waterplane's second moment (Upright) — two computations that share only
+  // the polygons. The reference ship's mass on an ellipsoid hull and on a flared, tapered mesh
+  // hull (tabulated sections widening upward and narrowing to the ends). At 0.2° the arm's next
+  // term is O(BM_T tan²φ) ~ 1e-5 GM_T (measured 3.2e-5 and 4.1e-5 of it); tolerance 1e-4.
+  StripBodyDef ell;
+  ell.shape = HullShape::kEllipsoid;
+  ell.length_m = kShipL, ell.beam_m = kShipB, ell.height_m = kShipD;
+  ell.hull_center_B = {0.0, 0.5 * kShipD - kShipKG};
+  ell.strips = 36;
+  StripBodyDef flared;
+  flared.shape = HullShape::kMesh;
+  for (int i = 0; i < 36; ++i) {
+    Strip s;
+    s.length_m = kShipL / 36;
+    s.x_B = -0.5 * kShipL + (i + 0.5) * s.length_m;
+    s.center_z_B = 0.5 * kShipD - kShipKG;
+    const double taper = 1.0 - 0.6 * std::pow(2.0 * s.x_B / kShipL, 2);
+    std::array<double, kTabulatedLevels> breadth;
+    for (int k = 0; k < kTabulatedLevels; ++k) {
+      const double up = TabulationLevel(kShipD, k) / kShipD + 0.5;  // 0 at the keel, 1 at deck
+      breadth[k] = kShipB * taper * (0.9 + 0.3 * up);
+    }
+    s.section = TabulatedSection(kShipD, breadth);
+    flared.mesh_strips.push_back(s);
+  }
+  for (const StripBodyDef* d : {&ell, &flared}) {
+    const HullHydrostatics h(StripBody::Create(*d));
+    const UprightStability u = h.Upright(kShipMass, Eigen::Vector3d::Zero(), kRho);
+    ASSERT_GT(u.gm_transverse_m, 0.05);
+    const double phi = Deg(0.2);
+    const RightingArm a = h.RightingArmAt(phi, kShipMass, Eigen::Vector3d::Zero(), kRho);
+    EXPECT_NEAR(a.gz_m / std::sin(phi), u.gm_transverse_m, 1e-4 * u.gm_transverse_m)
+        << static_cast<int>(d->shape);
+  }
+}
+
 TEST(Hydrostatics, BoxTrimRestoresWithGMLongitudinal) {
   // Trim θ (nose up) at constant displacement, about the CG: the nose-up moment is
   // −ρ g ∇ sin θ (GM_L + ½ BM_L tan² θ) (the wall-sided formula in pitch, the waterline on the

@@ -222,6 +222,7 @@ TEST(SectionClip, TabulatedRectangleEqualsTheRectangle) {
   // along the sides, on the rectangle's edges): every cut agrees to round-off.
   const Section rect{SectionShape::kRectangle, 2.0, 2.09};
   const Section tab = Tabulate(2.09, [](double) { return 2.0; });
+  EXPECT_EQ(MakeSectionPolygon(tab).vertex_count, 4);  // the sides' straight runs dropped
   for (double h : {-1.2, -0.9, -0.3, 0.0, 0.4, 1.0, 1.5}) {
     for (double m : {0.0, 0.2, -0.7, 3.0, -12.0}) {
       const TiltedImmersion r = ImmerseTilted(rect, h, m), t = ImmerseTilted(tab, h, m);
@@ -246,8 +247,10 @@ TEST(SectionClip, LevelCutEqualsImmerse) {
   const Section tab = Tabulate(1.6, [](double z) {
     return 1.2 + 0.5 * std::sin(3.0 * z) + 0.3 * z + (z < -0.6 ? 0.4 * (z + 0.8) : 0.0);
   });
+  // A wedge on a zero-breadth keel (breadth 0 below ζ = −0.3): straight sides, a needle below.
+  const Section wedge = Tabulate(1.6, [](double z) { return std::max(0.0, 1.5 * (z + 0.3)); });
   const Section ell{SectionShape::kEllipse, 0.42, 0.6};
-  for (const Section* s : {&rect, &tab, &ell}) {
+  for (const Section* s : {&rect, &tab, &wedge, &ell}) {
     const bool exact = s->shape != SectionShape::kEllipse;
     const double D = s->height_m;
     const double full = SectionArea(*s);
