@@ -10,11 +10,13 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "towsim/cli/exit_codes.h"
 #include "towsim/hydro/frames.h"
+#include "towsim/hydro/hydrostatics.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
@@ -538,6 +540,166 @@ int RaoCommand(const std::string& scene_path, const std::vector<std::string>& se
   std::cerr << "towsim rao: wrote " << csv_path.string() << " and rao.png"
             << (coefficients ? ", coefficients.csv and coefficients.png" : "") << "\n";
   return all_ok ? 0 : kExitNumerical;
+}
+
+namespace {
+
+const char* HullShapeName(hydro::HullShape s) {
+  switch (s) {
+    case hydro::HullShape::kBox:
+      return "box";
+    case hydro::HullShape::kEllipsoid:
+      return "ellipsoid";
+    case hydro::HullShape::kMesh:
+      return "mesh";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int StabilityCommand(const std::string& scene_path, const std::vector<std::string>& sets,
+                     const std::string& out_dir, double heel_max_deg, double heel_step_deg,
+                     bool free_trim) {
+  constexpr double kDeg = hydro::kPi / 180.0;
+  SceneDef scene;
+  std::unique_ptr<const hydro::StripBody> body;
+  std::unique_ptr<const hydro::HullHydrostatics> hull;
+  try {
+    if (!(heel_max_deg > 0.0 && heel_max_deg <= 180.0)) {
+      throw std::invalid_argument("--heel-max: must be in (0, 180] deg, got " + Cell(heel_max_deg));
+    }
+    if (!(heel_step_deg > 0.0) || heel_max_deg / heel_step_deg > 10000.0) {
+      throw std::invalid_argument(
+          "--heel-step: must be > 0 deg and give at most 10000 heels, got " + Cell(heel_step_deg));
+    }
+    std::vector<Override> overrides;
+    for (const std::string& s : sets) overrides.push_back(ParseOverride(s));
+    scene = LoadSceneFile(scene_path, overrides);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim stability: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const double rho = scene.water.density_kgpm3, mass = scene.ship.mass_kg;
+  // The ship's body origin is its centre of gravity (scene: ship.hull.center is the hull's
+  // centre relative to the CG).
+  const Eigen::Vector3d cg_B = Eigen::Vector3d::Zero();
+  hydro::UprightStability up;
+  try {
+    body = std::make_unique<const hydro::StripBody>(
+        hydro::StripBody::Create(WithMeshStrips(scene.ship.hull, "ship.hull")));
+    hull = std::make_unique<const hydro::HullHydrostatics>(*body);
+    try {
+      up = hull->Upright(mass, cg_B, rho);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("ship.mass: the ship hull cannot float " + Cell(mass) + " kg");
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "towsim stability: " << scene_path << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  // The output folder first: nothing is computed for a folder that cannot be written.
+  const fs::path out = out_dir.empty() ? fs::path() : fs::absolute(out_dir);
+  if (!out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) {
+      std::cerr << "towsim stability: " << out.string() << ": cannot create output folder\n";
+      return kExitOutput;
+    }
+  }
+  // The hull's dimensions as built (a mesh hull's from its strips), and the wall-sided closed
+  // form of a box hull (it floats: 0 < draft < height).
+  const hydro::StripBodyDef& def = body->def();
+  const bool box = def.shape == hydro::HullShape::kBox;
+  hydro::WallSidedBox wall;
+  if (box) wall = hydro::WallSidedBoxOf(def.beam_m, def.height_m, up.draft_m, up.kg_m);
+
+  char line[256];
+  std::string text;
+  std::snprintf(line, sizeof line, "ship hull: %s, %g x %g x %g m (L x B x D), %d strips\n",
+                HullShapeName(def.shape), def.length_m, def.beam_m, def.height_m, def.strips);
+  text += line;
+  std::snprintf(line, sizeof line,
+                "displacement %.6g kg (%.6g m^3 at %.6g kg/m^3), draft %.4f m, trim %s\n", mass,
+                up.volume_m3, rho, up.draft_m, free_trim ? "free" : "held level");
+  text += line;
+  std::snprintf(line, sizeof line, "KB %.4f m, BM_T %.4f m, KG %.4f m, GM_T %.4f m (GM_L %.3f m)\n",
+                up.kb_m, up.bm_transverse_m, up.kg_m, up.gm_transverse_m, up.gm_longitudinal_m);
+  text += line;
+  if (box) {
+    const bool bilge = wall.bilge_rad <= wall.deck_edge_rad;
+    std::snprintf(line, sizeof line,
+                  "wall-sided limit: %.2f deg, where the %s (the %s at %.2f deg)\n",
+                  wall.LimitRad() / kDeg, bilge ? "bilge emerges" : "deck edge immerses",
+                  bilge ? "deck edge immerses" : "bilge emerges",
+                  (bilge ? wall.deck_edge_rad : wall.bilge_rad) / kDeg);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "wall-sided limit: none (the formula is for box hulls; this one is %s)\n",
+                  HullShapeName(def.shape));
+  }
+  text += line;
+  text += free_trim ? "heel_deg     GZ_m  wall_sided_m  trim_deg\n"
+                    : "heel_deg     GZ_m  wall_sided_m\n";
+
+  std::string csv =
+      "heel_deg,gz_m,gz_wall_sided_m,heave_m,trim_deg,buoyancy_x_B_m,buoyancy_y_B_m,"
+      "buoyancy_z_B_m\n";
+  const long n = std::lround(std::floor(heel_max_deg / heel_step_deg + 1e-9));
+  double best_gz = -std::numeric_limits<double>::infinity(), best_heel = 0.0;
+  for (long k = 0; k <= n; ++k) {
+    const double heel_deg = static_cast<double>(k) * heel_step_deg;
+    hydro::RightingArm a;
+    try {
+      a = hull->RightingArmAt(heel_deg * kDeg, mass, cg_B, rho,
+                              free_trim ? hydro::TrimMode::kFree : hydro::TrimMode::kLevel);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "towsim stability: " << scene_path << ": at heel " << heel_deg
+                << " deg: " << e.what() << "\n";
+      return kExitNumerical;
+    }
+    const double ws = box && heel_deg * kDeg <= wall.LimitRad() + 1e-12
+                          ? wall.RightingArm(heel_deg * kDeg)
+                          : std::numeric_limits<double>::quiet_NaN();
+    if (std::abs(a.gz_m) < 1e-12) a.gz_m = 0.0;  // round-off at the upright (no "-0.0000")
+    if (a.gz_m > best_gz) best_gz = a.gz_m, best_heel = heel_deg;
+    if (std::isnan(ws)) {
+      std::snprintf(line, sizeof line, "%8.2f %8.4f  %12s", heel_deg, a.gz_m, "-");
+    } else {
+      std::snprintf(line, sizeof line, "%8.2f %8.4f  %12.4f", heel_deg, a.gz_m, ws);
+    }
+    text += line;
+    if (free_trim) {
+      std::snprintf(line, sizeof line, "  %8.3f", a.trim_rad / kDeg);
+      text += line;
+    }
+    text += "\n";
+    const double row[] = {heel_deg,
+                          a.gz_m,
+                          ws,
+                          a.heave_m,
+                          a.trim_rad / kDeg,
+                          a.buoyancy_center_B.x(),
+                          a.buoyancy_center_B.y(),
+                          a.buoyancy_center_B.z()};
+    for (size_t i = 0; i < std::size(row); ++i) {
+      csv += Cell(row[i]) + (i + 1 < std::size(row) ? "," : "\n");
+    }
+  }
+  std::snprintf(line, sizeof line, "largest GZ in the table: %.4f m at %.2f deg\n", best_gz,
+                best_heel);
+  text += line;
+  std::cout << text;
+  if (out_dir.empty()) return kExitOk;
+  try {
+    WriteText(out / "gz.csv", csv);
+  } catch (const std::exception& e) {
+    std::cerr << "towsim stability: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  std::cerr << "towsim stability: wrote " << (out / "gz.csv").string() << "\n";
+  return kExitOk;
 }
 
 }  // namespace towsim::cli

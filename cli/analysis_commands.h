@@ -1,5 +1,7 @@
 // `towsim report` and `towsim plot`: read a finished (or stopped) run's folder and turn it into
-// the reproduction table and PNG plots. Both only read the run; neither re-simulates.
+// the reproduction table and PNG plots. Both only read the run; neither re-simulates. And two
+// analyses of a scene: `towsim rao` (time-domain runs of its own) and `towsim stability`
+// (hydrostatics, nothing run).
 #pragma once
 
 #include <string>
@@ -23,5 +25,15 @@ int PlotCommand(const std::string& run_dir, const std::string& gnuplot);
 int RaoCommand(const std::string& scene_path, const std::vector<std::string>& sets,
                const std::string& body, const std::string& periods, const std::string& out_dir,
                const std::string& gnuplot, const std::string& reference_path = "");
+
+/// `towsim stability`: the ship's calm-water stability at heel (hydro/hydrostatics.h): its
+/// upright KB, BM_T, KG and GM_T, for a box hull the wall-sided formula's limit (the heel at
+/// which the bilge emerges or the deck edge immerses), and GZ(φ) at constant displacement every
+/// `heel_step_deg` from 0 to `heel_max_deg` (trim held level, or found with `free_trim`),
+/// beside the wall-sided value for box hulls up to its limit. Prints a table; with an
+/// `out_dir`, writes out_dir/gz.csv. Returns a process exit code.
+int StabilityCommand(const std::string& scene_path, const std::vector<std::string>& sets,
+                     const std::string& out_dir, double heel_max_deg, double heel_step_deg,
+                     bool free_trim);
 
 }  // namespace towsim::cli

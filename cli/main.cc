@@ -226,6 +226,19 @@ int main(int argc, char** argv) {
                   "a reference RAO table (CSV, '#' comments) to compare and plot: columns "
                   "period_s, heave_rao[_head|_beam], pitch_rao[_head|_beam]");
 
+  double heel_max_deg = 60.0, heel_step_deg = 5.0;
+  bool free_trim = false;
+  CLI::App* stability = app.add_subcommand(
+      "stability",
+      "the ship's GM_T and righting arm GZ(heel) in calm water (prints; --out: gz.csv)");
+  stability->add_option("scene", scene_path, "scene file (YAML)")->required();
+  stability->add_option("--out,-o", out_dir, "output folder for gz.csv (created if missing)");
+  stability->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  stability->add_option("--heel-max", heel_max_deg, "largest heel [deg] (default 60, at most 180)");
+  stability->add_option("--heel-step", heel_step_deg, "heel step [deg] (default 5)");
+  stability->add_flag("--free-trim", free_trim,
+                      "find the trim that balances the pitch moment at each heel (default: level)");
+
   towsim::cli::TuneOptions tune_opt;
   CLI::App* tune = app.add_subcommand(
       "tune", "find PID gains for the scene's schedule (derivative-free optimiser, NLopt)");
@@ -307,6 +320,10 @@ int main(int argc, char** argv) {
     if (*rao) {
       return towsim::cli::RaoCommand(scene_path, sets, rao_body, rao_periods, out_dir, gnuplot,
                                      rao_reference);
+    }
+    if (*stability) {
+      return towsim::cli::StabilityCommand(scene_path, sets, out_dir, heel_max_deg, heel_step_deg,
+                                           free_trim);
     }
     if (*sweep) return towsim::cli::SweepCommand(sweep_opt);
     if (*plot) return towsim::cli::PlotCommand(run_dir, gnuplot);

@@ -284,6 +284,40 @@ endif()
 expect_run(2 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --periods 5:2:1)
 expect_run(2 ${TOWSIM} rao ${SCENE} --out ${WORK}/rao --body tug)
 
+# Stability: the reference box's GM_T, its wall-sided limit (the bilge emerges at 11.84 deg) and
+# GZ(heel) beside the wall-sided value up to that limit, in gz.csv; a mesh and an ellipsoid
+# hull run too; a missing scene and a bad step are bad input, named.
+expect_run(0 ${TOWSIM} stability ${SCENE} --out ${WORK}/stability --heel-max 30 --heel-step 10)
+if(NOT LAST_OUT MATCHES "GM_T 0\\.8948 m" OR NOT LAST_OUT MATCHES "wall-sided limit: 11\\.84 deg, where the bilge emerges")
+  message(FATAL_ERROR "stability: ${LAST_OUT}")
+endif()
+file(STRINGS ${WORK}/stability/gz.csv rows)
+list(LENGTH rows n)
+list(GET rows 0 header)
+list(GET rows 2 row10)
+list(GET rows 3 row20)
+if(NOT n EQUAL 5 OR NOT header MATCHES "^heel_deg,gz_m,gz_wall_sided_m,heave_m,trim_deg,"
+   OR NOT row10 MATCHES "^10,0\\.159673,0\\.159673," OR NOT row20 MATCHES "^20,0\\.25[0-9]*,nan,")
+  message(FATAL_ERROR "gz.csv: ${rows}")
+endif()
+expect_run(0 ${TOWSIM} stability ${SCENE} --heel-max 20 --set ship.hull.shape=mesh
+           --set ship.hull.mesh=${SRC}/models/ship_hull.obj)
+if(NOT LAST_OUT MATCHES "GM_T 0\\.8948 m" OR NOT LAST_OUT MATCHES "10\\.00 +0\\.1597 +-")
+  message(FATAL_ERROR "stability, mesh hull: ${LAST_OUT}")
+endif()
+expect_run(0 ${TOWSIM} stability ${SCENE} --heel-max 20 --free-trim --set ship.hull.shape=ellipsoid)
+if(NOT LAST_OUT MATCHES "trim free" OR NOT LAST_OUT MATCHES "wall-sided limit: none")
+  message(FATAL_ERROR "stability, ellipsoid hull: ${LAST_OUT}")
+endif()
+expect_run(2 ${TOWSIM} stability ${WORK}/missing.yaml)
+if(NOT LAST_ERR MATCHES "towsim stability: [^ ]*missing.yaml: cannot open scene file")
+  message(FATAL_ERROR "stability, missing scene: ${LAST_ERR}")
+endif()
+expect_run(2 ${TOWSIM} stability ${SCENE} --heel-step 0)
+if(NOT LAST_ERR MATCHES "--heel-step: must be > 0")
+  message(FATAL_ERROR "stability --heel-step 0: ${LAST_ERR}")
+endif()
+
 # A time step too large for the cable: the run stops (exit 3), naming the body, the time and
 # the likely cause with the step to use; the rows up to then stay, marked incomplete.
 expect_run(3 ${TOWSIM} run ${SCENE} --out ${WORK}/blowup --quiet --set simulation.dt=0.1
