@@ -75,7 +75,7 @@ gtest_discover_tests(towsim_alloc_tests DISCOVERY_TIMEOUT 60)
 # Seakeeping: RAOs from time-domain runs against closed forms and a potential-flow table, label
 # `seakeeping`.
 add_executable(towsim_seakeeping_tests study/rao_test.cc sim/sea_state_test.cc
-  study/potential_flow_test.cc
+  study/potential_flow_test.cc study/rao_beam_test.cc
   engine/seakeeping_verification_test.cc)
 target_link_libraries(towsim_seakeeping_tests PRIVATE towsim::study towsim::meshio GTest::gtest_main
                       towsim_warnings)
