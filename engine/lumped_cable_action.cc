@@ -14,7 +14,9 @@ namespace {
 // More segment updates than this per world step would make a run crawl: refused up front.
 constexpr double kMaxSegmentUpdatesPerStep = 1e7;
 
-Eigen::Vector2d Planar(const btVector3& v) { return {v.x(), v.z()}; }
+Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+// The x and z of a world vector: what ImpulseBuffer::AddForceAt takes.
+Eigen::Vector2d Planar(const Eigen::Vector3d& v) { return {v.x(), v.z()}; }
 
 // The cable of p, or std::invalid_argument with Create's message prefixed by the scene section.
 hydro::LumpedCable CreateCable(const hydro::LumpedCableParams& p) {
@@ -25,19 +27,20 @@ hydro::LumpedCable CreateCable(const hydro::LumpedCableParams& p) {
   }
 }
 
-// Velocity in towsim's world (x, z) of a body's point at p_W (towsim's world), the body in the
-// host's world of `frame`.
-Eigen::Vector2d PointVelocity(const btRigidBody& body, const btVector3& p_W,
+// Velocity in towsim's world (x, y, z) of a body's point at p_W (towsim's world), the body in
+// the host's world of `frame`.
+Eigen::Vector3d PointVelocity(const btRigidBody& body, const btVector3& p_W,
                               const HostFrame& frame) {
   const btVector3 r_host = frame.ToHost(p_W) - body.getCenterOfMassPosition();
-  return Planar(frame.ToTowsim(body.getVelocityInLocalPoint(r_host)));
+  return ToEigen(frame.ToTowsim(body.getVelocityInLocalPoint(r_host)));
 }
 
 }  // namespace
 
-Eigen::Vector2d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector2d& p_W,
+Eigen::Vector3d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector3d& p_W,
                                                          double t_s) const {
-  return waves->Velocity(p_W.x(), p_W.y(), t_s);
+  const Eigen::Vector2d v = waves->Velocity(p_W.x(), p_W.z(), t_s);
+  return {v.x(), 0.0, v.y()};
 }
 
 LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
@@ -63,28 +66,30 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
                                 std::to_string(cable_.axial_wave_speed_mps()) +
                                 " m/s); use fewer segments");
   }
-  // Start on the elastic catenary through the two attachment points.
+  // Start on the elastic catenary through the two attachment points (in their vertical plane).
   const HostFrame& frame = buffer_->frame();
-  const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, frame);
-  const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_, frame);
-  const Eigen::Vector2d span = Planar(p_top) - Planar(p_bot);
+  const btVector3 bt_top = BodyPointInTowsim(*top_, top_B_, frame);
+  const btVector3 bt_bot = BodyPointInTowsim(*bottom_, bottom_B_, frame);
+  const Eigen::Vector3d p_top = ToEigen(bt_top), p_bot = ToEigen(bt_bot);
   hydro::CatenaryParams cp;
   cp.unstretched_length_m = params.unstretched_length_m;
   cp.axial_stiffness_N = params.axial_stiffness_N;
   cp.weight_per_length_N_per_m = params.weight_per_length_N_per_m;
-  const hydro::CatenarySolution sol = hydro::SolveCatenary(cp, span.x(), span.y(), nullptr);
-  std::vector<Eigen::Vector2d> points(n + 1);
-  const bool shaped = sol.status == hydro::CatenaryStatus::kOk && sol.tension_top_N > 0.0;
-  if (shaped) hydro::CatenaryShape(cp, sol, span.x(), n + 1, points.data());
-  for (int i = 0; i <= n; ++i) {
+  const hydro::CatenarySolution3d sol = hydro::SolveCatenary3d(cp, p_bot, p_top, nullptr);
+  std::vector<Eigen::Vector3d> points(n + 1);
+  const bool shaped =
+      sol.planar.status == hydro::CatenaryStatus::kOk && sol.planar.tension_top_N > 0.0;
+  if (shaped) {
+    hydro::CatenaryShape3d(cp, sol, p_bot, n + 1, points.data());
+  } else {
     // Straight chord if the catenary has no defined shape (a slack weightless cable).
-    const Eigen::Vector2d local = shaped ? points[i] : span * (static_cast<double>(i) / n);
-    points[i] = Planar(p_bot) + local;
+    const Eigen::Vector3d span = p_top - p_bot;
+    for (int i = 0; i <= n; ++i) points[i] = p_bot + span * (static_cast<double>(i) / n);
   }
-  points[0] = Planar(p_bot);
-  points[n] = Planar(p_top);
-  state_ = cable_.MakeState(points.data(), PointVelocity(*bottom_, p_bot, frame),
-                            PointVelocity(*top_, p_top, frame), clock_->t_s, &water_);
+  points[0] = p_bot;
+  points[n] = p_top;
+  state_ = cable_.MakeState(points.data(), PointVelocity(*bottom_, bt_bot, frame),
+                            PointVelocity(*top_, bt_top, frame), clock_->t_s, &water_);
 }
 
 void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
@@ -95,7 +100,7 @@ void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   // Advance only when the clock has (the set-up call at t = 0 only applies the forces).
   if (clock_->t_s > state_.t_s + 0.5 * dt) {
     const hydro::LumpedCableStatus status =
-        cable_.Advance(dt, Planar(p_bot), PointVelocity(*bottom_, p_bot, frame), Planar(p_top),
+        cable_.Advance(dt, ToEigen(p_bot), PointVelocity(*bottom_, p_bot, frame), ToEigen(p_top),
                        PointVelocity(*top_, p_top, frame), &water_, &state_);
     state_.t_s = clock_->t_s;
     if (status != hydro::LumpedCableStatus::kOk) {
@@ -105,8 +110,8 @@ void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
       return;
     }
   }
-  buffer_->AddForceAt(top_, state_.force_on_top_N, p_top, dt);
-  buffer_->AddForceAt(bottom_, state_.force_on_bottom_N, p_bot, dt);
+  buffer_->AddForceAt(top_, Planar(state_.force_on_top_N), p_top, dt);
+  buffer_->AddForceAt(bottom_, Planar(state_.force_on_bottom_N), p_bot, dt);
 }
 
 }  // namespace towsim

@@ -3,6 +3,10 @@
 // step, the end forces applied to the two bodies through the ImpulseBuffer. The water moves
 // with the sea (orbital velocity at each node).
 //
+// The cable is three-dimensional (its ends are the attachment points in towsim's world x, y, z);
+// the ImpulseBuffer takes planar forces, so the bodies receive the x and z of the end forces
+// (the y part, zero while the bodies and the sea are planar, is not applied yet).
+//
 // Step-order contract (as for every adapter, engine/adapters.h): Bullet calls
 // updateAction after it has integrated the bodies; the cable then advances from the previous
 // step's time to the clock's time with its ends moving linearly to the bodies' new attachment
@@ -42,17 +46,18 @@ class LumpedCableAction : public btActionInterface {
   /// |force on the top attachment| and |force on the bottom attachment| [N] of the last update.
   double tension_top_N() const { return state_.force_on_top_N.norm(); }
   double tension_bottom_N() const { return state_.force_on_bottom_N.norm(); }
-  /// The nodes, velocities and tensions (world x–z; node 0 at the bottom body).
+  /// The nodes, velocities and tensions (world x, y, z; node 0 at the bottom body).
   const hydro::LumpedCableState& state() const { return state_; }
   /// True once the cable state became non-finite; the message says why.
   bool failed() const { return failed_; }
   const std::string& failure() const { return failure_; }
 
  private:
-  // The wave's orbital velocity as the cable's water field.
+  // The wave's orbital velocity as the cable's water field: the planar sea's (u, w) at the
+  // node's (x, z), with 0 across (y); the sea does not vary in y yet.
   struct WaveWater : hydro::WaterVelocityField {
     const hydro::Sea* waves = nullptr;
-    Eigen::Vector2d VelocityAt(const Eigen::Vector2d& p_W, double t_s) const override;
+    Eigen::Vector3d VelocityAt(const Eigen::Vector3d& p_W, double t_s) const override;
   };
 
   btRigidBody* top_;

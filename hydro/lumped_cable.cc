@@ -17,7 +17,9 @@ constexpr double kDegenerateFraction = 1e-12;
 // the speed can grow during the step.
 constexpr double kDragSpeedMargin = 2.0;
 
-bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+bool Finite(const Eigen::Vector3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 // Throws std::invalid_argument naming the first bad field and its rule, with the value.
 void CheckParams(const LumpedCableParams& p) {
@@ -103,14 +105,14 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
   // Weight and buoyancy: half a segment's at each end node, a whole segment's inside.
   for (int i = 0; i <= n; ++i) {
     const double share = (i == 0 || i == n) ? 0.5 : 1.0;
-    s->force_W[i] = Eigen::Vector2d(0.0, -share * node_weight_N_);
+    s->force_W[i] = Eigen::Vector3d(0.0, 0.0, -share * node_weight_N_);
   }
   double max_speed = 0.0;
   for (int j = 0; j < n; ++j) {
-    const Eigen::Vector2d d = s->position_W[j + 1] - s->position_W[j];
+    const Eigen::Vector3d d = s->position_W[j + 1] - s->position_W[j];
     const double len = d.norm();
-    const Eigen::Vector2d q =
-        len > kDegenerateFraction * l ? Eigen::Vector2d(d / len) : Eigen::Vector2d::Zero();
+    const Eigen::Vector3d q =
+        len > kDegenerateFraction * l ? Eigen::Vector3d(d / len) : Eigen::Vector3d::Zero();
     s->tangent_W[j] = q;
     // Axial force: elastic plus Kelvin-Voigt while stretched, never compressive.
     const double strain = len / l - 1.0;
@@ -123,12 +125,12 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
     s->force_W[j] += t * q;
     s->force_W[j + 1] -= t * q;
     // Morison drag on the segment's mean velocity relative to the water, half to each node.
-    const Eigen::Vector2d u =
+    const Eigen::Vector3d u =
         0.5 * (s->water_W[j] + s->water_W[j + 1]) - 0.5 * (s->velocity_W[j] + s->velocity_W[j + 1]);
     max_speed = std::max(max_speed, u.norm());
     const double ut = u.dot(q);
-    const Eigen::Vector2d un = u - ut * q;
-    const Eigen::Vector2d f =
+    const Eigen::Vector3d un = u - ut * q;
+    const Eigen::Vector3d f =
         len * (normal_drag_ * un.norm() * un + tangential_drag_ * std::fabs(ut) * ut * q);
     s->force_W[j] += 0.5 * f;
     s->force_W[j + 1] += 0.5 * f;
@@ -144,9 +146,9 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
   return max_speed;
 }
 
-LumpedCableState LumpedCable::MakeState(const Eigen::Vector2d* points,
-                                        const Eigen::Vector2d& v_bottom,
-                                        const Eigen::Vector2d& v_top, double t_s,
+LumpedCableState LumpedCable::MakeState(const Eigen::Vector3d* points,
+                                        const Eigen::Vector3d& v_bottom,
+                                        const Eigen::Vector3d& v_top, double t_s,
                                         const WaterVelocityField* field) const {
   const int n = p_.segments;
   LumpedCableState s;
@@ -158,22 +160,22 @@ LumpedCableState LumpedCable::MakeState(const Eigen::Vector2d* points,
     s.velocity_W[i] = (1.0 - f) * v_bottom + f * v_top;
   }
   s.tension_N.assign(n, 0.0);
-  s.water_W.assign(n + 1, Eigen::Vector2d::Zero());
-  s.force_W.assign(n + 1, Eigen::Vector2d::Zero());
-  s.tangent_W.assign(n, Eigen::Vector2d::Zero());
+  s.water_W.assign(n + 1, Eigen::Vector3d::Zero());
+  s.force_W.assign(n + 1, Eigen::Vector3d::Zero());
+  s.tangent_W.assign(n, Eigen::Vector3d::Zero());
   SampleWater(field, &s);
   ComputeForces(&s);
   return s;
 }
 
-LumpedCableStatus LumpedCable::Advance(double dt_s, const Eigen::Vector2d& bottom_p_W,
-                                       const Eigen::Vector2d& bottom_v_W,
-                                       const Eigen::Vector2d& top_p_W,
-                                       const Eigen::Vector2d& top_v_W,
+LumpedCableStatus LumpedCable::Advance(double dt_s, const Eigen::Vector3d& bottom_p_W,
+                                       const Eigen::Vector3d& bottom_v_W,
+                                       const Eigen::Vector3d& top_p_W,
+                                       const Eigen::Vector3d& top_v_W,
                                        const WaterVelocityField* field, LumpedCableState* s) const {
   const int n = p_.segments;
-  const Eigen::Vector2d p0b = s->position_W[0], v0b = s->velocity_W[0];
-  const Eigen::Vector2d p0t = s->position_W[n], v0t = s->velocity_W[n];
+  const Eigen::Vector3d p0b = s->position_W[0], v0b = s->velocity_W[0];
+  const Eigen::Vector3d p0t = s->position_W[n], v0t = s->velocity_W[n];
   SampleWater(field, s);
   // Sub-step: the axial limit, and the drag limit dt <= 2 / (d drag / d u / mass) with the
   // drag's derivative 2 (1/2 rho C_d d l) |u| per node at a margin over the current speed.
@@ -191,13 +193,13 @@ LumpedCableStatus LumpedCable::Advance(double dt_s, const Eigen::Vector2d& botto
     if (k > 0) ComputeForces(s);
     // Interior nodes: symplectic Euler with the added mass normal to the local tangent.
     for (int i = 1; i < n; ++i) {
-      Eigen::Vector2d tan = s->tangent_W[i - 1] + s->tangent_W[i];
+      Eigen::Vector3d tan = s->tangent_W[i - 1] + s->tangent_W[i];
       const double tn = tan.norm();
-      const Eigen::Vector2d& f = s->force_W[i];
-      Eigen::Vector2d a;
+      const Eigen::Vector3d& f = s->force_W[i];
+      Eigen::Vector3d a;
       if (tn > 0.0) {
         tan /= tn;
-        const Eigen::Vector2d f_t = f.dot(tan) * tan;
+        const Eigen::Vector3d f_t = f.dot(tan) * tan;
         a = f_t / node_mass_kg_ + (f - f_t) / (node_mass_kg_ + node_added_mass_kg_);
       } else {
         a = f / (node_mass_kg_ + node_added_mass_kg_);

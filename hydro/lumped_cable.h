@@ -1,13 +1,18 @@
-// Dynamic lumped-mass cable: N straight elastic segments between N + 1 nodes in the vertical
-// x-z plane, both end nodes prescribed (the attachment points on two bodies), the interior nodes
+// Dynamic lumped-mass cable: N straight elastic segments between N + 1 nodes in three
+// dimensions, both end nodes prescribed (the attachment points on two bodies), the interior nodes
 // integrated explicitly with sub-steps chosen from the axial wave speed sqrt(EA/m), so the caller
 // keeps its own (larger) time step. Axial elasticity with Kelvin-Voigt damping and no compression
-// stiffness, weight and buoyancy, Morison normal and tangential drag on the velocity relative to
-// the water, normal added mass. Returns the forces the cable exerts on the two attachment points.
+// stiffness, weight and buoyancy, Morison drag on the 3-D velocity u relative to the water (its
+// tangential part (u.t) t along the segment and its normal part u - (u.t) t, in whatever
+// direction across the segment), added mass normal to the cable (the plane normal to the local
+// tangent). Returns the forces the cable exerts on the two attachment points.
 //
-// World frame (hydro/frames.h): x in the towing direction, z up, 0 at the calm surface. Node 0
-// is the bottom end (the towed vehicle's attachment), node N the top end (the towing point), as
-// s, the unstretched arc length, runs from the bottom end in hydro/catenary.h.
+// World frame (hydro/frames.h): x in the towing direction, y to port, z up, 0 at the calm
+// surface; every vector is (x, y, z). A cable whose nodes, ends, current and water velocities
+// all have y = 0 stays at y = 0 exactly, and its x and z are bit for bit those of the same
+// arithmetic in the x-z plane (the y terms are exact zeros, and no sum has more than two nonzero
+// terms). Node 0 is the bottom end (the towed vehicle's attachment), node N the top end (the
+// towing point), as s, the unstretched arc length, runs from the bottom end in hydro/catenary.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,7 +40,7 @@ struct LumpedCableParams {
   /// Extra absolute-velocity damping beta >= 0 [1/s], force -beta (node mass) v. Not physical:
   /// for relaxing to a static shape (tests, initial conditions); 0 in a simulation.
   double mass_damping_per_s = 0.0;
-  Eigen::Vector2d current_mps = Eigen::Vector2d::Zero();  ///< uniform water velocity (x, z)
+  Eigen::Vector3d current_mps = Eigen::Vector3d::Zero();  ///< uniform water velocity (x, y, z)
   /// Sub-step as a fraction (0, 1] of the explicit stability limit (axial, damping, drag).
   double stability_fraction = 0.5;
 };
@@ -47,24 +52,24 @@ struct LumpedCableParams {
 class WaterVelocityField {
  public:
   virtual ~WaterVelocityField() = default;
-  /// Water velocity at world point p_W at time t_s [m/s], world (x, z).
-  virtual Eigen::Vector2d VelocityAt(const Eigen::Vector2d& p_W, double t_s) const = 0;
+  /// Water velocity at world point p_W at time t_s [m/s], world (x, y, z).
+  virtual Eigen::Vector3d VelocityAt(const Eigen::Vector3d& p_W, double t_s) const = 0;
 };
 
 /// Everything that changes while the cable moves. Sized by LumpedCable::MakeState; Advance then
 /// never allocates. Positions and velocities are world frame; index 0 = bottom end.
 struct LumpedCableState {
   double t_s = 0.0;
-  std::vector<Eigen::Vector2d> position_W;  ///< N + 1 nodes [m]
-  std::vector<Eigen::Vector2d> velocity_W;  ///< N + 1 nodes [m/s]
+  std::vector<Eigen::Vector3d> position_W;  ///< N + 1 nodes [m]
+  std::vector<Eigen::Vector3d> velocity_W;  ///< N + 1 nodes [m/s]
   std::vector<double> tension_N;            ///< N segments, axial force at the last evaluation
-  Eigen::Vector2d force_on_bottom_N = Eigen::Vector2d::Zero();  ///< on the bottom attachment
-  Eigen::Vector2d force_on_top_N = Eigen::Vector2d::Zero();     ///< on the top attachment
+  Eigen::Vector3d force_on_bottom_N = Eigen::Vector3d::Zero();  ///< on the bottom attachment
+  Eigen::Vector3d force_on_top_N = Eigen::Vector3d::Zero();     ///< on the top attachment
   int last_substeps = 0;  ///< sub-steps taken by the last Advance
   // Scratch (sized once): water velocity and force per node, unit tangent per segment.
-  std::vector<Eigen::Vector2d> water_W;
-  std::vector<Eigen::Vector2d> force_W;
-  std::vector<Eigen::Vector2d> tangent_W;
+  std::vector<Eigen::Vector3d> water_W;
+  std::vector<Eigen::Vector3d> force_W;
+  std::vector<Eigen::Vector3d> tangent_W;
 };
 
 /// Outcome of LumpedCable::Advance.
@@ -96,8 +101,8 @@ class LumpedCable {
   /// A state with nodes at points[0 .. N] (bottom to top) and velocities interpolated linearly
   /// in the node index between v_bottom and v_top, at time t_s. Forces are evaluated (no motion)
   /// so force_on_* are those of the given shape. points must hold N + 1 finite points.
-  LumpedCableState MakeState(const Eigen::Vector2d* points, const Eigen::Vector2d& v_bottom,
-                             const Eigen::Vector2d& v_top, double t_s,
+  LumpedCableState MakeState(const Eigen::Vector3d* points, const Eigen::Vector3d& v_bottom,
+                             const Eigen::Vector3d& v_top, double t_s,
                              const WaterVelocityField* field) const;
 
   /// Advances the state by dt_s > 0 while the end nodes move to bottom_p_W / top_p_W with
@@ -108,9 +113,9 @@ class LumpedCable {
   /// state->force_on_bottom_N / force_on_top_N are the forces on the two attachment points:
   /// the end segment's axial force plus the end node's half-segment weight and drag. Never
   /// throws, never allocates.
-  LumpedCableStatus Advance(double dt_s, const Eigen::Vector2d& bottom_p_W,
-                            const Eigen::Vector2d& bottom_v_W, const Eigen::Vector2d& top_p_W,
-                            const Eigen::Vector2d& top_v_W, const WaterVelocityField* field,
+  LumpedCableStatus Advance(double dt_s, const Eigen::Vector3d& bottom_p_W,
+                            const Eigen::Vector3d& bottom_v_W, const Eigen::Vector3d& top_p_W,
+                            const Eigen::Vector3d& top_v_W, const WaterVelocityField* field,
                             LumpedCableState* state) const;
 
  private:

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "towsim/engine/adapters.h"
 #include "towsim/hydro/frames.h"
@@ -55,6 +56,8 @@ struct Simulation::Impl {
   std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
   std::unique_ptr<CatenaryCableAction> cable;  // cable.model: catenary
   std::unique_ptr<LumpedCableAction> lumped;   // cable.model: lumped
+  // The lumped cable's nodes in x–z (its 3-D nodes' x and z), filled by LumpedCableNodes_W.
+  mutable std::vector<Eigen::Vector2d> lumped_nodes_xz;
   std::unique_ptr<WeightDriveAction> drive;
   ImpulseBuffer impulses;
 
@@ -279,8 +282,8 @@ CableEndForces Simulation::CableForces() const {
     f.on_ship_N = xz(m.cable->last_solution().force_on_top_N);
     f.on_vehicle_N = xz(m.cable->last_solution().force_on_bottom_N);
   } else {
-    f.on_ship_N = xz(m.lumped->state().force_on_top_N);
-    f.on_vehicle_N = xz(m.lumped->state().force_on_bottom_N);
+    f.on_ship_N = m.lumped->state().force_on_top_N;
+    f.on_vehicle_N = m.lumped->state().force_on_bottom_N;
   }
   return f;
 }
@@ -298,7 +301,12 @@ double Simulation::time_s() const { return impl_->clock.t_s; }
 
 std::span<const Eigen::Vector2d> Simulation::LumpedCableNodes_W() const {
   if (!impl_->lumped) return {};
-  return impl_->lumped->state().position_W;
+  // The interface is planar: x and z of the 3-D nodes (sized once, then overwritten in place).
+  const std::vector<Eigen::Vector3d>& nodes = impl_->lumped->state().position_W;
+  std::vector<Eigen::Vector2d>& xz = impl_->lumped_nodes_xz;
+  xz.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) xz[i] = {nodes[i].x(), nodes[i].z()};
+  return xz;
 }
 
 const SystemModel& Simulation::model() const { return *impl_->model; }

@@ -46,21 +46,22 @@ void BM_LumpedCableStep(benchmark::State& state) {
   cp.unstretched_length_m = p.unstretched_length_m;
   cp.axial_stiffness_N = p.axial_stiffness_N;
   cp.weight_per_length_N_per_m = p.weight_per_length_N_per_m;
-  const Eigen::Vector2d span(21.0, 15.5);
-  const hydro::CatenarySolution sol = hydro::SolveCatenary(cp, span.x(), span.y(), nullptr);
-  std::vector<Eigen::Vector2d> pts(n + 1);
-  hydro::CatenaryShape(cp, sol, span.x(), n + 1, pts.data());
-  const Eigen::Vector2d bottom0(-21.0, -16.0);
-  for (Eigen::Vector2d& q : pts) q += bottom0;
+  const Eigen::Vector3d bottom0(-21.0, 0.0, -16.0), span(21.0, 0.0, 15.5);
+  const hydro::CatenarySolution3d sol =
+      hydro::SolveCatenary3d(cp, bottom0, bottom0 + span, nullptr);
+  std::vector<Eigen::Vector3d> pts(n + 1);
+  hydro::CatenaryShape3d(cp, sol, bottom0, n + 1, pts.data());
   const double u = 2.572, omega = 2.0 * hydro::kPi / 3.58;
-  hydro::LumpedCableState s = cable.MakeState(pts.data(), {u, 0.0}, {u, 0.0}, 0.0, nullptr);
+  const Eigen::Vector3d v(u, 0.0, 0.0);
+  hydro::LumpedCableState s = cable.MakeState(pts.data(), v, v, 0.0, nullptr);
   double t = 0.0;
   auto step = [&]() {
     t += kStep;
-    const Eigen::Vector2d bottom = bottom0 + Eigen::Vector2d(u * t, 0.0);
-    const Eigen::Vector2d top = bottom0 + span + Eigen::Vector2d(u * t, 0.3 * std::sin(omega * t));
-    return cable.Advance(kStep, bottom, {u, 0.0}, top, {u, 0.3 * omega * std::cos(omega * t)},
-                         nullptr, &s);
+    const Eigen::Vector3d bottom = bottom0 + Eigen::Vector3d(u * t, 0.0, 0.0);
+    const Eigen::Vector3d top =
+        bottom0 + span + Eigen::Vector3d(u * t, 0.0, 0.3 * std::sin(omega * t));
+    return cable.Advance(kStep, bottom, v, top,
+                         Eigen::Vector3d(u, 0.0, 0.3 * omega * std::cos(omega * t)), nullptr, &s);
   };
   for (int i = 0; i < 1000; ++i) step();
   for (auto _ : state) benchmark::DoNotOptimize(step());

@@ -156,10 +156,11 @@ struct TowedPair {
     world.addRigidBody(b.get(), 0, 0);
     return b;
   }
-  TowedPair(const hydro::LumpedCableParams& p, const Eigen::Vector2d& span, double u) {
+  // span: from the bottom body to the top body, world (x, y, z).
+  TowedPair(const hydro::LumpedCableParams& p, const Eigen::Vector3d& span, double u) {
     world.setGravity(btVector3(0, 0, 0));
     top = Body(btVector3(0, 0, -1), u);
-    bottom = Body(btVector3(-span.x(), 0, -1 - span.y()), u);
+    bottom = Body(btVector3(-span.x(), -span.y(), -1 - span.z()), u);
     cable = std::make_unique<LumpedCableAction>(top.get(), Eigen::Vector2d::Zero(), bottom.get(),
                                                 Eigen::Vector2d::Zero(), p, &calm, &clock, 0.01,
                                                 &impulses);
@@ -182,27 +183,36 @@ struct TowedPair {
   }
 };
 
+// Weight plus the Morison drag of the straight cable along span (stretched length |span|) in
+// the flow (-u, 0, 0) seen from the towed cable.
+Eigen::Vector3d StraightCableLoad(const hydro::LumpedCableParams& p, const Eigen::Vector3d& span,
+                                  double u) {
+  const Eigen::Vector3d dir = span.normalized();
+  const Eigen::Vector3d flow(-u, 0.0, 0.0);
+  const Eigen::Vector3d u_t = flow.dot(dir) * dir, u_n = flow - u_t;
+  const Eigen::Vector3d drag = 0.5 * 1025.0 * p.diameter_m * span.norm() *
+                               (p.normal_drag_coefficient * u_n.norm() * u_n +
+                                p.tangential_drag_coefficient * hydro::kPi * u_t.norm() * u_t);
+  return drag + Eigen::Vector3d(0.0, 0.0, -p.weight_per_length_N_per_m * p.unstretched_length_m);
+}
+
 TEST(LumpedCableAction, SteadyTowCarriesWeightAndMorisonDrag) {
   const SceneDef scene = Load({"cable.model=lumped"});
   const hydro::LumpedCableParams p = LumpedCableParamsOf(scene);
   const double len = p.unstretched_length_m, u = 2.572;
   const double theta = 36.0 * hydro::kPi / 180.0;
-  const Eigen::Vector2d dir(std::cos(theta), std::sin(theta));
-  const Eigen::Vector2d span = 1.01 * len * dir;
+  const Eigen::Vector3d span = 1.01 * len * Eigen::Vector3d(std::cos(theta), 0.0, std::sin(theta));
   TowedPair a(p, span, u);
   a.Run(20.0);
-  const Eigen::Vector2d sum = a.cable->state().force_on_top_N + a.cable->state().force_on_bottom_N;
-  const Eigen::Vector2d flow(-u, 0.0);
-  const Eigen::Vector2d u_t = flow.dot(dir) * dir, u_n = flow - u_t;
-  const double ls = span.norm();
-  const Eigen::Vector2d drag = 0.5 * 1025.0 * p.diameter_m * ls *
-                               (p.normal_drag_coefficient * u_n.norm() * u_n +
-                                p.tangential_drag_coefficient * hydro::kPi * u_t.norm() * u_t);
-  const Eigen::Vector2d expected = drag + Eigen::Vector2d(0.0, -p.weight_per_length_N_per_m * len);
+  const Eigen::Vector3d sum = a.cable->state().force_on_top_N + a.cable->state().force_on_bottom_N;
+  const Eigen::Vector3d expected = StraightCableLoad(p, span, u);
   std::printf(
       "steady tow: cable forces sum (%.2f, %.2f) N, straight-cable Morison (%.2f, %.2f) N\n",
-      sum.x(), sum.y(), expected.x(), expected.y());
+      sum.x(), sum.z(), expected.x(), expected.z());
   EXPECT_LT((sum - expected).norm(), 0.01 * expected.norm());
+  // Everything is in the x-z plane: the 3-D cable's y stays exactly 0.
+  EXPECT_EQ(sum.y(), 0.0);
+  for (const Eigen::Vector3d& q : a.cable->state().position_W) EXPECT_EQ(q.y(), 0.0);
   // Bowed by the drag, the cable is longer than the chord: more tension than EA (1.01 - 1).
   EXPECT_GT(a.cable->tension_top_N(), 0.01 * p.axial_stiffness_N);
   // Deterministic: a second run gives the same bits.
@@ -210,6 +220,35 @@ TEST(LumpedCableAction, SteadyTowCarriesWeightAndMorisonDrag) {
   b.Run(20.0);
   EXPECT_EQ(a.cable->state().force_on_top_N, b.cable->state().force_on_top_N);
   EXPECT_EQ(a.cable->state().position_W, b.cable->state().position_W);
+}
+
+// The same tow with the vehicle off to one side: the chord turned 30 deg about z (the vehicle
+// 30 deg to starboard of the towing direction, seen from the towing point), so the cable starts
+// on the catenary in that tilted vertical plane and its normal drag has a y part. The sum of the
+// end forces is again the straight cable's weight and 3-D Morison drag, to the same 1 % (the
+// bow's second-order effect, the discretisation; measured (-202.02, 107.65, 151.23) N against
+// (-201.70, 107.83, 151.49) N, 0.16 %); the ends pull toward each other across the towing
+// direction.
+TEST(LumpedCableAction, SteadyTowOffToOneSideCarriesTheDragIn3d) {
+  const SceneDef scene = Load({"cable.model=lumped"});
+  const hydro::LumpedCableParams p = LumpedCableParamsOf(scene);
+  const double len = p.unstretched_length_m, u = 2.572;
+  const double theta = 36.0 * hydro::kPi / 180.0, psi = 30.0 * hydro::kPi / 180.0;
+  const Eigen::Vector3d span = 1.01 * len *
+                               Eigen::Vector3d(std::cos(theta) * std::cos(psi),
+                                               std::cos(theta) * std::sin(psi), std::sin(theta));
+  TowedPair a(p, span, u);
+  a.Run(20.0);
+  const Eigen::Vector3d sum = a.cable->state().force_on_top_N + a.cable->state().force_on_bottom_N;
+  const Eigen::Vector3d expected = StraightCableLoad(p, span, u);
+  std::printf(
+      "steady tow off to one side: cable forces sum (%.2f, %.2f, %.2f) N, straight-cable "
+      "Morison (%.2f, %.2f, %.2f) N\n",
+      sum.x(), sum.y(), sum.z(), expected.x(), expected.y(), expected.z());
+  EXPECT_LT((sum - expected).norm(), 0.01 * expected.norm());
+  EXPECT_GT(std::fabs(expected.y()), 0.1 * expected.norm());  // the drag has a y part
+  EXPECT_GT(a.cable->state().force_on_bottom_N.y(), 0.0);     // toward the towing point (+y)
+  EXPECT_LT(a.cable->state().force_on_top_N.y(), 0.0);
 }
 
 }  // namespace

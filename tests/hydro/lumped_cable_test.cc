@@ -1,12 +1,12 @@
 // Tests of the lumped-mass cable against independent answers: the elastic catenary (drag off),
-// a shooting solution of the steady cable equations with drag written here (uniform current),
-// the axial wave speed sqrt(EA/m), and the snap load of a mass on a cable that goes slack and
-// tightens again (a one-degree-of-freedom Kelvin-Voigt oscillator integrated here).
+// a shooting solution of the steady cable equations with drag (uniform current;
+// cable_test_support.h), the axial wave speed sqrt(EA/m), and the snap load of a mass on a cable
+// that goes slack and tightens again (a one-degree-of-freedom Kelvin-Voigt oscillator integrated
+// here).
 #include "towsim/hydro/lumped_cable.h"
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,54 +14,24 @@
 #include <string>
 #include <vector>
 
+#include "cable_test_support.h"
 #include "towsim/hydro/catenary.h"
 #include "towsim/hydro/frames.h"
 
 namespace towsim::hydro {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kRho = 1025.0;
-
-// The reference cable of Yang et al. 2021: L = 26.5 m, k = 1e4 N/m (EA = 265 kN), 0.02 kg/m,
-// d = 5 mm, dry weight m0 g. Drag and added mass off unless a test sets them.
-LumpedCableParams ReferenceCable(int segments) {
-  LumpedCableParams p;
-  p.unstretched_length_m = 26.5;
-  p.segments = segments;
-  p.axial_stiffness_N = 265000.0;
-  p.mass_per_length_kgpm = 0.02;
-  p.weight_per_length_N_per_m = 0.02 * kG;
-  p.diameter_m = 0.005;
-  p.water_density_kgpm3 = kRho;
-  return p;
-}
+// The reference cable and the relaxation helpers: cable_test_support.h.
+using testing::MaxSpeed;
+using testing::ReferenceLumpedCable;
+using testing::RunFixed;
 
 // Nodes evenly spaced on the straight line from a to b.
-std::vector<Eigen::Vector2d> StraightLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+std::vector<Eigen::Vector3d> StraightLine(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           int segments) {
-  std::vector<Eigen::Vector2d> pts(segments + 1);
+  std::vector<Eigen::Vector3d> pts(segments + 1);
   for (int i = 0; i <= segments; ++i) pts[i] = a + (b - a) * (static_cast<double>(i) / segments);
   return pts;
-}
-
-// Runs with fixed ends for duration_s at step dt_s.
-void RunFixed(const LumpedCable& cable, LumpedCableState* s, double duration_s, double dt_s) {
-  const int n = cable.segments();
-  const Eigen::Vector2d a = s->position_W[0], b = s->position_W[n];
-  const int steps = static_cast<int>(std::lround(duration_s / dt_s));
-  for (int k = 0; k < steps; ++k) {
-    ASSERT_EQ(
-        cable.Advance(dt_s, a, Eigen::Vector2d::Zero(), b, Eigen::Vector2d::Zero(), nullptr, s),
-        LumpedCableStatus::kOk);
-  }
-}
-
-// Largest node speed.
-double MaxSpeed(const LumpedCableState& s) {
-  double v = 0.0;
-  for (const Eigen::Vector2d& u : s.velocity_W) v = std::max(v, u.norm());
-  return v;
 }
 
 // The message LumpedCable::Create throws for p, "" if it accepts p.
@@ -75,21 +45,21 @@ std::string CreateError(const LumpedCableParams& p) {
 }
 
 TEST(LumpedCableTest, CreateNamesTheBadField) {
-  EXPECT_EQ(CreateError(ReferenceCable(20)), "");
-  LumpedCableParams p = ReferenceCable(20);
+  EXPECT_EQ(CreateError(ReferenceLumpedCable(20)), "");
+  LumpedCableParams p = ReferenceLumpedCable(20);
   p.segments = 0;
   EXPECT_EQ(CreateError(p), "segments must be in [1, 100000] (got 0)");
-  p = ReferenceCable(20);
+  p = ReferenceLumpedCable(20);
   p.mass_per_length_kgpm = 0.0;
   EXPECT_NE(CreateError(p).find("mass_per_length"), std::string::npos);
-  p = ReferenceCable(20);
+  p = ReferenceLumpedCable(20);
   p.normal_drag_coefficient = -1.0;
   EXPECT_NE(CreateError(p).find("normal_drag"), std::string::npos);
-  p = ReferenceCable(20);
+  p = ReferenceLumpedCable(20);
   p.axial_stiffness_N = std::nan("");
   EXPECT_NE(CreateError(p).find("axial_stiffness"), std::string::npos);
   // Buoyant (negative net weight) is allowed.
-  p = ReferenceCable(20);
+  p = ReferenceLumpedCable(20);
   p.weight_per_length_N_per_m = -0.01;
   EXPECT_EQ(CreateError(p), "");
 }
@@ -98,14 +68,15 @@ TEST(LumpedCableTest, CreateNamesTheBadField) {
 // dt = fraction * l / c (omega_max = 2 c / l, limit 2 / omega_max). Reference cable, 20
 // segments: c = sqrt(265000 / 0.02) = 3640 m/s, l = 1.325 m: dt = 0.5 * 3.640e-4 s.
 TEST(LumpedCableTest, SubstepFromAxialWaveSpeed) {
-  const LumpedCable cable = LumpedCable::Create(ReferenceCable(20));
+  const LumpedCable cable = LumpedCable::Create(ReferenceLumpedCable(20));
   const double c = std::sqrt(265000.0 / 0.02);
   EXPECT_NEAR(cable.axial_wave_speed_mps(), c, 1e-9 * c);
   EXPECT_NEAR(cable.axial_substep_s(), 0.5 * 1.325 / c, 1e-15);
   // A 0.01 s world step therefore takes ceil(0.01 / 1.82e-4) = 55 sub-steps.
-  const std::vector<Eigen::Vector2d> pts = StraightLine({0.0, 0.0}, {21.0 * 0.98, 15.5 * 0.98}, 20);
-  LumpedCableState s = cable.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, nullptr);
-  ASSERT_EQ(cable.Advance(0.01, pts.front(), {0, 0}, pts.back(), {0, 0}, nullptr, &s),
+  const std::vector<Eigen::Vector3d> pts =
+      StraightLine({0.0, 0.0, 0.0}, {21.0 * 0.98, 0.0, 15.5 * 0.98}, 20);
+  LumpedCableState s = cable.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, nullptr);
+  ASSERT_EQ(cable.Advance(0.01, pts.front(), {0, 0, 0}, pts.back(), {0, 0, 0}, nullptr, &s),
             LumpedCableStatus::kOk);
   EXPECT_EQ(s.last_substeps, 55);
 }
@@ -116,17 +87,17 @@ struct StaticError {
   double position = 0.0;  // max over nodes of |node - catenary point at s_i| [m]
 };
 
-StaticError RelaxAndCompare(int segments, const Eigen::Vector2d& top) {
+StaticError RelaxAndCompare(int segments, const Eigen::Vector3d& top) {
   const LumpedCableParams lp = [&] {
-    LumpedCableParams p = ReferenceCable(segments);
+    LumpedCableParams p = ReferenceLumpedCable(segments);
     p.mass_damping_per_s = 2.0;  // relaxation only: zero at rest, so the equilibrium is unchanged
     p.internal_damping_Ns = 20.0;
     return p;
   }();
   const LumpedCable cable = LumpedCable::Create(lp);
   // Start far from the answer: the straight chord (slack: every segment compressed).
-  const std::vector<Eigen::Vector2d> pts = StraightLine({0.0, 0.0}, top, segments);
-  LumpedCableState s = cable.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, nullptr);
+  const std::vector<Eigen::Vector3d> pts = StraightLine({0.0, 0.0, 0.0}, top, segments);
+  LumpedCableState s = cable.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, nullptr);
   RunFixed(cable, &s, 40.0, 0.01);
   EXPECT_LT(MaxSpeed(s), 1e-9) << "not at rest after 40 s";
 
@@ -134,13 +105,14 @@ StaticError RelaxAndCompare(int segments, const Eigen::Vector2d& top) {
   cp.unstretched_length_m = lp.unstretched_length_m;
   cp.axial_stiffness_N = lp.axial_stiffness_N;
   cp.weight_per_length_N_per_m = lp.weight_per_length_N_per_m;
-  const CatenarySolution sol = SolveCatenary(cp, top.x(), top.y(), nullptr);
-  EXPECT_EQ(sol.status, CatenaryStatus::kOk);
-  std::vector<Eigen::Vector2d> shape(segments + 1);
-  CatenaryShape(cp, sol, top.x(), segments + 1, shape.data());
+  const CatenarySolution3d sol = SolveCatenary3d(cp, Eigen::Vector3d::Zero(), top, nullptr);
+  EXPECT_EQ(sol.planar.status, CatenaryStatus::kOk);
+  std::vector<Eigen::Vector3d> shape(segments + 1);
+  CatenaryShape3d(cp, sol, Eigen::Vector3d::Zero(), segments + 1, shape.data());
   StaticError e;
-  e.force = std::max((s.force_on_bottom_N - sol.force_on_bottom_N).norm() / sol.tension_bottom_N,
-                     (s.force_on_top_N - sol.force_on_top_N).norm() / sol.tension_top_N);
+  e.force =
+      std::max((s.force_on_bottom_N - sol.force_on_bottom_N).norm() / sol.planar.tension_bottom_N,
+               (s.force_on_top_N - sol.force_on_top_N).norm() / sol.planar.tension_top_N);
   for (int i = 0; i <= segments; ++i) {
     e.position = std::max(e.position, (s.position_W[i] - shape[i]).norm());
   }
@@ -155,7 +127,7 @@ StaticError RelaxAndCompare(int segments, const Eigen::Vector2d& top) {
 // scheme, relative force error <= (l/L)^2 = 1/N^2 and node error <= 0.1 L/N^2. Measured: force
 // 6.6e-3, 1.6e-3, 4.1e-4 and nodes 12.5, 3.1, 0.78 mm at 10, 20, 40 segments (N^2 e = 0.65).
 TEST(LumpedCableTest, StaticShapeConvergesToCatenary) {
-  const Eigen::Vector2d top(0.98 * 26.5 * 21.0 / std::hypot(21.0, 15.5),
+  const Eigen::Vector3d top(0.98 * 26.5 * 21.0 / std::hypot(21.0, 15.5), 0.0,
                             0.98 * 26.5 * 15.5 / std::hypot(21.0, 15.5));
   std::vector<StaticError> errors;
   for (int n : {10, 20, 40}) {
@@ -171,98 +143,15 @@ TEST(LumpedCableTest, StaticShapeConvergesToCatenary) {
   EXPECT_LT(errors.back().position, 0.1 * 26.5 / (40.0 * 40.0));
 }
 
-// Steady cable equations with drag, independent of the lumped model. Unstretched arc length s
-// from the bottom end, T the tension force the part above s exerts on the part below, cable at
-// rest in a uniform current U:
-//   dr/ds = (1 + |T|/EA) t,  dT/ds = -f,  f = (0, -w) + (1 + |T|/EA) (1/2 rho d) *
-//           (C_dn |u_n| u_n + C_dt pi |u_t| u_t),  t = T/|T|, u_t = (U.t) t, u_n = U - u_t,
-// (drag per stretched length, hence the factor 1 + strain). RK4 at 4000 steps.
-struct SteadyEnd {
-  Eigen::Vector2d r = Eigen::Vector2d::Zero();
-  Eigen::Vector2d t_top = Eigen::Vector2d::Zero();
-};
-
-SteadyEnd IntegrateSteady(const LumpedCableParams& p, const Eigen::Vector2d& t0,
-                          std::vector<Eigen::Vector2d>* samples, int sample_count) {
-  const double len = p.unstretched_length_m, ea = p.axial_stiffness_N;
-  const double cn = 0.5 * p.water_density_kgpm3 * p.diameter_m * p.normal_drag_coefficient;
-  const double ct =
-      0.5 * p.water_density_kgpm3 * p.diameter_m * kPi * p.tangential_drag_coefficient;
-  using V4 = Eigen::Vector4d;  // (x, z, Tx, Tz)
-  auto rhs = [&](const V4& y) {
-    const Eigen::Vector2d t(y[2], y[3]);
-    const double tn = t.norm();
-    const Eigen::Vector2d dir = t / tn;
-    const double stretch = 1.0 + tn / ea;
-    const Eigen::Vector2d u = p.current_mps;
-    const double ut = u.dot(dir);
-    const Eigen::Vector2d un = u - ut * dir;
-    const Eigen::Vector2d f = Eigen::Vector2d(0.0, -p.weight_per_length_N_per_m) +
-                              stretch * (cn * un.norm() * un + ct * std::fabs(ut) * ut * dir);
-    V4 d;
-    d << stretch * dir, -f;
-    return d;
-  };
-  const int steps = 4000;
-  const double ds = len / steps;
-  V4 y;
-  y << 0.0, 0.0, t0;
-  if (samples) samples->assign(1, Eigen::Vector2d::Zero());
-  const int every = samples ? steps / (sample_count - 1) : 1;
-  for (int k = 0; k < steps; ++k) {
-    const V4 k1 = rhs(y), k2 = rhs(y + 0.5 * ds * k1), k3 = rhs(y + 0.5 * ds * k2),
-             k4 = rhs(y + ds * k3);
-    y += ds / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    if (samples && (k + 1) % every == 0) samples->push_back(y.head<2>());
-  }
-  return {y.head<2>(), y.tail<2>()};
-}
-
-// Shooting on T(0) so that r(L) = top: Newton with a central-difference Jacobian, continued in
-// the current speed from 0 (where the no-drag catenary's bottom force is the start) to U in 20
-// stages, each started from the last. Converged to a miss of 1e-11 m.
-Eigen::Vector2d ShootSteady(const LumpedCableParams& p, const Eigen::Vector2d& top) {
-  CatenaryParams cp;
-  cp.unstretched_length_m = p.unstretched_length_m;
-  cp.axial_stiffness_N = p.axial_stiffness_N;
-  cp.weight_per_length_N_per_m = p.weight_per_length_N_per_m;
-  Eigen::Vector2d t0 = SolveCatenary(cp, top.x(), top.y(), nullptr).force_on_bottom_N;
-  const int stages = 20;
-  for (int stage = 1; stage <= stages; ++stage) {
-    LumpedCableParams ps = p;
-    ps.current_mps = p.current_mps * (static_cast<double>(stage) / stages);
-    for (int it = 0; it < 100; ++it) {
-      const Eigen::Vector2d miss = IntegrateSteady(ps, t0, nullptr, 0).r - top;
-      if (miss.norm() < 1e-11) break;
-      Eigen::Matrix2d j;
-      for (int c = 0; c < 2; ++c) {
-        const double h = 1e-6 * std::max(1.0, t0.norm());
-        Eigen::Vector2d dp = t0, dm = t0;
-        dp[c] += h;
-        dm[c] -= h;
-        j.col(c) = (IntegrateSteady(ps, dp, nullptr, 0).r - IntegrateSteady(ps, dm, nullptr, 0).r) /
-                   (2.0 * h);
-      }
-      const Eigen::Vector2d step = -j.inverse() * miss;
-      // Halve the step until the miss decreases.
-      double alpha = 1.0;
-      while (alpha > 1e-8 &&
-             !((IntegrateSteady(ps, t0 + alpha * step, nullptr, 0).r - top).norm() < miss.norm())) {
-        alpha *= 0.5;
-      }
-      t0 += alpha * step;
-    }
-  }
-  return t0;
-}
-
 struct SteadyError {
   double force = 0.0, position = 0.0;
   double tension_top = 0.0;
 };
 
-SteadyError SteadyCompare(int segments, const Eigen::Vector2d& top, const Eigen::Vector2d& u) {
-  LumpedCableParams p = ReferenceCable(segments);
+// The steady equations and their shooting solution are in cable_test_support.h (also used across
+// the current in cable_3d_test.cc).
+SteadyError SteadyCompare(int segments, const Eigen::Vector3d& top, const Eigen::Vector3d& u) {
+  LumpedCableParams p = ReferenceLumpedCable(segments);
   p.normal_drag_coefficient = 1.2;
   p.tangential_drag_coefficient = 0.008;
   p.added_mass_coefficient = 0.2;
@@ -270,14 +159,15 @@ SteadyError SteadyCompare(int segments, const Eigen::Vector2d& top, const Eigen:
   p.mass_damping_per_s = 2.0;  // faster relaxation; zero at rest, so the steady state is unchanged
   p.current_mps = u;
   const LumpedCable cable = LumpedCable::Create(p);
-  const std::vector<Eigen::Vector2d> pts = StraightLine({0.0, 0.0}, top, segments);
-  LumpedCableState s = cable.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, nullptr);
+  const std::vector<Eigen::Vector3d> pts = StraightLine({0.0, 0.0, 0.0}, top, segments);
+  LumpedCableState s = cable.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, nullptr);
   RunFixed(cable, &s, 30.0, 0.01);
   EXPECT_LT(MaxSpeed(s), 1e-8) << "not steady after 30 s";
 
-  const Eigen::Vector2d t0 = ShootSteady(p, top);
-  std::vector<Eigen::Vector2d> samples;
-  const SteadyEnd end = IntegrateSteady(p, t0, &samples, segments + 1);
+  const Eigen::Vector3d t0 = testing::ShootSteadyCable(p, top);
+  std::vector<Eigen::Vector3d> samples;
+  const testing::SteadyCableEnd end = testing::IntegrateSteadyCable(p, t0, &samples, segments + 1);
+  // The shooting stops at a miss of 1e-12 L (or its rounding floor); 1e-9 m says it converged.
   EXPECT_LT((end.r - top).norm(), 1e-9);
   // Force on the bottom attachment: the tension there pulls it toward the cable, +T(0); on the
   // top one: -T(L).
@@ -292,15 +182,15 @@ SteadyError SteadyCompare(int segments, const Eigen::Vector2d& top, const Eigen:
 }
 
 // In a uniform current of 1.5 m/s toward -x (a tow at 1.5 m/s seen from the cable) the relaxed
-// lumped cable matches the shooting solution of the steady equations above. Drag at the segment
-// midpoints and lumped at the nodes is again second order: errors fall >= 3.5x per halving and
-// stay within the second-order yardstick of the static test. Measured: force 4.1e-3, 1.0e-3,
-// 2.6e-4 and nodes 16.6, 4.1, 1.0 mm at 10, 20, 40 segments; top tension 88.5 N against the
-// 8 N of the weight-only catenary.
+// lumped cable matches the shooting solution of the steady equations (cable_test_support.h). Drag
+// at the segment midpoints and lumped at the nodes is again second order: errors fall >= 3.5x per
+// halving and stay within the second-order yardstick of the static test. Measured:
+// force 4.1e-3, 1.0e-3, 2.6e-4 and nodes 16.6, 4.1, 1.0 mm at 10, 20, 40 segments; top tension 88.5
+// N against the 8 N of the weight-only catenary.
 TEST(LumpedCableTest, SteadyShapeInUniformCurrentMatchesSteadyEquations) {
-  const Eigen::Vector2d top(0.98 * 26.5 * 21.0 / std::hypot(21.0, 15.5),
+  const Eigen::Vector3d top(0.98 * 26.5 * 21.0 / std::hypot(21.0, 15.5), 0.0,
                             0.98 * 26.5 * 15.5 / std::hypot(21.0, 15.5));
-  const Eigen::Vector2d u(-1.5, 0.0);
+  const Eigen::Vector3d u(-1.5, 0.0, 0.0);
   std::vector<SteadyError> errors;
   for (int n : {10, 20, 40}) {
     errors.push_back(SteadyCompare(n, top, u));
@@ -337,9 +227,9 @@ TEST(LumpedCableTest, AxialPulseTravelsAtWaveSpeed) {
   const double c = cable.axial_wave_speed_mps();
   const double len = p.unstretched_length_m;
   const double strain0 = 1e-3;
-  const Eigen::Vector2d top(0.0, 0.0), bottom0(-len * (1.0 + strain0), 0.0);
-  const std::vector<Eigen::Vector2d> pts = StraightLine(bottom0, top, p.segments);
-  LumpedCableState s = cable.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, nullptr);
+  const Eigen::Vector3d top(0.0, 0.0, 0.0), bottom0(-len * (1.0 + strain0), 0.0, 0.0);
+  const std::vector<Eigen::Vector3d> pts = StraightLine(bottom0, top, p.segments);
+  LumpedCableState s = cable.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, nullptr);
   const double t0_top = s.force_on_top_N.norm();
   const double tau = 0.2 * len / c;  // pulse 20 m long
   const double v_peak = 0.01;        // m/s: strain rise 2 * (V/2) / c = 2.7e-6 at the fixed end
@@ -358,7 +248,7 @@ TEST(LumpedCableTest, AxialPulseTravelsAtWaveSpeed) {
       return -v_peak * (0.5 * te - tau / (4.0 * kPi) * std::sin(2.0 * kPi * te / tau));
     };
     x = bottom0.x() + disp(tn);
-    ASSERT_EQ(cable.Advance(dt, {x, 0.0}, {vel(tn), 0.0}, top, {0, 0}, nullptr, &s),
+    ASSERT_EQ(cable.Advance(dt, {x, 0.0, 0.0}, {vel(tn), 0.0, 0.0}, top, {0, 0, 0}, nullptr, &s),
               LumpedCableStatus::kOk);
     const double dtension = s.force_on_top_N.norm() - t0_top;
     // Trapezoidal area and first moment of the tension pulse Delta T(t).
@@ -422,21 +312,21 @@ TEST(LumpedCableTest, SnapLoadWhenSlackCableTightens) {
   const double mass = 100.0, f0 = 100.0, v0 = 1.0;
   const double k = p.axial_stiffness_N / p.unstretched_length_m;
   // Static equilibrium: stretched by F0 / k, mass at x < 0, pull toward -x.
-  const Eigen::Vector2d top(0.0, 0.0);
-  Eigen::Vector2d xm(-(p.unstretched_length_m + f0 / k), 0.0);
-  Eigen::Vector2d vm(v0, 0.0);  // toward the fixed end
-  const std::vector<Eigen::Vector2d> pts = StraightLine(xm, top, p.segments);
-  LumpedCableState s = cable.MakeState(pts.data(), vm, {0, 0}, 0.0, nullptr);
+  const Eigen::Vector3d top(0.0, 0.0, 0.0);
+  Eigen::Vector3d xm(-(p.unstretched_length_m + f0 / k), 0.0, 0.0);
+  Eigen::Vector3d vm(v0, 0.0, 0.0);  // toward the fixed end
+  const std::vector<Eigen::Vector3d> pts = StraightLine(xm, top, p.segments);
+  LumpedCableState s = cable.MakeState(pts.data(), vm, {0, 0, 0}, 0.0, nullptr);
   EXPECT_NEAR(s.force_on_bottom_N.x(), f0 + 50.0 * (-v0 / 10.0), 1e-6);  // elastic + dashpot
   const double dt = 1e-4;
   double peak = 0.0, slack_time = 0.0;
   bool was_slack = false, snapped = false;
   for (int i = 0; i < 40000; ++i) {
     // Mass: F0 toward -x plus the cable's force.
-    const Eigen::Vector2d f = Eigen::Vector2d(-f0, 0.0) + s.force_on_bottom_N;
+    const Eigen::Vector3d f = Eigen::Vector3d(-f0, 0.0, 0.0) + s.force_on_bottom_N;
     vm += dt * f / mass;
     xm += dt * vm;
-    ASSERT_EQ(cable.Advance(dt, xm, vm, top, {0, 0}, nullptr, &s), LumpedCableStatus::kOk);
+    ASSERT_EQ(cable.Advance(dt, xm, vm, top, {0, 0, 0}, nullptr, &s), LumpedCableStatus::kOk);
     const double t_bottom = s.force_on_bottom_N.norm();
     const bool all_slack = *std::max_element(s.tension_N.begin(), s.tension_N.end()) == 0.0;
     if (all_slack) {
@@ -464,22 +354,22 @@ TEST(LumpedCableTest, SnapLoadWhenSlackCableTightens) {
 // equal to a uniform 1.5 m/s gives the same state, bit for bit, as the current itself.
 TEST(LumpedCableTest, FieldAddsToCurrent) {
   struct Uniform : WaterVelocityField {
-    Eigen::Vector2d VelocityAt(const Eigen::Vector2d&, double) const override {
-      return {-1.5, 0.0};
+    Eigen::Vector3d VelocityAt(const Eigen::Vector3d&, double) const override {
+      return {-1.5, 0.0, 0.0};
     }
   };
-  LumpedCableParams p = ReferenceCable(10);
+  LumpedCableParams p = ReferenceLumpedCable(10);
   p.normal_drag_coefficient = 1.2;
   LumpedCableParams pc = p;
-  pc.current_mps = {-1.5, 0.0};
+  pc.current_mps = {-1.5, 0.0, 0.0};
   const LumpedCable a = LumpedCable::Create(p), b = LumpedCable::Create(pc);
-  const std::vector<Eigen::Vector2d> pts = StraightLine({0, 0}, {20.0, 15.0}, 10);
+  const std::vector<Eigen::Vector3d> pts = StraightLine({0, 0, 0}, {20.0, 0.0, 15.0}, 10);
   const Uniform field;
-  LumpedCableState sa = a.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, &field);
-  LumpedCableState sb = b.MakeState(pts.data(), {0, 0}, {0, 0}, 0.0, nullptr);
+  LumpedCableState sa = a.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, &field);
+  LumpedCableState sb = b.MakeState(pts.data(), {0, 0, 0}, {0, 0, 0}, 0.0, nullptr);
   for (int i = 0; i < 100; ++i) {
-    a.Advance(0.01, pts.front(), {0, 0}, pts.back(), {0, 0}, &field, &sa);
-    b.Advance(0.01, pts.front(), {0, 0}, pts.back(), {0, 0}, nullptr, &sb);
+    a.Advance(0.01, pts.front(), {0, 0, 0}, pts.back(), {0, 0, 0}, &field, &sa);
+    b.Advance(0.01, pts.front(), {0, 0, 0}, pts.back(), {0, 0, 0}, nullptr, &sb);
   }
   for (size_t i = 0; i < sa.position_W.size(); ++i) EXPECT_EQ(sa.position_W[i], sb.position_W[i]);
   EXPECT_EQ(sa.force_on_top_N, sb.force_on_top_N);
