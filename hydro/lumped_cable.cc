@@ -107,7 +107,9 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
     const double share = (i == 0 || i == n) ? 0.5 : 1.0;
     s->force_W[i] = Eigen::Vector3d(0.0, 0.0, -share * node_weight_N_);
   }
-  double max_speed = 0.0;
+  // Largest squared relative speed: sqrt is monotonic and correctly rounded, so one sqrt at the
+  // end gives the largest speed exactly.
+  double max_speed2 = 0.0;
   for (int j = 0; j < n; ++j) {
     const Eigen::Vector3d d = s->position_W[j + 1] - s->position_W[j];
     const double len = d.norm();
@@ -127,7 +129,7 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
     // Morison drag on the segment's mean velocity relative to the water, half to each node.
     const Eigen::Vector3d u =
         0.5 * (s->water_W[j] + s->water_W[j + 1]) - 0.5 * (s->velocity_W[j] + s->velocity_W[j + 1]);
-    max_speed = std::max(max_speed, u.norm());
+    max_speed2 = std::max(max_speed2, u.squaredNorm());
     const double ut = u.dot(q);
     const Eigen::Vector3d un = u - ut * q;
     const Eigen::Vector3d f =
@@ -143,7 +145,7 @@ double LumpedCable::ComputeForces(LumpedCableState* s) const {
   }
   s->force_on_bottom_N = s->force_W[0];
   s->force_on_top_N = s->force_W[n];
-  return max_speed;
+  return std::sqrt(max_speed2);
 }
 
 LumpedCableState LumpedCable::MakeState(const Eigen::Vector3d* points,
