@@ -59,7 +59,8 @@ LiftingSurfaceForce ComputeLiftingSurfaceForce(const LiftingSurfaceDef& s, doubl
 LiftingSurfaceForce3 ComputeLiftingSurfaceForce3(const LiftingSurfaceDef& s,
                                                  const Eigen::Matrix3d& R,
                                                  const Eigen::Vector3d& v_W,
-                                                 const Eigen::Vector3d& u_fluid_W, double rho) {
+                                                 const Eigen::Vector3d& u_fluid_W, double rho,
+                                                 double roll_rate) {
   LiftingSurfaceForce3 out;
   const Eigen::Vector3d chord_W = R.col(0);
   const Eigen::Vector3d normal_W =
@@ -85,6 +86,11 @@ LiftingSurfaceForce3 ComputeLiftingSurfaceForce3(const LiftingSurfaceDef& s,
   out.drag_N = q_s * cd;
   out.force_W = out.lift_N * l_W + out.drag_N * d_W;
   out.angle_of_attack_rad = alpha;
+  const double aspect = s.span_m * s.span_m / s.area_m2;
+  const double slope = HelmboldLiftSlope(aspect, s.section_lift_slope_per_rad);
+  out.moment_W =
+      -(rho * std::abs(rel_c) * slope * s.area_m2 * s.span_m * s.span_m / 24.0 * roll_rate) *
+      chord_W;
   return out;
 }
 

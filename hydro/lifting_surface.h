@@ -50,6 +50,8 @@ LiftingSurfaceForce ComputeLiftingSurfaceForce(const LiftingSurfaceDef& s, doubl
 /// Lift and drag on one surface in three dimensions.
 struct LiftingSurfaceForce3 {
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  ///< lift + drag, world [N]
+  /// The span's roll damping about the surface's chord axis x_B through its centre [N m, world].
+  Eigen::Vector3d moment_W = Eigen::Vector3d::Zero();
   double lift_N = 0.0;  ///< along the lift direction (toward +normal for positive α)
   double drag_N = 0.0;  ///< along the relative flow (>= 0)
   double angle_of_attack_rad = 0.0;
@@ -64,10 +66,18 @@ struct LiftingSurfaceForce3 {
 /// dynamic pressure. A level horizontal surface with no lateral flow gives the planar
 /// ComputeLiftingSurfaceForce's force (its x and z), and a vertical fin in sideslip β the
 /// horizontal surface's force at α = β turned into the x_B–y_B plane.
+///
+/// Rolling at p about x_B, the span's elements at distance η from the centre meet the flow at an
+/// extra angle −p η / V (V the chordwise speed); strip by strip along the span with the finite
+/// wing's slope a, their lift makes the damping moment −(ρ V a S b²/24) p about x_B (the strip
+/// estimate of the roll-damping derivative C_lp = −a/12 of a rectangular wing; Etkin, Dynamics
+/// of Flight, §5.8), for a horizontal surface (span along y_B) and a vertical fin (along z_B)
+/// alike. `roll_rate_radps` is p, the body's angular velocity about x_B.
 LiftingSurfaceForce3 ComputeLiftingSurfaceForce3(const LiftingSurfaceDef& s,
                                                  const Eigen::Matrix3d& orientation,
                                                  const Eigen::Vector3d& velocity_W,
                                                  const Eigen::Vector3d& fluid_velocity_W,
-                                                 double density_kgpm3);
+                                                 double density_kgpm3,
+                                                 double roll_rate_radps = 0.0);
 
 }  // namespace towsim::hydro

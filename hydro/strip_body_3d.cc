@@ -74,7 +74,20 @@ StripInSea LocateStrip(const Strip& s, const SectionPolygon& polygon, const Vec3
   S.p_WS = p_WBo + S.p_BoS_W;
   sea.ColumnAt(S.p_WS.x(), S.p_WS.y(), t, column);
   S.waterline = WaterlineInSection(s, S.p_WS, axes, *column);
-  S.wet = ImmerseTilted(polygon, S.waterline.h, S.waterline.slope);
+  // A waterline clear of the section's bounding box leaves it whole or dry without a clip (the
+  // box taken 0.1 % large: an ellipse's polygon, scaled to its area, reaches 2e-4 beyond it).
+  const double half_height = 0.5005 * s.section.height_m;
+  const double reach = std::abs(S.waterline.slope) * 0.5005 * s.section.beam_m;
+  if (S.waterline.h + reach <= -half_height) return S;  // dry: area 0
+  if (S.waterline.h - reach >= half_height) {
+    S.wet.area_m2 = polygon.area_m2;
+    S.wet.centroid_m = polygon.centroid_m;
+    S.wet.bottom_zeta_m = -0.5 * s.section.height_m;
+    S.wet.top_zeta_m = 0.5 * s.section.height_m;
+    S.wet.fully_submerged = true;
+  } else {
+    S.wet = ImmerseTilted(polygon, S.waterline.h, S.waterline.slope);
+  }
   if (S.wet.area_m2 <= 0.0) return S;
   if (S.wet.fully_submerged) {
     // The section's own extents, not its polygon's (an ellipse's polygon is scaled to the
@@ -244,10 +257,10 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
     const DirectionalSea::Point at_A = sea.PointAt(p_WA.x(), p_WA.y(), p_WA.z(), t);
     if (!at_A.wet) continue;
     const LiftingSurfaceForce3 lf = ComputeLiftingSurfaceForce3(
-        ls, axes.R, PointVelocity(st, p_BoA_W), sea.FlowVelocity(at_A), rho);
+        ls, axes.R, PointVelocity(st, p_BoA_W), sea.FlowVelocity(at_A), rho, roll_rate);
     out.dynamic_force_W += lf.force_W;
     out.surfaces_lift_N += lf.lift_N;
-    out.total.moment_W += p_BoA_W.cross(lf.force_W);
+    out.total.moment_W += p_BoA_W.cross(lf.force_W) + lf.moment_W;
   }
   if (volume > 0.0) out.total.moment_W += ViscousRollMoment(def_, roll_rate) * axes.Bx_W;
   out.total.force_W = out.pressure_force_W + out.dynamic_force_W;

@@ -95,5 +95,29 @@ TEST(LiftingSurface, ThreeDimensionalForceIsThePlanarOneAndTheFinIsTheWingTurned
   }
 }
 
+TEST(LiftingSurface, RollingSpanIsDampedByItsStrips) {
+  // A wing (and a fin) rolling at p while moving at V: the strip estimate of the span's roll
+  // damping, −(ρ V a S b²/24) p about x_B (Etkin's C_lp = −a/12 of a rectangular wing: each
+  // span element at η meets the flow at −p η / V), from a = Helmbold's slope; no moment
+  // without roll.
+  LiftingSurfaceDef s;
+  s.area_m2 = 0.6;
+  s.span_m = 1.2;
+  const double rho = 1025.0, V = 2.5, p = 0.3;
+  const double a = HelmboldLiftSlope(1.2 * 1.2 / 0.6, 2 * kPi);
+  for (SurfaceOrientation o : {SurfaceOrientation::kHorizontal, SurfaceOrientation::kVertical}) {
+    s.orientation = o;
+    const LiftingSurfaceForce3 f = ComputeLiftingSurfaceForce3(
+        s, Eigen::Matrix3d::Identity(), {V, 0.0, 0.0}, Eigen::Vector3d::Zero(), rho, p);
+    EXPECT_NEAR(f.moment_W.x(), -rho * V * a * 0.6 * 1.44 / 24.0 * p, 1e-9);
+    EXPECT_EQ(f.moment_W.y(), 0.0);
+    EXPECT_EQ(f.moment_W.z(), 0.0);
+    EXPECT_EQ(ComputeLiftingSurfaceForce3(s, Eigen::Matrix3d::Identity(), {V, 0.0, 0.0},
+                                          Eigen::Vector3d::Zero(), rho)
+                  .moment_W,
+              Eigen::Vector3d::Zero());
+  }
+}
+
 }  // namespace
 }  // namespace towsim::hydro
