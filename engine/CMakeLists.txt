@@ -10,6 +10,7 @@ add_library(towsim_engine
   added_mass_split.cc
   hydro_body_action.cc
   hydro_body_action_3d.cc
+  track_autopilot_action.cc
   catenary_cable_action.cc
   lumped_cable_action.cc
   weight_drive_action.cc

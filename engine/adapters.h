@@ -20,4 +20,5 @@
 #include "towsim/engine/impulse_buffer.h"
 #include "towsim/engine/lumped_cable_action.h"
 #include "towsim/engine/planar_joint_solver.h"
+#include "towsim/engine/track_autopilot_action.h"
 #include "towsim/engine/weight_drive_action.h"

@@ -16,10 +16,11 @@ void CatenaryCableAction::Evaluate() {
   const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, buffer_->frame());
   const btVector3 p_bot = BodyPointInTowsim(*bottom_, bottom_B_, buffer_->frame());
   span_ = {p_top.x() - p_bot.x(), p_top.z() - p_bot.z()};
-  last_ = hydro::SolveCatenary(params_, span_.x(), span_.y(), &warm_);
-  if (last_.status != hydro::CatenaryStatus::kOk && !failed_) {
+  last_ = hydro::SolveCatenary3d(params_, {p_bot.x(), p_bot.y(), p_bot.z()},
+                                 {p_top.x(), p_top.y(), p_top.z()}, &warm_);
+  if (last_.planar.status != hydro::CatenaryStatus::kOk && !failed_) {
     failed_ = true;
-    failure_ = std::string("cable solve failed (") + hydro::ToString(last_.status) +
+    failure_ = std::string("cable solve failed (") + hydro::ToString(last_.planar.status) +
                ") at span x = " + std::to_string(span_.x()) +
                " m, z = " + std::to_string(span_.y()) + " m";
   }
@@ -27,7 +28,7 @@ void CatenaryCableAction::Evaluate() {
 
 void CatenaryCableAction::updateAction(btCollisionWorld*, btScalar dt) {
   Evaluate();
-  if (last_.status != hydro::CatenaryStatus::kOk) return;
+  if (last_.planar.status != hydro::CatenaryStatus::kOk) return;
   const HostFrame& f = buffer_->frame();
   buffer_->AddForceAt(top_, last_.force_on_top_N, BodyPointInTowsim(*top_, top_B_, f), dt);
   buffer_->AddForceAt(bottom_, last_.force_on_bottom_N, BodyPointInTowsim(*bottom_, bottom_B_, f),

@@ -12,7 +12,9 @@
 
 namespace towsim {
 
-/// A quasi-static elastic catenary between a top point on one body and a bottom point on another.
+/// A quasi-static elastic catenary between a top point on one body and a bottom point on another,
+/// in the vertical plane through the two points at any azimuth (SolveCatenary3d); with both
+/// points at y = 0 its forces are the planar SolveCatenary's bit for bit.
 class CatenaryCableAction : public btActionInterface {
  public:
   CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
@@ -23,7 +25,9 @@ class CatenaryCableAction : public btActionInterface {
 
   /// Solves for the current body states without applying forces (for initial outputs).
   void Evaluate();
-  const hydro::CatenarySolution& last_solution() const { return last_; }
+  const hydro::CatenarySolution& last_solution() const { return last_.planar; }
+  /// The last solve in world axes: the forces on both ends in 3-D and the cable's plane.
+  const hydro::CatenarySolution3d& last_solution3d() const { return last_; }
   /// Span (top − bottom) of the last solve, world x–z.
   const Eigen::Vector2d& last_span() const { return span_; }
   /// True once a solve has failed; the message says why.
@@ -38,7 +42,7 @@ class CatenaryCableAction : public btActionInterface {
   hydro::CatenaryParams params_;
   ImpulseBuffer* buffer_;
   hydro::CatenaryWarmStart warm_;
-  hydro::CatenarySolution last_;
+  hydro::CatenarySolution3d last_;
   Eigen::Vector2d span_ = Eigen::Vector2d::Zero();
   bool failed_ = false;
   std::string failure_;

@@ -13,13 +13,21 @@ void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState s = ReadRigidState(*body_, buffer_->frame());
   last_ = model_->Forces(s, *sea_, clock_->t_s, &column_);
   hydro::Wrench w = last_.total;
-  // The explicit added-mass remainder from the acceleration over the last step, in body axes.
+  // The explicit added-mass remainder −R a from this step's acceleration, predicted from the
+  // last two: a ≈ 2 a_{n−1} − a_{n−2}. The last step's alone lags by a step, which for a
+  // deficit (R < 0, as sway under a heave-sized Bullet mass) is a negative damping |R| ω² dt
+  // (235 N s/m in the reference ship's sway at the wave frequency, enough to make it drift);
+  // the prediction leaves O((ω dt)²), and its iteration stays stable for every spectral ratio
+  // r < 1 of the split (the roots of λ² − 2 r λ + r have |λ| = √r).
   if (has_prev_ && dt > 0) {
     const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
     Eigen::Matrix<double, 6, 1> a_B;
     a_B << R.transpose() * (s.velocity_W - prev_.velocity_W) / dt,
         R.transpose() * (s.angular_velocity_W - prev_.angular_velocity_W) / dt;
-    const Eigen::Matrix<double, 6, 1> f_B = -split_.remainder * a_B;
+    const Eigen::Matrix<double, 6, 1> predicted = has_prev_accel_ ? 2.0 * a_B - prev_accel_ : a_B;
+    prev_accel_ = a_B;
+    has_prev_accel_ = true;
+    const Eigen::Matrix<double, 6, 1> f_B = -split_.remainder * predicted;
     w.force_W += R * f_B.head<3>();
     w.moment_W += R * f_B.tail<3>();
   }

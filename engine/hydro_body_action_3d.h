@@ -17,9 +17,9 @@
 namespace towsim {
 
 /// The 3-D strip forces on a free body, plus the explicit added-mass remainder −R a (a the
-/// body-axis acceleration over the last step). The body's Bullet mass and principal inertia
-/// must be the split's (bullet_mass_kg, bullet_inertia_B) and its centre of mass the strip
-/// model's body origin. The radiation of the piercing strips is the model's constant
+/// body-axis acceleration of this step, predicted from the last two). The body's Bullet mass and
+/// principal inertia must be the split's (bullet_mass_kg, bullet_inertia_B) and its centre of mass
+/// the strip model's body origin. The radiation of the piercing strips is the model's constant
 /// coefficients (no memory term yet in six degrees of freedom).
 class HydroBodyAction3 : public btActionInterface {
  public:
@@ -43,6 +43,8 @@ class HydroBodyAction3 : public btActionInterface {
   hydro::DirectionalSea::Column column_;  // the sea's workspace, allocated on the first update
   hydro::RigidState prev_;
   bool has_prev_ = false;
+  Eigen::Matrix<double, 6, 1> prev_accel_ = Eigen::Matrix<double, 6, 1>::Zero();  // body axes
+  bool has_prev_accel_ = false;
   hydro::StripForces3 last_;
 };
 

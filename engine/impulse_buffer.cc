@@ -16,6 +16,13 @@ void ImpulseBuffer::AddForceAt(btRigidBody* body, const Eigen::Vector2d& f, cons
   entries_.push_back({body, frame_.ToHost(impulse), frame_.ToHost(lever.cross(impulse))});
 }
 
+void ImpulseBuffer::AddForceAt(btRigidBody* body, const Eigen::Vector3d& f, const btVector3& p_W,
+                               double dt) {
+  const btVector3 impulse(f.x() * dt, f.y() * dt, f.z() * dt);
+  const btVector3 lever = p_W - frame_.ToTowsim(body->getCenterOfMassPosition());
+  entries_.push_back({body, frame_.ToHost(impulse), frame_.ToHost(lever.cross(impulse))});
+}
+
 void ImpulseBuffer::AddWrench(btRigidBody* body, const Eigen::Vector2d& f, double moment_Nm,
                               double dt) {
   // Nose-up moments are negative rotations about +y.

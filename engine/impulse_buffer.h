@@ -25,6 +25,9 @@ class ImpulseBuffer : public btActionInterface {
   /// A planar force (world x, z) at world point p over a step dt.
   void AddForceAt(btRigidBody* body, const Eigen::Vector2d& force_W, const btVector3& p_W,
                   double dt);
+  /// A force (towsim's world axes) at world point p over a step dt.
+  void AddForceAt(btRigidBody* body, const Eigen::Vector3d& force_W, const btVector3& p_W,
+                  double dt);
   /// A planar force at the centre of mass and a nose-up moment over a step dt.
   void AddWrench(btRigidBody* body, const Eigen::Vector2d& force_W, double moment_Nm, double dt);
   /// A force at the centre of mass and a moment about it (towsim's world axes) over a step dt.

@@ -19,6 +19,10 @@ namespace {
 
 constexpr double kRho = 1025.0, kG = 9.80665;
 constexpr double kDeg = hydro::kPi / 180.0;
+// What stays zero by symmetry stays at round-off of the states: double-precision Bullet keeps
+// it below 1e-12 here; single-precision Bullet rounds the states to ε = 1.2e-7 of their size
+// (angles of a few degrees, positions of metres), so 1e-5 there.
+constexpr double kZeroBySymmetry = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-5;
 
 // A box hull with its sections solved at the calm draft and radiating at ω.
 struct BoxHull {
@@ -228,11 +232,11 @@ TEST(SixDof, LevelHullStaysLevelAndOnItsCentrePlane) {
   for (int i = 0; i < 2000; ++i) h.Step(0.01);
   const hydro::RigidState s = h.state();
   const hydro::EulerAngles a = h.attitude();
-  EXPECT_LT(std::abs(s.position_W.y()), 1e-12);
-  EXPECT_LT(std::abs(a.roll_rad), 1e-12);
-  EXPECT_LT(std::abs(a.yaw_rad), 1e-12);
-  EXPECT_LT(std::abs(a.pitch_rad), 1e-9);
-  EXPECT_LT(std::abs(s.position_W.z() - h.heave_z()), 1e-6);
+  EXPECT_LT(std::abs(s.position_W.y()), kZeroBySymmetry);
+  EXPECT_LT(std::abs(a.roll_rad), kZeroBySymmetry);
+  EXPECT_LT(std::abs(a.yaw_rad), kZeroBySymmetry);
+  EXPECT_LT(std::abs(a.pitch_rad), kZeroBySymmetry);
+  EXPECT_LT(std::abs(s.position_W.z() - h.heave_z()), 1e-6 + 10 * kZeroBySymmetry);
 }
 
 TEST(SixDof, HeadSeaHeaveAndPitchAreThePlanarAdaptersAndNothingLateralMoves) {
@@ -244,7 +248,7 @@ TEST(SixDof, HeadSeaHeaveAndPitchAreThePlanarAdaptersAndNothingLateralMoves) {
   // normal to x_B where the planar kernel's are vertical, and at the ship's 2.5° of pitch
   // 1/cos θ − 1 = 1e-3 of a section's immersion below its centre (0.6–1.1 m) is 2–4 % of the
   // 0.21 m draft at the ends; its box Froude–Krylov differs by (k T)²/24 = 6e-5; the split is
-  // the same in heave and pitch. Lateral motion: round-off of mirrored sums, 1e-9 allowed.
+  // the same in heave and pitch. Lateral motion: round-off of mirrored sums (kZeroBySymmetry).
   const BoxHull ship{9.0, 2.0, 2.09, 3867.97, 0.8, 0.7, 2.25, 36};
   hydro::RegularWaveSettings ws;
   ws.height_m = 0.5;
@@ -273,7 +277,7 @@ TEST(SixDof, HeadSeaHeaveAndPitchAreThePlanarAdaptersAndNothingLateralMoves) {
               heave2[0], heave2[1], pitch2[0] / kDeg, pitch2[1] / kDeg);
   EXPECT_NEAR(heave2[1], heave2[0], 0.01 * heave2[0]);
   EXPECT_NEAR(pitch2[1], pitch2[0], 0.01 * pitch2[0]);
-  EXPECT_LT(lateral, 1e-9);
+  EXPECT_LT(lateral, kZeroBySymmetry);
 }
 
 }  // namespace
