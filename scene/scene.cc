@@ -40,6 +40,13 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
                   w.key.c_str(), w.steepness, w.length_m);
     out.emplace_back(buf);
   }
+  if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
+      s.waves.type != WaveType::kNone && std::abs(std::sin(s.waves.heading_rad)) > 1e-6) {
+    out.emplace_back(
+        "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180): "
+        "the autopilot does not yet hold the ship's heading there (docs/six-dof.md); its yaw "
+        "and sway are not to be trusted");
+  }
   if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
     out.emplace_back(
         "controller.mode: external: the weight is commanded only by a caller of "
@@ -62,6 +69,45 @@ std::vector<SceneProblem> MeshHullProblems(const SceneDef& scene) {
     out.push_back({"vehicle.hull.shape",
                    "mesh needs vehicle.match_displacement: false (the file fixes the hull's "
                    "volume)"});
+  }
+  return out;
+}
+
+std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
+  std::vector<SceneProblem> out;
+  if (scene.ship.autopilot_time_constant_s < kMinAutopilotTimeConstant) {
+    out.push_back({"ship.autopilot_time_constant",
+                   "must be >= " + std::to_string(static_cast<int>(kMinAutopilotTimeConstant)) +
+                       " s, so that the ship moves freely at wave frequencies"});
+  }
+  if (scene.simulation.motion == Motion::kSixDof) {
+    if (scene.cable.model == CableModel::kLumped) {
+      out.push_back({"cable.model",
+                     "lumped is not yet available with simulation.motion: 6dof (the catenary is)"});
+    }
+    if (scene.ship.radiation_frequency == RadiationFrequency::kMemory) {
+      out.push_back({"ship.radiation_frequency",
+                     "memory is not yet available with simulation.motion: 6dof (encounter or "
+                     "fixed are)"});
+    }
+    return out;
+  }
+  const std::string needs = " needs simulation.motion: 6dof (the planar model has no y)";
+  if (scene.waves.directions > 1) {
+    out.push_back({"waves.directions", "a short-crested sea (directions > 1)" + needs});
+  }
+  if (scene.current.velocity_mps != Eigen::Vector3d::Zero()) {
+    out.push_back({"current.velocity", "a current" + needs});
+  }
+  for (const auto& [key, hull] :
+       {std::pair<std::string, const hydro::StripBodyDef*>{"ship.hull", &scene.ship.hull},
+        std::pair<std::string, const hydro::StripBodyDef*>{"vehicle.hull", &scene.vehicle.hull}}) {
+    for (size_t i = 0; i < hull->surfaces.size(); ++i) {
+      if (hull->surfaces[i].orientation == hydro::SurfaceOrientation::kVertical) {
+        out.push_back({key + ".surfaces[" + std::to_string(i) + "].orientation",
+                       "a vertical surface" + needs});
+      }
+    }
   }
   return out;
 }

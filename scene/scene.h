@@ -12,8 +12,14 @@
 
 namespace towsim {
 
+/// Which motions the bodies have: planar (surge, heave and pitch in the x–z plane, the ship's
+/// surge imposed) or six degrees of freedom (free rigid bodies, the ship's mean track held by a
+/// weak autopilot).
+enum class Motion { kPlanar, kSixDof };
+
 /// Time stepping and output.
 struct SimulationDef {
+  Motion motion = Motion::kPlanar;
   double duration_s = 400.0;       ///< simulated time
   double dt_s = 0.01;              ///< fixed internal step of the physics world
   double output_interval_s = 0.1;  ///< one CSV row per interval (a multiple of dt)
@@ -55,17 +61,34 @@ struct WavesDef {
   int seed = 1;                              ///< spectra: seed of the random frequencies and phases
   int spectrum_components = 64;              ///< spectra: number of components
   std::vector<WaveComponentDef> components;  ///< extra regular components (any type)
+  int directions = 1;      ///< spectra: directions per frequency bin (1: long-crested)
+  double spreading = 1.0;  ///< spectra: s of the spreading D(θ) ∝ cos^(2s)(θ − θ_mean)
+};
+
+/// A uniform, steady current (hydro/directional_sea.h): seen by drag on the hulls, surfaces and
+/// cable, not by the pressures.
+struct CurrentDef {
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  ///< world x, y, z
 };
 
 /// Radiation frequency choice for surface-piercing strips.
 enum class RadiationFrequency { kEncounter, kFixed, kMemory };
+
+/// How the ship's surge moves in six degrees of freedom: free, its mean speed held by the
+/// autopilot (engine/track_autopilot_action.h), or imposed at the speed, as in the planar model.
+enum class SurgeModel { kAutopilot, kImposed };
 
 /// The towing ship: free in heave and pitch, moving at a constant speed toward +x.
 struct ShipDef {
   double mass_kg = 3867.97;        ///< displacement
   double speed_mps = 2.572;        ///< constant forward speed
   double pitch_gyradius_m = 2.25;  ///< radius of gyration about y through the CG
-  hydro::StripBodyDef hull;        ///< body frame origin = CG
+  double roll_gyradius_m = 0.7;    ///< about x through the CG (6-DOF; 0.35 of the beam)
+  double yaw_gyradius_m = 2.25;    ///< about z through the CG (6-DOF)
+  /// 6-DOF: time constant of the autopilot that holds the mean track (surge, sway, yaw).
+  double autopilot_time_constant_s = 60.0;
+  SurgeModel surge = SurgeModel::kAutopilot;  ///< 6-DOF: free surge or the speed imposed
+  hydro::StripBodyDef hull;                   ///< body frame origin = CG
   RadiationFrequency radiation_frequency = RadiationFrequency::kEncounter;
   double radiation_frequency_radps = 0.0;                ///< used when radiation_frequency is fixed
   Eigen::Vector2d towpoint_B = Eigen::Vector2d::Zero();  ///< P_s in the ship's body frame
@@ -91,6 +114,8 @@ struct VehicleDef {
   double mass_in_water_kg = 7.16;   ///< in-air mass minus the displaced water's mass
   bool match_displacement = true;   ///< scale hull beam and height so ρV = in-air − in-water
   double pitch_gyradius_m = 0.5;    ///< of the body without the weight, about O_2
+  double roll_gyradius_m = 0.15;    ///< 6-DOF: about x_B through O_2
+  double yaw_gyradius_m = 0.5;      ///< 6-DOF: about z_B through O_2
   hydro::StripBodyDef hull;
   Eigen::Vector2d attach_B = Eigen::Vector2d::Zero();  ///< P_t in the vehicle frame
   WeightDef weight;
@@ -159,6 +184,7 @@ struct SceneDef {
   SimulationDef simulation;
   WaterDef water;
   WavesDef waves;
+  CurrentDef current;
   ShipDef ship;
   CableDef cable;
   VehicleDef vehicle;
@@ -179,6 +205,13 @@ struct SceneProblem {
 /// a mesh hull needs its mesh file; a mesh vehicle is not scaled to its displacement (its file
 /// fixes its volume).
 std::vector<SceneProblem> MeshHullProblems(const SceneDef& scene);
+/// The motion rules, written once (reader and model builder): what only the six-degree-of-
+/// freedom model has (short-crested seas, a current, vertical fins) needs simulation.motion:
+/// 6dof; the autopilot's time constant is at least kMinAutopilotTimeConstant.
+std::vector<SceneProblem> MotionProblems(const SceneDef& scene);
+/// The shortest autopilot time constant accepted: slow enough that the ship moves freely at
+/// wave frequencies (issue 16 asks for at least 60 s).
+inline constexpr double kMinAutopilotTimeConstant = 60.0;
 
 /// Default scene: the paper's Section-5 setup with towsim's default geometry choices.
 SceneDef DefaultScene();

@@ -27,6 +27,11 @@ void Describe(V& v, hydro::LiftingSurfaceDef& d) {
            Check::kPositive);
   v.Number("stall_deg", d.stall_angle_rad, "deg", "|alpha| beyond which C_L stops growing",
            Check::kPositive);
+  v.Choice("orientation", d.orientation,
+           "horizontal (a wing or tail: lift from the angle of attack) or vertical (a fin: side "
+           "force from the sideslip; 6dof only)",
+           {std::pair{"horizontal", hydro::SurfaceOrientation::kHorizontal},
+            std::pair{"vertical", hydro::SurfaceOrientation::kVertical}});
 }
 
 template <class V>
@@ -61,11 +66,19 @@ void Describe(V& v, hydro::StripBodyDef& d) {
             "transom terms; not verified at speed)");
   v.Number("surface_added_mass_factor", d.surface_added_mass_factor, "-",
            "scales the lifting surfaces' plate added mass", Check::kNonNegative);
+  v.Number("roll_damping_linear", d.roll_damping_linear_Nms, "N m s",
+           "6dof: viscous roll damping B1 in -(B1 p + B2 |p| p)", Check::kNonNegative);
+  v.Number("roll_damping_quadratic", d.roll_damping_quadratic_Nms2, "N m s^2",
+           "6dof: viscous roll damping B2 in -(B1 p + B2 |p| p)", Check::kNonNegative);
   v.List("surfaces", d.surfaces, "lifting surfaces (wings, fins)");
 }
 
 template <class V>
 void Describe(V& v, SimulationDef& d) {
+  v.Choice("motion", d.motion,
+           "planar (surge, heave, pitch in the x-z plane; the ship's speed imposed) or 6dof "
+           "(free rigid bodies; the ship's mean track held by a weak autopilot)",
+           {std::pair{"planar", Motion::kPlanar}, std::pair{"6dof", Motion::kSixDof}});
   v.Number("duration", d.duration_s, "s", "simulated time", Check::kPositive);
   v.Number("dt", d.dt_s, "s", "fixed physics time step", Check::kPositive);
   v.Number("output_interval", d.output_interval_s, "s", "time between CSV rows", Check::kPositive);
@@ -117,6 +130,20 @@ void Describe(V& v, WavesDef& d) {
             "jonswap/pm: number of components (equal-energy bins)", 1, 512);
   v.List("components", d.components,
          "extra regular components [{height, period, phase_deg, heading_deg}] added to the sea");
+  v.Integer("directions", d.directions,
+            "jonswap/pm: directions per frequency bin (1: long-crested; > 1: short-crested, 6dof "
+            "only; at most 512 components in all)",
+            1, 512);
+  v.Number("spreading", d.spreading, "-",
+           "jonswap/pm: s of the spreading D(theta) ~ cos^(2s)(theta - heading), |theta - "
+           "heading| <= 90 deg",
+           Check::kNonNegative);
+}
+
+template <class V>
+void Describe(V& v, CurrentDef& d) {
+  v.Vector("velocity", d.velocity_mps, "m/s",
+           "uniform current [x, y, z] in world axes (6dof only; seen by drag, not by pressure)");
 }
 
 template <class V>
@@ -125,6 +152,19 @@ void Describe(V& v, ShipDef& d) {
   v.Number("speed", d.speed_mps, "m/s", "constant forward speed (toward +x)", Check::kNonNegative);
   v.Number("pitch_gyradius", d.pitch_gyradius_m, "m", "pitch radius of gyration about the CG",
            Check::kPositive);
+  v.Number("roll_gyradius", d.roll_gyradius_m, "m", "6dof: roll radius of gyration about the CG",
+           Check::kPositive);
+  v.Number("yaw_gyradius", d.yaw_gyradius_m, "m", "6dof: yaw radius of gyration about the CG",
+           Check::kPositive);
+  v.Number("autopilot_time_constant", d.autopilot_time_constant_s, "s",
+           "6dof: time constant of the autopilot holding the mean track in surge, sway and yaw "
+           "(>= 60)",
+           Check::kPositive);
+  v.Choice(
+      "surge", d.surge,
+      "6dof: autopilot (surge free, the mean speed held by the autopilot) or imposed (x "
+      "moves at the speed exactly, as in the planar model)",
+      {std::pair{"autopilot", SurgeModel::kAutopilot}, std::pair{"imposed", SurgeModel::kImposed}});
   v.Section("hull", d.hull, "strip model of the hull; body origin at the CG");
   v.Choice("radiation_frequency", d.radiation_frequency,
            "radiation damping of the hull: encounter (b33 at the regular wave's encounter "
@@ -166,6 +206,10 @@ void Describe(V& v, VehicleDef& d) {
             "scale hull beam and height so that rho V = mass_in_air - mass_in_water");
   v.Number("pitch_gyradius", d.pitch_gyradius_m, "m",
            "pitch radius of gyration of the body without the weight", Check::kPositive);
+  v.Number("roll_gyradius", d.roll_gyradius_m, "m",
+           "6dof: roll radius of gyration of the body without the weight", Check::kPositive);
+  v.Number("yaw_gyradius", d.yaw_gyradius_m, "m",
+           "6dof: yaw radius of gyration of the body without the weight", Check::kPositive);
   v.Section("hull", d.hull, "strip model; body origin O_2 = CG without the weight");
   v.Point("attach", d.attach_B, "m", "cable attachment P_t [x, z] in the vehicle frame");
   v.Section("weight", d.weight, "internal shifting weight");
@@ -266,6 +310,7 @@ void Describe(V& v, SceneDef& d) {
   v.Section("simulation", d.simulation, "time stepping");
   v.Section("water", d.water, "water properties");
   v.Section("waves", d.waves, "regular or irregular waves");
+  v.Section("current", d.current, "uniform current");
   v.Section("ship", d.ship, "towing ship");
   v.Section("cable", d.cable, "towing cable");
   v.Section("vehicle", d.vehicle, "towed vehicle");

@@ -191,14 +191,23 @@ class Reader {
   }
 
   void Point(const char* key, Eigen::Vector2d& x, const char*, const char*) {
+    FixedList(key, x.data(), 2, "must be a pair [x, z]");
+  }
+
+  void Vector(const char* key, Eigen::Vector3d& x, const char*, const char*) {
+    FixedList(key, x.data(), 3, "must be a triple [x, y, z]");
+  }
+
+  // A list of exactly `count` finite numbers into out[0 .. count-1]; absent: unchanged.
+  void FixedList(const char* key, double* out, int count, const char* shape) {
     const YAML::Node n = Get(key);
     if (!n.IsDefined() || n.IsNull()) return;
     const std::string p = Path(key);
-    if (!n.IsSequence() || n.size() != 2) Fail(n, p, "must be a pair [x, z]");
-    for (int i = 0; i < 2; ++i) {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != count) Fail(n, p, shape);
+    for (int i = 0; i < count; ++i) {
       const double v = ReadDouble(n[i], p + "[" + std::to_string(i) + "]");
       if (!std::isfinite(v)) Fail(n[i], p, "must be finite");
-      x[i] = v;
+      out[i] = v;
     }
   }
 
@@ -282,6 +291,10 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatNumber(x[0])
          << FormatNumber(x[1]) << YAML::EndSeq;
   }
+  void Vector(const char* key, Eigen::Vector3d& x, const char*, const char*) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatNumber(x[0])
+         << FormatNumber(x[1]) << FormatNumber(x[2]) << YAML::EndSeq;
+  }
   template <class T>
   void Section(const char* key, T& sub, const char*) {
     out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
@@ -332,6 +345,11 @@ class DocWriter {
   }
   void Point(const char* key, Eigen::Vector2d& x, const char* unit, const char* doc) {
     Row(key, unit, "[" + FormatNumber(x[0]) + ", " + FormatNumber(x[1]) + "]", doc);
+  }
+  void Vector(const char* key, Eigen::Vector3d& x, const char* unit, const char* doc) {
+    Row(key, unit,
+        "[" + FormatNumber(x[0]) + ", " + FormatNumber(x[1]) + ", " + FormatNumber(x[2]) + "]",
+        doc);
   }
   template <class T>
   void Section(const char* key, T& sub, const char*) {
@@ -506,6 +524,7 @@ SceneDef ParseScene(YAML::Node root, const Source& src) {
   }
   const VehicleDef& v = scene.vehicle;
   for (const SceneProblem& p : MeshHullProblems(scene)) fail(p.key.c_str(), p.message);
+  for (const SceneProblem& p : MotionProblems(scene)) fail(p.key.c_str(), p.message);
   if (v.mass_in_air_kg <= v.weight.mass_kg) {
     fail("vehicle.mass_in_air", "must exceed vehicle.weight.mass");
   }

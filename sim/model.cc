@@ -42,6 +42,9 @@ SceneDef SceneWithoutComponents(SceneDef scene) {
 // Whether the ship's piercing strips radiate by the memory term: asked for, or in irregular
 // seas, where there is no one encounter frequency.
 bool ShipUsesMemory(const SceneDef& scene) {
+  // Six degrees of freedom have no memory term yet: the constant coefficients at the
+  // (peak's) encounter frequency instead.
+  if (scene.simulation.motion == Motion::kSixDof) return false;
   return scene.ship.hull.radiation_damping &&
          (scene.ship.radiation_frequency == RadiationFrequency::kMemory ||
           (scene.ship.radiation_frequency == RadiationFrequency::kEncounter && IsIrregular(scene)));
@@ -161,6 +164,26 @@ hydro::Sea SeaOf(const SceneDef& scene) {
   return hydro::Sea(hydro::IrregularWave::Create(all, scene.water.depth_m, rho, g));
 }
 
+hydro::DirectionalSea Sea3Of(const SceneDef& scene) {
+  const WavesDef& w = scene.waves;
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  const Eigen::Vector3d& current = scene.current.velocity_mps;
+  if (IsSpectrum(w) && !WavesOff(w) && w.directions > 1) {
+    hydro::DirectionalSpectrumSettings ds;
+    ds.spectrum = SpectrumOf(w);
+    ds.directions = w.directions;
+    ds.spreading = w.spreading;
+    std::vector<hydro::WaveComponent> all = hydro::DiscretiseDirectionalSpectrum(ds);
+    for (const WaveComponentDef& c : w.components) {
+      all.push_back({0.5 * c.height_m, 2.0 * hydro::kPi / c.period_s, c.phase_rad, c.heading_rad});
+    }
+    return hydro::DirectionalSea::Create(all, scene.water.depth_m, rho, g, current);
+  }
+  const hydro::Sea sea = SeaOf(scene);
+  return sea.is_irregular() ? hydro::DirectionalSea::FromIrregular(sea.irregular(), current)
+                            : hydro::DirectionalSea::FromRegular(sea.regular(), current);
+}
+
 double EncounterFrequencyOf(const SceneDef& scene) {
   const WavesDef& w = scene.waves;
   if (WavesOff(w)) return 0.0;
@@ -231,6 +254,9 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   for (const SceneProblem& p : MeshHullProblems(scene)) {
     throw std::invalid_argument(p.key + ": " + p.message);
   }
+  for (const SceneProblem& p : MotionProblems(scene)) {
+    throw std::invalid_argument(p.key + ": " + p.message);
+  }
   auto m = std::make_shared<SystemModel>();
   m->scene = scene;
   const double g = scene.simulation.gravity_mps2;
@@ -238,7 +264,9 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
 
   // Sea.
   m->sea = SeaOf(scene);
+  m->sea3 = Sea3Of(scene);
   m->encounter_frequency_radps = EncounterFrequencyOf(scene);
+  const bool six_dof = scene.simulation.motion == Motion::kSixDof;
 
   // Ship: equilibrium draft, then the radiation frequency (encounter, or the natural heave
   // frequency in calm water, or fixed), or the memory term instead.
@@ -275,6 +303,18 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
     m->ship_memory = std::make_unique<const RadiationKernels>(
         ShipKernels(*m->ship_hull, m->ship_equilibrium_z_m, rho, g, scene.simulation.dt_s));
   }
+  if (six_dof) {
+    const ShipDef& sd = scene.ship;
+    m->ship_inertia_B = sd.mass_kg * Eigen::Vector3d(sd.roll_gyradius_m * sd.roll_gyradius_m,
+                                                     sd.pitch_gyradius_m * sd.pitch_gyradius_m,
+                                                     sd.yaw_gyradius_m * sd.yaw_gyradius_m);
+    m->ship_added_mass6 = m->ship_hull->AddedMass6At(hydro::ToRigid(ship0), rho);
+    try {
+      m->ship_split6 = SplitAddedMass6(sd.mass_kg, m->ship_inertia_B, m->ship_added_mass6);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("ship.hull: ") + e.what());
+    }
+  }
 
   // Vehicle hull, scaled to its displacement if asked.
   const VehicleDef& vd = scene.vehicle;
@@ -297,6 +337,18 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
                                       m->vehicle_hull->AddedMassAt(veh0, rho), true);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("vehicle.hull: ") + e.what());
+  }
+  if (six_dof) {
+    const double mb = m->vehicle_body_mass_kg;
+    m->vehicle_inertia_B = mb * Eigen::Vector3d(vd.roll_gyradius_m * vd.roll_gyradius_m,
+                                                vd.pitch_gyradius_m * vd.pitch_gyradius_m,
+                                                vd.yaw_gyradius_m * vd.yaw_gyradius_m);
+    try {
+      m->vehicle_split6 = SplitAddedMass6(mb, m->vehicle_inertia_B,
+                                          m->vehicle_hull->AddedMass6At(hydro::ToRigid(veh0), rho));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("vehicle.hull: ") + e.what());
+    }
   }
   m->blowup_advice = BlowupAdvice(scene, m->vehicle_split.bullet_mass_kg);
 

@@ -14,6 +14,7 @@
 #include "towsim/engine/added_mass_split.h"
 #include "towsim/engine/weight_drive_action.h"
 #include "towsim/hydro/catenary.h"
+#include "towsim/hydro/directional_sea.h"
 #include "towsim/hydro/lumped_cable.h"
 #include "towsim/hydro/radiation_memory.h"
 #include "towsim/hydro/sea.h"
@@ -39,6 +40,9 @@ struct RadiationKernels {
 struct SystemModel {
   SceneDef scene;  ///< the scene as given
   hydro::Sea sea;  ///< calm, the regular wave, or the irregular sea
+  /// The sea in three dimensions (Sea3Of): the planar sea's components at any (x, y), or the
+  /// short-crested sea, with the current. What simulation.motion: 6dof runs in.
+  hydro::DirectionalSea sea3 = hydro::DirectionalSea::Calm();
   /// |ω − k U cos μ| of the scene's wave (the regular wave's, the spectral peak's or the
   /// largest component's) [rad/s]; 0 in calm water.
   double encounter_frequency_radps = 0.0;
@@ -50,12 +54,20 @@ struct SystemModel {
   AddedMassSplit ship_split;
   /// Set when the piercing strips radiate by the memory term instead of a constant b33.
   std::unique_ptr<const RadiationKernels> ship_memory;
+  /// 6dof: the ship's principal inertia about its CG (roll, pitch, yaw) and its 6-DOF split.
+  Eigen::Vector3d ship_inertia_B = Eigen::Vector3d::Zero();
+  AddedMassSplit6 ship_split6;
+  /// 6dof: the ship's 6 × 6 added mass about its CG at the calm equilibrium.
+  hydro::AddedMass6 ship_added_mass6;
 
   // Vehicle: the strip model after displacement matching.
   std::unique_ptr<const hydro::StripBody> vehicle_hull;
   double vehicle_body_mass_kg = 0.0;  ///< in-air mass without the shifting weight
   double vehicle_pitch_inertia_kgm2 = 0.0;
   AddedMassSplit vehicle_split;
+  /// 6dof: the vehicle's principal inertia about O_2 (without the weight) and its split.
+  Eigen::Vector3d vehicle_inertia_B = Eigen::Vector3d::Zero();
+  AddedMassSplit6 vehicle_split6;
   /// Where the vehicle's origin starts (world x, z), the cable just short of taut.
   Eigen::Vector2d vehicle_start_W = Eigen::Vector2d::Zero();
   Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();  ///< the weight at L = 0
@@ -82,6 +94,11 @@ hydro::RegularWave WavesOf(const SceneDef& scene);
 /// The scene's sea: calm, the regular wave, or the irregular sea of a spectrum and/or extra
 /// components. Throws std::invalid_argument on bad wave settings.
 hydro::Sea SeaOf(const SceneDef& scene);
+/// The scene's sea in three dimensions with its current (SystemModel's sea3): calm, the long-
+/// crested sea of SeaOf (its components, at any y), or for a spectrum with waves.directions > 1
+/// the short-crested sea of waves.spreading (hydro/directional_sea.h) with any extra
+/// components. Throws std::invalid_argument on bad wave settings.
+hydro::DirectionalSea Sea3Of(const SceneDef& scene);
 /// Encounter frequency of the scene's wave at the ship's speed and heading (SystemModel's
 /// encounter_frequency_radps), without building the rest of the model.
 double EncounterFrequencyOf(const SceneDef& scene);

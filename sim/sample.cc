@@ -21,8 +21,15 @@ const std::vector<SampleColumn>& SampleColumns() {
       {"target_z_m", &Sample::target_z_m},
       {"weight_command_mps", &Sample::weight_command_mps},
       {"measured_z_m", &Sample::measured_z_m},
+      {"ship_x_m", &Sample::ship_x_m},
+      {"ship_y_m", &Sample::ship_y_m},
+      {"ship_roll_deg", &Sample::ship_roll_deg},
+      {"ship_yaw_deg", &Sample::ship_yaw_deg},
+      {"vehicle_y_m", &Sample::vehicle_y_m},
+      {"vehicle_roll_deg", &Sample::vehicle_roll_deg},
+      {"vehicle_yaw_deg", &Sample::vehicle_yaw_deg},
   };
-  static_assert(sizeof(Sample) == 17 * sizeof(double), "a Sample member without a column");
+  static_assert(sizeof(Sample) == 24 * sizeof(double), "a Sample member without a column");
   return columns;
 }
 

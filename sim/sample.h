@@ -26,6 +26,14 @@ struct Sample {
   double target_z_m = 0.0;          ///< NaN while no target is set
   double weight_command_mps = 0.0;  ///< controller output after the drive's speed limit
   double measured_z_m = 0.0;        ///< the depth the controller reads (sensor.depth)
+  // Three dimensions (0 in the planar model, but ship_x_m).
+  double ship_x_m = 0.0;          ///< ship CG x, earth-fixed
+  double ship_y_m = 0.0;          ///< ship CG y, earth-fixed
+  double ship_roll_deg = 0.0;     ///< positive starboard side down
+  double ship_yaw_deg = 0.0;      ///< positive to port
+  double vehicle_y_m = 0.0;       ///< vehicle O_2 y relative to the towing point
+  double vehicle_roll_deg = 0.0;  ///< positive starboard side down
+  double vehicle_yaw_deg = 0.0;   ///< positive to port
 };
 
 /// A column of timeseries.csv: its name (part of the interface) and the Sample member it holds.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "towsim/engine/adapters.h"
+#include "towsim/hydro/attitude.h"
 #include "towsim/hydro/frames.h"
 
 namespace towsim {
@@ -33,6 +34,39 @@ std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass
   return body;
 }
 
+// A free rigid body (simulation.motion: 6dof) with principal inertia `inertia_B` about its body
+// axes, at `position` with pitch θ (nose up).
+std::unique_ptr<btRigidBody> MakeFreeBody(btCollisionShape* shape, double mass,
+                                          const Eigen::Vector3d& inertia_B,
+                                          const btVector3& position, double pitch_rad) {
+  btRigidBody::btRigidBodyConstructionInfo info(
+      mass, nullptr, shape, btVector3(inertia_B.x(), inertia_B.y(), inertia_B.z()));
+  info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 1, 0), -pitch_rad), position);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setDamping(0, 0);
+  return body;
+}
+
+// The cable's pull on the ship: its world x and y force and its moment about z at the CG.
+Eigen::Vector3d TowPullOn(const btRigidBody& ship, const Eigen::Vector2d& towpoint_B,
+                          const CatenaryCableAction& cable) {
+  const Eigen::Vector3d f = cable.last_solution3d().force_on_top_N;
+  const btVector3 p = BodyPointInTowsim(ship, towpoint_B);
+  const btVector3 g = ship.getCenterOfMassPosition();
+  const Eigen::Vector3d m = Eigen::Vector3d(p.x() - g.x(), p.y() - g.y(), p.z() - g.z()).cross(f);
+  return {f.x(), f.y(), m.z()};
+}
+
+// The ship's hydrodynamic forces at the start (world x, y and the moment about z at its CG):
+// the autopilot's estimate of them starts there.
+Eigen::Vector3d InitialShipDisturbance(const SystemModel& sm, const btRigidBody& ship) {
+  hydro::DirectionalSea::Column column;
+  const hydro::StripForces3 hydro =
+      sm.ship_hull->Forces(ReadRigidState(ship), sm.sea3, 0.0, &column);
+  return {hydro.total.force_W.x(), hydro.total.force_W.y(), hydro.total.moment_W.z()};
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -53,9 +87,11 @@ struct Simulation::Impl {
 
   std::unique_ptr<ClockAction> clock_action;
   std::unique_ptr<GravityAction> ship_gravity, vehicle_gravity, weight_gravity;
-  std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;
-  std::unique_ptr<CatenaryCableAction> cable;  // cable.model: catenary
-  std::unique_ptr<LumpedCableAction> lumped;   // cable.model: lumped
+  std::unique_ptr<HydroBodyAction> ship_hydro, vehicle_hydro;     // planar
+  std::unique_ptr<HydroBodyAction3> ship_hydro3, vehicle_hydro3;  // 6dof
+  std::unique_ptr<TrackAutopilotAction> autopilot;                // 6dof
+  std::unique_ptr<CatenaryCableAction> cable;                     // cable.model: catenary
+  std::unique_ptr<LumpedCableAction> lumped;                      // cable.model: lumped
   // The lumped cable's nodes in x–z (its 3-D nodes' x and z), filled by LumpedCableNodes_W.
   mutable std::vector<Eigen::Vector2d> lumped_nodes_xz;
   std::unique_ptr<WeightDriveAction> drive;
@@ -64,8 +100,8 @@ struct Simulation::Impl {
   ~Impl() {
     for (btActionInterface* a : std::initializer_list<btActionInterface*>{
              clock_action.get(), ship_gravity.get(), vehicle_gravity.get(), weight_gravity.get(),
-             ship_hydro.get(), vehicle_hydro.get(), cable.get(), lumped.get(), drive.get(),
-             &impulses}) {
+             ship_hydro.get(), vehicle_hydro.get(), ship_hydro3.get(), vehicle_hydro3.get(),
+             cable.get(), lumped.get(), autopilot.get(), drive.get(), &impulses}) {
       if (a) world.removeAction(a);
     }
     if (slider) world.removeConstraint(slider.get());
@@ -91,24 +127,40 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   m.world.setGravity(btVector3(0, 0, 0));
   m.world.getSolverInfo().m_numIterations = scene.simulation.solver_iterations;
 
-  // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
-  m.ship = MakePlanarBody(&m.marker, sm.ship_split.bullet_mass_kg,
-                          sm.ship_split.bullet_pitch_inertia_kgm2,
-                          btVector3(0, 0, sm.ship_equilibrium_z_m), 0.0, btVector3(0, 0, 1));
-  m.ship->setLinearVelocity(btVector3(U, 0, 0));
-
-  // Vehicle, at its start behind and below the towing point.
-  m.vehicle = MakePlanarBody(&m.marker, sm.vehicle_split.bullet_mass_kg,
-                             sm.vehicle_split.bullet_pitch_inertia_kgm2,
-                             btVector3(sm.vehicle_start_W.x(), 0, sm.vehicle_start_W.y()),
-                             vd.initial_pitch_rad, btVector3(1, 0, 1));
-  m.vehicle->setLinearVelocity(btVector3(U, 0, 0));
-
-  // Shifting weight on a slider whose axis points aft (its linear position is L).
+  const bool six_dof = scene.simulation.motion == Motion::kSixDof;
+  const btVector3 ship_start(0, 0, sm.ship_equilibrium_z_m);
+  const btVector3 vehicle_start(sm.vehicle_start_W.x(), 0, sm.vehicle_start_W.y());
   const double wr = 0.1;  // radius of gyration of the weight block itself [m]
-  m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
-                            BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B),
-                            vd.initial_pitch_rad, btVector3(1, 0, 1));
+  if (six_dof) {
+    // Free rigid bodies: Bullet's mass and inertia hold the 6-DOF split's implicit added mass.
+    m.ship = MakeFreeBody(&m.marker, sm.ship_split6.bullet_mass_kg, sm.ship_split6.bullet_inertia_B,
+                          ship_start, 0.0);
+    m.vehicle =
+        MakeFreeBody(&m.marker, sm.vehicle_split6.bullet_mass_kg,
+                     sm.vehicle_split6.bullet_inertia_B, vehicle_start, vd.initial_pitch_rad);
+    m.weight = MakeFreeBody(
+        &m.marker, vd.weight.mass_kg, Eigen::Vector3d::Constant(vd.weight.mass_kg * wr * wr),
+        BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B), vd.initial_pitch_rad);
+  } else {
+    // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
+    m.ship = MakePlanarBody(&m.marker, sm.ship_split.bullet_mass_kg,
+                            sm.ship_split.bullet_pitch_inertia_kgm2, ship_start, 0.0,
+                            btVector3(0, 0, 1));
+    // Vehicle, at its start behind and below the towing point.
+    m.vehicle = MakePlanarBody(&m.marker, sm.vehicle_split.bullet_mass_kg,
+                               sm.vehicle_split.bullet_pitch_inertia_kgm2, vehicle_start,
+                               vd.initial_pitch_rad, btVector3(1, 0, 1));
+    // Shifting weight on a slider whose axis points aft (its linear position is L).
+    m.weight = MakePlanarBody(&m.marker, vd.weight.mass_kg, vd.weight.mass_kg * wr * wr,
+                              BodyPointInTowsim(*m.vehicle, sm.weight_neutral_B),
+                              vd.initial_pitch_rad, btVector3(1, 0, 1));
+  }
+  m.ship->setLinearVelocity(btVector3(U, 0, 0));
+  // ship.surge: imposed holds x at the speed U exactly (linear factor 0 along x).
+  if (six_dof && scene.ship.surge == SurgeModel::kImposed) {
+    m.ship->setLinearFactor(btVector3(0, 1, 1));
+  }
+  m.vehicle->setLinearVelocity(btVector3(U, 0, 0));
   m.weight->setLinearVelocity(btVector3(U, 0, 0));
   const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
   const btTransform frame_in_vehicle(
@@ -132,13 +184,26 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
       std::make_unique<GravityAction>(m.vehicle.get(), sm.vehicle_body_mass_kg, g, &m.impulses);
   m.weight_gravity =
       std::make_unique<GravityAction>(m.weight.get(), vd.weight.mass_kg, g, &m.impulses);
-  m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), sm.ship_hull.get(), &sm.sea,
-                                                   &m.clock, sm.ship_split, &m.impulses);
-  if (sm.ship_memory) {
-    m.ship_hydro->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+  btActionInterface* ship_hydro = nullptr;
+  btActionInterface* vehicle_hydro = nullptr;
+  if (six_dof) {
+    m.ship_hydro3 = std::make_unique<HydroBodyAction3>(m.ship.get(), sm.ship_hull.get(), &sm.sea3,
+                                                       &m.clock, sm.ship_split6, &m.impulses);
+    m.vehicle_hydro3 = std::make_unique<HydroBodyAction3>(
+        m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea3, &m.clock, sm.vehicle_split6, &m.impulses);
+    ship_hydro = m.ship_hydro3.get();
+    vehicle_hydro = m.vehicle_hydro3.get();
+  } else {
+    m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), sm.ship_hull.get(), &sm.sea,
+                                                     &m.clock, sm.ship_split, &m.impulses);
+    if (sm.ship_memory) {
+      m.ship_hydro->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+    }
+    m.vehicle_hydro = std::make_unique<HydroBodyAction>(
+        m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea, &m.clock, sm.vehicle_split, &m.impulses);
+    ship_hydro = m.ship_hydro.get();
+    vehicle_hydro = m.vehicle_hydro.get();
   }
-  m.vehicle_hydro = std::make_unique<HydroBodyAction>(
-      m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea, &m.clock, sm.vehicle_split, &m.impulses);
   btActionInterface* cable_action = nullptr;
   if (scene.cable.model == CableModel::kLumped) {
     m.lumped = std::make_unique<LumpedCableAction>(m.ship.get(), scene.ship.towpoint_B,
@@ -151,20 +216,44 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
                                               vd.attach_B, sm.catenary, &m.impulses);
     cable_action = m.cable.get();
   }
+  if (six_dof) {
+    // The mean track: course +x at U from x = 0, held in surge, sway and yaw.
+    const Eigen::Matrix<double, 6, 6>& A = sm.ship_added_mass6.matrix;
+    TrackAutopilotSettings ap;
+    ap.speed_mps = U;
+    ap.time_constant_s = scene.ship.autopilot_time_constant_s;
+    ap.surge_mass_kg = scene.ship.mass_kg + A(0, 0);
+    ap.sway_mass_kg = scene.ship.mass_kg + A(1, 1);
+    ap.yaw_inertia_kgm2 = sm.ship_inertia_B.z() + A(5, 5);
+    ap.initial_disturbance = InitialShipDisturbance(sm, *m.ship);
+    const btRigidBody* ship = m.ship.get();
+    const CatenaryCableAction* cable = m.cable.get();
+    const Eigen::Vector2d towpoint = scene.ship.towpoint_B;
+    m.autopilot = std::make_unique<TrackAutopilotAction>(
+        m.ship.get(), ap, &m.clock, &m.impulses,
+        [ship, cable, towpoint] { return TowPullOn(*ship, towpoint, *cable); });
+  }
   m.drive =
       std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),
                                           sm.weight_neutral_B, sm.drive, &m.clock, dt, &m.impulses);
   for (btActionInterface* a : std::initializer_list<btActionInterface*>{
            m.clock_action.get(), m.ship_gravity.get(), m.vehicle_gravity.get(),
-           m.weight_gravity.get(), m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action,
+           m.weight_gravity.get(), ship_hydro, vehicle_hydro, cable_action, m.autopilot.get(),
            m.drive.get(), &m.impulses}) {
-    m.world.addAction(a);
+    if (a) m.world.addAction(a);
   }
   // Forces at t = 0 act over the first step, as every later step's do over the next.
-  PrimeForces(&m.world,
-              {m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(),
-               m.ship_hydro.get(), m.vehicle_hydro.get(), cable_action},
-              &m.impulses, dt);
+  if (six_dof) {
+    PrimeForces(&m.world,
+                {m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(), ship_hydro,
+                 vehicle_hydro, cable_action, m.autopilot.get()},
+                &m.impulses, dt);
+  } else {
+    PrimeForces(&m.world,
+                {m.ship_gravity.get(), m.vehicle_gravity.get(), m.weight_gravity.get(), ship_hydro,
+                 vehicle_hydro, cable_action},
+                &m.impulses, dt);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -187,8 +276,8 @@ StepStatus Simulation::Step() {
     if (!st.ok()) break;
     const btVector3& p = body->getCenterOfMassPosition();
     const btVector3& v = body->getLinearVelocity();
-    const bool finite = std::isfinite(p.x()) && std::isfinite(p.z()) && std::isfinite(v.x()) &&
-                        std::isfinite(v.z());
+    const bool finite = std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) &&
+                        std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
     // A blow-up: far from the water (10 km) or faster than anything towed moves (100 m/s).
     if (!finite) {
       st.failure = StepFailure::kBodyNonFinite;
@@ -232,23 +321,52 @@ Sample Simulation::CurrentSample() const {
   const SceneDef& scene = m.model->scene;
   Sample s;
   s.t_s = m.clock.t_s;
-  const hydro::PlanarState ship = ReadPlanarState(*m.ship);
-  const hydro::PlanarState veh = ReadPlanarState(*m.vehicle);
-  s.ship_heave_m = ship.position_W.y() - m.model->ship_equilibrium_z_m;
-  s.ship_pitch_deg = ship.pitch_rad * kRadToDeg;
-  s.wave_at_ship_m = m.model->sea.Elevation(ship.position_W.x(), s.t_s);
   const btVector3 p_s = BodyPointInTowsim(*m.ship, scene.ship.towpoint_B);
   s.towpoint_z_m = p_s.z();
-  s.vehicle_x_m = veh.position_W.x() - p_s.x();
-  s.vehicle_z_m = veh.position_W.y();
-  s.vehicle_pitch_deg = veh.pitch_rad * kRadToDeg;
   s.weight_pos_m = m.drive->WeightPosition();
   const btVector3 r = m.weight->getCenterOfMassPosition() - m.vehicle->getCenterOfMassPosition();
-  s.weight_moment_Nm = hydro::NoseUpMoment(
-      {r.x(), r.z()}, {0.0, -scene.vehicle.weight.mass_kg * scene.simulation.gravity_mps2});
-  const Eigen::Vector2d f = m.vehicle_hydro->last_forces().dynamic_force_W;
-  s.vehicle_lift_N = f.y();
-  s.vehicle_drag_N = -f.x();
+  const double weight_N = scene.vehicle.weight.mass_kg * scene.simulation.gravity_mps2;
+  if (m.ship_hydro3) {
+    // Six degrees of freedom: attitudes as Euler angles (hydro/attitude.h), positions in 3-D.
+    const hydro::RigidState ship = ReadRigidState(*m.ship);
+    const hydro::RigidState veh = ReadRigidState(*m.vehicle);
+    const hydro::EulerAngles a_ship = hydro::EulerFromOrientation(ship.orientation);
+    const hydro::EulerAngles a_veh = hydro::EulerFromOrientation(veh.orientation);
+    s.ship_heave_m = ship.position_W.z() - m.model->ship_equilibrium_z_m;
+    s.ship_pitch_deg = a_ship.pitch_rad * kRadToDeg;
+    s.wave_at_ship_m = m.model->sea3.Elevation(ship.position_W.x(), ship.position_W.y(), s.t_s);
+    s.vehicle_x_m = veh.position_W.x() - p_s.x();
+    s.vehicle_z_m = veh.position_W.z();
+    s.vehicle_pitch_deg = a_veh.pitch_rad * kRadToDeg;
+    // The weight's gravity about O_2, nose up: about −y_B.
+    const Eigen::Vector3d m_w =
+        Eigen::Vector3d(r.x(), r.y(), r.z()).cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
+    s.weight_moment_Nm = -m_w.dot(veh.orientation * Eigen::Vector3d::UnitY());
+    const Eigen::Vector3d f = m.vehicle_hydro3->last_forces().dynamic_force_W;
+    s.vehicle_lift_N = f.z();
+    s.vehicle_drag_N = -f.x();
+    s.ship_x_m = ship.position_W.x();
+    s.ship_y_m = ship.position_W.y();
+    s.ship_roll_deg = a_ship.roll_rad * kRadToDeg;
+    s.ship_yaw_deg = a_ship.yaw_rad * kRadToDeg;
+    s.vehicle_y_m = veh.position_W.y() - p_s.y();
+    s.vehicle_roll_deg = a_veh.roll_rad * kRadToDeg;
+    s.vehicle_yaw_deg = a_veh.yaw_rad * kRadToDeg;
+  } else {
+    const hydro::PlanarState ship = ReadPlanarState(*m.ship);
+    const hydro::PlanarState veh = ReadPlanarState(*m.vehicle);
+    s.ship_heave_m = ship.position_W.y() - m.model->ship_equilibrium_z_m;
+    s.ship_pitch_deg = ship.pitch_rad * kRadToDeg;
+    s.wave_at_ship_m = m.model->sea.Elevation(ship.position_W.x(), s.t_s);
+    s.vehicle_x_m = veh.position_W.x() - p_s.x();
+    s.vehicle_z_m = veh.position_W.y();
+    s.vehicle_pitch_deg = veh.pitch_rad * kRadToDeg;
+    s.weight_moment_Nm = hydro::NoseUpMoment({r.x(), r.z()}, {0.0, -weight_N});
+    const Eigen::Vector2d f = m.vehicle_hydro->last_forces().dynamic_force_W;
+    s.vehicle_lift_N = f.y();
+    s.vehicle_drag_N = -f.x();
+    s.ship_x_m = ship.position_W.x();
+  }
   s.tension_towpoint_N =
       m.cable ? m.cable->last_solution().tension_top_N : m.lumped->tension_top_N();
   s.tension_vehicle_N =
@@ -276,11 +394,10 @@ BodyState Simulation::StateOf(Body body) const {
 
 CableEndForces Simulation::CableForces() const {
   const Impl& m = *impl_;
-  const auto xz = [](const Eigen::Vector2d& f) { return Eigen::Vector3d(f.x(), 0.0, f.y()); };
   CableEndForces f;
   if (m.cable) {
-    f.on_ship_N = xz(m.cable->last_solution().force_on_top_N);
-    f.on_vehicle_N = xz(m.cable->last_solution().force_on_bottom_N);
+    f.on_ship_N = m.cable->last_solution3d().force_on_top_N;
+    f.on_vehicle_N = m.cable->last_solution3d().force_on_bottom_N;
   } else {
     f.on_ship_N = m.lumped->state().force_on_top_N;
     f.on_vehicle_N = m.lumped->state().force_on_bottom_N;

@@ -31,6 +31,7 @@ add_executable(towsim_engine_tests
   engine/pid_test.cc
   engine/control_test.cc
   sim/control_sim_test.cc
+  sim/six_dof_sim_test.cc
   engine/bullet_test.cc
   engine/host_frame_test.cc
   engine/game_host_test.cc

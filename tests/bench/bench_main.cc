@@ -360,6 +360,15 @@ void BM_ReferenceScenarioMemoryStepsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceScenarioMemoryStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Six degrees of freedom (docs/six-dof.md): the reference run's 40 000 steps with free bodies,
+// the 3-D kernel and the autopilot; issue 16 asks for 1000x real time (0.4 s).
+void BM_ReferenceScenarioSixDofStepsOnly(benchmark::State& state) {
+  towsim::SceneDef scene = ReferenceScene();
+  scene.simulation.motion = towsim::Motion::kSixDof;
+  RunSteps(state, scene);
+}
+BENCHMARK(BM_ReferenceScenarioSixDofStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();

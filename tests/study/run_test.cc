@@ -57,7 +57,9 @@ TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
   EXPECT_EQ(header,
             "t_s,ship_heave_m,ship_pitch_deg,wave_at_ship_m,towpoint_z_m,vehicle_x_m,vehicle_z_m,"
             "vehicle_pitch_deg,weight_pos_m,weight_moment_Nm,vehicle_lift_N,vehicle_drag_N,"
-            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps,measured_z_m");
+            "tension_towpoint_N,tension_vehicle_N,target_z_m,weight_command_mps,measured_z_m,"
+            "ship_x_m,ship_y_m,ship_roll_deg,ship_yaw_deg,vehicle_y_m,vehicle_roll_deg,"
+            "vehicle_yaw_deg");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
   const std::string summary = Read(dir / "summary.json");
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
@@ -126,12 +128,13 @@ TEST(Run, SameSceneSameBytes) {
   // Pinned hash of the reference short run. It changes whenever the physics or the output
   // format changes on purpose: then update it in the same commit and say why. It is the
   // double-precision build's: single-precision Bullet rounds differently (the runs above must
-  // still agree with each other). Last changed when the column measured_z_m (the depth sensor,
-  // ideal by default) was added: the first 16 columns of the 12 s run are byte for byte those of
-  // the build before it (checked with `cmp` against that build's CLI output), and measured_z_m
-  // equals vehicle_z_m in every row. Before that, when the clock got one writer.
+  // still agree with each other). Last changed when the 3-D columns (ship_x_m … vehicle_yaw_deg,
+  // issue 16) were added: the first 17 columns of the 400 s reference run are byte for byte those
+  // of the build before (checked with `cmp` against that build's CLI output); in the planar
+  // model ship_x_m is U t and the other new columns are 0. Before that, when measured_z_m was
+  // added, and when the clock got one writer.
 #if TOWSIM_BULLET_DOUBLE
-  EXPECT_EQ(Fnv1a(csv), 0xffcd7651f048fa95ull) << std::hex << "hash is 0x" << Fnv1a(csv);
+  EXPECT_EQ(Fnv1a(csv), 0x47ffeb73bdfc10a2ull) << std::hex << "hash is 0x" << Fnv1a(csv);
 #endif
 }
 

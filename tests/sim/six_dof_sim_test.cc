@@ -1,0 +1,154 @@
+// The whole towed system in six degrees of freedom (simulation.motion: 6dof) against the planar
+// model on the reference scene in head seas, where the two must agree, and the scene rules of
+// what only the 6-DOF model has.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "towsim/scene/scene_io.h"
+#include "towsim/sim/simulation.h"
+#include "towsim/study/stats.h"
+
+namespace towsim {
+namespace {
+
+// Sway, roll and yaw that stay zero by symmetry stay at round-off: below 1e-12 with
+// double-precision Bullet; single precision rounds states to ε = 1.2e-7 of their size.
+constexpr double kZeroBySymmetry = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-4;
+
+SceneDef Reference() {
+  return LoadSceneFile(std::string(TOWSIM_SOURCE_DIR) + "/scenes/paper_head_waves.yaml");
+}
+
+// The reference run's samples every 0.1 s (its output interval).
+struct History {
+  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral;
+};
+History RunOf(const SceneDef& scene) {
+  Simulation sim(scene);
+  History h;
+  const int per_row =
+      static_cast<int>(std::lround(scene.simulation.output_interval_s / scene.simulation.dt_s));
+  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  for (long i = 0; i <= steps; ++i) {
+    if (i % per_row == 0) {
+      const Sample s = sim.CurrentSample();
+      h.t.push_back(s.t_s);
+      h.vehicle_z.push_back(s.vehicle_z_m);
+      h.vehicle_pitch.push_back(s.vehicle_pitch_deg);
+      h.weight.push_back(s.weight_pos_m);
+      h.tension.push_back(s.tension_towpoint_N);
+      double lateral = 0.0;
+      for (double v : {s.ship_y_m, s.ship_roll_deg, s.ship_yaw_deg, s.vehicle_y_m,
+                       s.vehicle_roll_deg, s.vehicle_yaw_deg}) {
+        lateral = std::max(lateral, std::abs(v));
+      }
+      h.lateral.push_back(lateral);
+    }
+    if (i < steps) {
+      EXPECT_TRUE(sim.Step().ok());
+    }
+  }
+  return h;
+}
+
+double MeanOver(const History& h, const std::vector<double>& x, double t0, double t1) {
+  return study::ComputeWindowStats(h.t, x, t0, t1).mean;
+}
+
+// The summary windows of the reference schedule: the last 50 s of each 100 s stage.
+constexpr double kWindows[][2] = {{50, 100}, {150, 200}, {250, 300}, {350, 400}};
+
+TEST(SixDofWorld, HeadSeaReferenceRunHasThePlanarStageMeans) {
+  // The reference scene in head seas, the ship's speed imposed (ship.surge: imposed): the 6-DOF
+  // world must give the planar model's stage means. What differs is the 3-D kernel's sections
+  // normal to x_B (the planar kernel's are vertical, 1e-3 of a section's immersion at the ship's
+  // 2.5° of pitch) and the explicit added-mass remainder (the 6-DOF split predicts this step's
+  // acceleration, the planar split lags it by a step); measured: depth 0.03 %, pitch 0.41 %,
+  // tension 0.03 %, weight 9.6e-4 m; 0.5 % is the bound. The weight's position is
+  // compared on the travel (0.4 m), as its free-stage mean is 1e-11 m. Sway, roll and yaw of both
+  // bodies stay at round-off: the sea and the bodies are symmetric about y = 0 (kZeroBySymmetry;
+  // measured 1.2e-13).
+  const SceneDef planar = Reference();
+  SceneDef six = planar;
+  six.simulation.motion = Motion::kSixDof;
+  six.ship.surge = SurgeModel::kImposed;
+  const History a = RunOf(planar), b = RunOf(six);
+  for (const auto& w : kWindows) {
+    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
+                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
+    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
+    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
+    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
+    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
+    std::printf(
+        "[measured] %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
+        "weight %+.2e m\n",
+        w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
+    EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0));
+    EXPECT_NEAR(p1, p0, 0.005 * std::abs(p0));
+    EXPECT_NEAR(T1, T0, 0.005 * T0);
+    EXPECT_NEAR(L1, L0, 0.005 * 0.4);
+  }
+  double lateral = 0.0;
+  for (double v : b.lateral) lateral = std::max(lateral, v);
+  EXPECT_LT(lateral, kZeroBySymmetry);
+}
+
+TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
+  // The same with the ship's surge free under the mean-track autopilot (the default): the ship
+  // now surges at the wave frequency and its mean speed is held only over the autopilot's 60 s
+  // (engine/track_autopilot_action.h: 9 m behind at most, the speed within 1.1 % in the
+  // windows), so the vehicle's trim and the tension move by up to 5 % and 9 % (the free stage),
+  // but the depth it is controlled to keeps its stage means: within 0.5 % (measured: 0.22 % in
+  // the free stage, 0.08 % or better after). Lateral motion stays at round-off.
+  const SceneDef planar = Reference();
+  SceneDef six = planar;
+  six.simulation.motion = Motion::kSixDof;
+  const History a = RunOf(planar), b = RunOf(six);
+  for (const auto& w : kWindows) {
+    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
+                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
+    std::printf("[measured] %3.0f-%3.0f s: depth %+.4f %%\n", w[0], w[1], 100 * (z1 / z0 - 1));
+    EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0));
+  }
+  double lateral = 0.0;
+  for (double v : b.lateral) lateral = std::max(lateral, v);
+  EXPECT_LT(lateral, kZeroBySymmetry);
+}
+
+TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
+  // A short-crested sea, a current and a vertical fin have no meaning in the x-z plane: the
+  // scene reader names the key and what to set.
+  const auto message_of = [](const std::string& yaml) {
+    try {
+      LoadSceneFromString(yaml, "test.yaml");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message_of("waves: {type: jonswap, directions: 8}\n").find("waves.directions"),
+            std::string::npos);
+  EXPECT_NE(message_of("current: {velocity: [0, 0.3, 0]}\n").find("current.velocity"),
+            std::string::npos);
+  EXPECT_NE(message_of("current: {velocity: [0, 0.3]}\n").find("[x, y, z]"), std::string::npos);
+  EXPECT_NE(message_of("ship: {autopilot_time_constant: 20}\n").find(">= 60"), std::string::npos);
+  EXPECT_NE(message_of("simulation: {motion: 6dof}\ncable: {model: lumped}\n").find("cable.model"),
+            std::string::npos);
+  // Accepted with the 6-DOF model, and built.
+  const std::string accepted =
+      "simulation: {motion: 6dof}\nwaves: {type: jonswap, directions: 8}\n"
+      "current: {velocity: [0, 0.3, 0]}\n";
+  EXPECT_EQ(message_of(accepted), "no error");
+  const SceneDef scene = LoadSceneFromString(accepted, "test.yaml");
+  const auto model = BuildSystemModel(scene);
+  EXPECT_EQ(model->sea3.size(), 512);  // 64 frequency bins × 8 directions
+  EXPECT_EQ(model->sea3.current_mps(), Eigen::Vector3d(0.0, 0.3, 0.0));
+}
+
+}  // namespace
+}  // namespace towsim
