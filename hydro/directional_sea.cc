@@ -243,9 +243,10 @@ void DirectionalSea::ColumnAt(double x, double y, double t, Column* column) cons
     slope_x -= a_sin * kx_[i];
     slope_y -= a_sin * ky_[i];
   }
-  column->eta_m = eta;
-  column->slope_x = slope_x;
-  column->slope_y = slope_y;
+  RampAt(t, &column->ramp, &column->ramp_rate);
+  column->eta_m = column->ramp * eta;
+  column->slope_x = column->ramp * slope_x;
+  column->slope_y = column->ramp * slope_y;
 }
 
 template <class CosSin>
@@ -301,25 +302,62 @@ DirectionalSea::Point DirectionalSea::Sum(double z, double eta, const CosSin& co
   return p;
 }
 
+DirectionalSea DirectionalSea::WithRamp(double ramp_s) const {
+  Require(std::isfinite(ramp_s) && ramp_s >= 0.0, "waves.ramp_time must be >= 0");
+  DirectionalSea sea = *this;
+  sea.ramp_s_ = ramp_s;
+  return sea;
+}
+
+void DirectionalSea::RampAt(double t, double* r, double* r_dot) const {
+  if (!(ramp_s_ > 0.0) || t >= ramp_s_) {
+    *r = 1.0;
+    *r_dot = 0.0;
+    return;
+  }
+  const double u = kPi * std::max(t, 0.0) / ramp_s_;
+  *r = 0.5 * (1.0 - std::cos(u));
+  *r_dot = 0.5 * kPi / ramp_s_ * std::sin(u);
+}
+
+DirectionalSea::Point DirectionalSea::Ramped(Point p, double r, double r_dot) const {
+  if (r == 1.0 && r_dot == 0.0) return p;
+  // The elevation is already ramped (Sum's wetness and stretching used it).
+  p.acceleration = r * p.acceleration + r_dot * p.velocity;
+  p.velocity *= r;
+  p.velocity_gradient *= r;
+  p.dynamic_pressure_Pa *= r;
+  p.dynamic_gradient *= r;
+  return p;
+}
+
 DirectionalSea::Point DirectionalSea::PointAt(const Column& column, double z) const {
-  return Sum(z, column.eta_m, [&column](int i, double* c, double* s) {
-    *c = column.cos_theta[i];
-    *s = column.sin_theta[i];
-  });
+  return Ramped(Sum(z, column.eta_m,
+                    [&column](int i, double* c, double* s) {
+                      *c = column.cos_theta[i];
+                      *s = column.sin_theta[i];
+                    }),
+                column.ramp, column.ramp_rate);
 }
 
 DirectionalSea::Point DirectionalSea::PointAt(double x, double y, double z, double t) const {
-  return Sum(z, Elevation(x, y, t), [&](int i, double* c, double* s) {
-    const double th = Phase(i, x, y, t);
-    *c = std::cos(th);
-    *s = std::sin(th);
-  });
+  double r = 1.0, r_dot = 0.0;
+  RampAt(t, &r, &r_dot);
+  return Ramped(Sum(z, Elevation(x, y, t),
+                    [&](int i, double* c, double* s) {
+                      const double th = Phase(i, x, y, t);
+                      *c = std::cos(th);
+                      *s = std::sin(th);
+                    }),
+                r, r_dot);
 }
 
 double DirectionalSea::Elevation(double x, double y, double t) const {
   double eta = 0.0;
   for (int i = 0; i < size(); ++i) eta += a_[i] * std::cos(Phase(i, x, y, t));
-  return eta;
+  double r = 1.0, r_dot = 0.0;
+  RampAt(t, &r, &r_dot);
+  return r * eta;
 }
 
 Vec3 DirectionalSea::Velocity(double x, double y, double z, double t) const {

@@ -141,6 +141,13 @@ class DirectionalSea {
   double gravity_mps2() const { return g_; }
   double depth_m() const { return depth_; }
   const Vec3& current_mps() const { return current_; }
+  /// This sea with its waves ramped in over the first `ramp_s` seconds: every wave quantity
+  /// times r(t) = ½ (1 − cos(π t / T)) for t < T, 1 after (the acceleration gains ṙ times the
+  /// velocity, so it stays the velocity's rate). A body started at rest in waves then meets
+  /// them gradually: the modes without restoring (surge, sway, yaw) do not inherit a drift
+  /// from the start. 0: no ramp (the default). The current is not ramped.
+  DirectionalSea WithRamp(double ramp_s) const;
+  double ramp_s() const { return ramp_s_; }
   /// 4 √(Σ ζ_i²/2): the significant height of the discretised sea.
   double significant_height_m() const;
 
@@ -150,6 +157,7 @@ class DirectionalSea {
     double eta_m = 0.0;
     /// The surface's slope on the line, ∂η/∂x and ∂η/∂y (from the same phases) [-].
     double slope_x = 0.0, slope_y = 0.0;
+    double ramp = 1.0, ramp_rate = 0.0;  ///< r(t) and ṙ(t) of WithRamp
     std::vector<double> cos_theta;
     std::vector<double> sin_theta;
   };
@@ -219,6 +227,11 @@ class DirectionalSea {
   double rho_ = 1025.0;
   double g_ = 9.80665;
   Vec3 current_ = Vec3::Zero();
+  double ramp_s_ = 0.0;
+  // r(t) and ṙ(t) of the ramp.
+  void RampAt(double t, double* r, double* r_dot) const;
+  // A point's wave quantities times the ramp.
+  Point Ramped(Point p, double r, double r_dot) const;
 };
 
 }  // namespace towsim::hydro

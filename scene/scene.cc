@@ -45,7 +45,7 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
     out.emplace_back(
         "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180): "
         "the autopilot does not yet hold the ship's heading there (docs/six-dof.md); its yaw "
-        "and sway are not to be trusted");
+        "and sway are not to be trusted, and without waves.ramp_time the start adds a drift");
   }
   if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
     out.emplace_back(
@@ -95,6 +95,9 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
   const std::string needs = " needs simulation.motion: 6dof (the planar model has no y)";
   if (scene.waves.directions > 1) {
     out.push_back({"waves.directions", "a short-crested sea (directions > 1)" + needs});
+  }
+  if (scene.waves.ramp_time_s > 0.0) {
+    out.push_back({"waves.ramp_time", "a ramp-in of the waves" + needs});
   }
   if (scene.current.velocity_mps != Eigen::Vector3d::Zero()) {
     out.push_back({"current.velocity", "a current" + needs});

@@ -61,8 +61,9 @@ struct WavesDef {
   int seed = 1;                              ///< spectra: seed of the random frequencies and phases
   int spectrum_components = 64;              ///< spectra: number of components
   std::vector<WaveComponentDef> components;  ///< extra regular components (any type)
-  int directions = 1;      ///< spectra: directions per frequency bin (1: long-crested)
-  double spreading = 1.0;  ///< spectra: s of the spreading D(θ) ∝ cos^(2s)(θ − θ_mean)
+  int directions = 1;        ///< spectra: directions per frequency bin (1: long-crested)
+  double ramp_time_s = 0.0;  ///< 6-DOF: the waves ramp in over this long (0: none)
+  double spreading = 1.0;    ///< spectra: s of the spreading D(θ) ∝ cos^(2s)(θ − θ_mean)
 };
 
 /// A uniform, steady current (hydro/directional_sea.h): seen by drag on the hulls, surfaces and

@@ -134,6 +134,10 @@ void Describe(V& v, WavesDef& d) {
             "jonswap/pm: directions per frequency bin (1: long-crested; > 1: short-crested, 6dof "
             "only; at most 512 components in all)",
             1, 512);
+  v.Number("ramp_time", d.ramp_time_s, "s",
+           "6dof: the waves ramp in over this long from t = 0 (a body started at rest then takes "
+           "no drift from the start); 0: none",
+           Check::kNonNegative);
   v.Number("spreading", d.spreading, "-",
            "jonswap/pm: s of the spreading D(theta) ~ cos^(2s)(theta - heading), |theta - "
            "heading| <= 90 deg",

@@ -264,7 +264,7 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
 
   // Sea.
   m->sea = SeaOf(scene);
-  m->sea3 = Sea3Of(scene);
+  m->sea3 = Sea3Of(scene).WithRamp(scene.waves.ramp_time_s);
   m->encounter_frequency_radps = EncounterFrequencyOf(scene);
   const bool six_dof = scene.simulation.motion == Motion::kSixDof;
 

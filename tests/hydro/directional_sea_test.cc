@@ -635,6 +635,36 @@ TEST(DirectionalSea, ColumnSlopeIsTheElevationsGradient) {
   }
 }
 
+TEST(DirectionalSea, RampScalesTheWavesAndKeepsTheAccelerationTheVelocitysRate) {
+  // WithRamp(T): every wave quantity times r(t) = (1 − cos(π t/T))/2 before T, unchanged after;
+  // the acceleration is the time derivative of the ramped velocity (central differences, step
+  // 1e-4 s: truncation (ω h)²/6 ≈ 1e-9 of it, round-off 1e-12); the current is not ramped.
+  const RegularWave planar = RegularWave::Create({});
+  const DirectionalSea sea = DirectionalSea::FromRegular(planar, Vec3(0.2, 0.0, 0.0));
+  const DirectionalSea ramped = sea.WithRamp(20.0);
+  for (double t : {0.0, 5.0, 12.3, 19.99, 20.0, 31.0}) {
+    const double r = t < 20.0 ? 0.5 * (1.0 - std::cos(kPi * t / 20.0)) : 1.0;
+    const DirectionalSea::Point a = sea.PointAt(3.0, 1.0, -2.0, t);
+    const DirectionalSea::Point b = ramped.PointAt(3.0, 1.0, -2.0, t);
+    EXPECT_NEAR(ramped.Elevation(3.0, 1.0, t), r * sea.Elevation(3.0, 1.0, t), 1e-15);
+    EXPECT_LT((b.velocity - r * a.velocity).norm(), 1e-15);
+    EXPECT_NEAR(b.dynamic_pressure_Pa, r * a.dynamic_pressure_Pa, 1e-9);
+    EXPECT_EQ(ramped.FlowVelocity(b) - b.velocity, Vec3(0.2, 0.0, 0.0));
+    const double h = 1e-4;
+    const Vec3 dv = (ramped.PointAt(3.0, 1.0, -2.0, t + h).velocity -
+                     ramped.PointAt(3.0, 1.0, -2.0, t - h).velocity) /
+                    (2 * h);
+    if (std::abs(t - 20.0) > h) {
+      EXPECT_LT((b.acceleration - dv).norm(), 1e-7);
+    }
+    DirectionalSea::Column col;
+    ramped.ColumnAt(3.0, 1.0, t, &col);
+    EXPECT_EQ(col.eta_m, ramped.Elevation(3.0, 1.0, t));
+    EXPECT_LT((ramped.PointAt(col, -2.0).acceleration - b.acceleration).norm(), 1e-12);
+  }
+  EXPECT_THROW(sea.WithRamp(-1.0), std::invalid_argument);
+}
+
 TEST(DirectionalSea, ColumnAndDirectQueriesAgreeAndDryPointsAreDry) {
   DirectionalSpectrumSettings ds;
   ds.spectrum = Jonswap(3.0, 10.0, 20, 1.0);
