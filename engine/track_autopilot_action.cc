@@ -1,11 +1,22 @@
 #include "towsim/engine/track_autopilot_action.h"
 
+#include <cmath>
 #include <utility>
 
 #include "towsim/engine/host_frame.h"
 #include "towsim/hydro/attitude.h"
+#include "towsim/hydro/directional_sea.h"
 
 namespace towsim {
+namespace {
+
+// L(t) = L_calm + r(t)² (L_waves − L_calm).
+Eigen::Vector3d LoadAt(const TrackAutopilotSettings& s, double t_s) {
+  const double r = hydro::DirectionalSea::RampFactor(t_s, s.wave_ramp_s);
+  return s.calm_load + (r * r) * (s.wave_mean_load - s.calm_load);
+}
+
+}  // namespace
 
 TrackAutopilotAction::TrackAutopilotAction(btRigidBody* ship,
                                            const TrackAutopilotSettings& settings,
@@ -16,7 +27,7 @@ TrackAutopilotAction::TrackAutopilotAction(btRigidBody* ship,
       clock_(clock),
       buffer_(buffer),
       tow_(std::move(tow)),
-      disturbance_(settings.initial_disturbance) {}
+      disturbance_(settings.initial_disturbance - LoadAt(settings, 0.0)) {}
 
 void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState st = ReadRigidState(*ship_, buffer_->frame());
@@ -26,16 +37,33 @@ void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
   if (has_prev_ && dt > 0) {
     // What else pushed over the last step: M ë − F_previous − T_previous.
     const Eigen::Vector3d pushed =
-        inertia.cwiseProduct((rate - prev_rate_) / dt) - command_ - tow_pull_;
+        inertia.cwiseProduct((rate - prev_rate_) / dt) - command_ - tow_pull_ - load_;
     disturbance_ += (dt / s_.time_constant_s) * (pushed - disturbance_);
   }
   const double tau = s_.time_constant_s;
+  // The track loops' errors (their z, the heading's, is replaced below).
   const Eigen::Vector3d error(st.position_W.x() - (s_.start_x_m + s_.speed_mps * clock_->t_s),
-                              st.position_W.y(), yaw);
-  const Eigen::Vector3d error_rate(rate.x() - s_.speed_mps, rate.y(), rate.z());
+                              st.position_W.y(), 0.0);
+  const Eigen::Vector3d error_rate(rate.x() - s_.speed_mps, rate.y(), 0.0);
+  // The wave filter, by semi-implicit Euler (ω_f dt = 0.006 at the reference's dt and τ_ψ), on
+  // the heading unwrapped about the filtered one.
+  const double tau_psi = s_.heading_time_constant_s;
+  const double wf = kHeadingFilterRatio / tau_psi;
+  if (dt > 0) {
+    const double psi = heading_f_ + std::remainder(yaw - heading_f_, 2.0 * hydro::kPi);
+    heading_rate_f_ += dt * (wf * wf * (psi - heading_f_) - 2.0 * wf * heading_rate_f_);
+    heading_f_ += dt * heading_rate_f_;
+  }
   tow_pull_ = tow_();
-  command_ = -tow_pull_ - disturbance_ -
+  load_ = LoadAt(s_, clock_->t_s);
+  command_ = -tow_pull_ - load_ - disturbance_ -
              inertia.cwiseProduct(2.0 * error_rate / tau + error / (tau * tau));
+  const double heading_error = std::remainder(heading_f_, 2.0 * hydro::kPi);  // ψ_ref = 0
+  if (dt > 0) heading_integral_ += dt * heading_error;
+  command_.z() = -tow_pull_.z() - load_.z() - disturbance_.z() -
+                 inertia.z() / (tau_psi * tau_psi) *
+                     (2.0 * tau_psi * heading_rate_f_ + heading_error +
+                      heading_integral_ / (kHeadingIntegralRatio * tau_psi));
   prev_rate_ = rate;
   has_prev_ = true;
   hydro::Wrench w;

@@ -18,7 +18,9 @@ namespace towsim {
 /// heading ψ_ref = 0.
 struct TrackAutopilotSettings {
   double speed_mps = 0.0;         ///< U along +x
-  double time_constant_s = 60.0;  ///< τ: the loops' closed-loop time constant
+  double time_constant_s = 60.0;  ///< τ: the track loops' time constant and the estimate's
+  /// τ_ψ: the heading loop's time constant, on the wave-filtered heading (kHeadingFilterRatio).
+  double heading_time_constant_s = 6.0;
   double surge_mass_kg = 0.0;     ///< m + A11, the inertia the surge loop drives
   double sway_mass_kg = 0.0;      ///< m + A22
   double yaw_inertia_kgm2 = 0.0;  ///< I66 + A66
@@ -26,17 +28,29 @@ struct TrackAutopilotSettings {
   /// The ship's hydrodynamic forces at t = 0 (world x, y and the moment about z): D̂ starts
   /// there, so the run does not start with a transient.
   Eigen::Vector3d initial_disturbance = Eigen::Vector3d::Zero();
+  /// The ship's load on its nominal track in calm water and its mean in the waves (world x, y
+  /// and the moment about z; sim's SystemModel::ship_calm_load, ship_wave_mean_load), fed
+  /// forward as L_calm + r(t)² (L_waves − L_calm), r the sea's ramp of `wave_ramp_s` seconds
+  /// (a mean drift goes with the square of the wave amplitude). D̂ then learns only the rest.
+  Eigen::Vector3d calm_load = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wave_mean_load = Eigen::Vector3d::Zero();
+  double wave_ramp_s = 0.0;
 };
 
 /// A weak autopilot on surge, sway and yaw, acting at the ship's CG in world axes. Each loop
 /// (coordinate e: x − x_ref, y, ψ; inertia M) applies
-///   F = −T − D̂ − M (2 ė/τ + e/τ²):
+///   F = −T − L − D̂ − M (2 ė/τ + e/τ²)
+/// (the heading loop with τ_ψ, on the filtered heading; below):
 /// - −T: the towing cable's pull (its x and y force and its moment about z at the CG, from
 ///   `tow`), balanced at once, as a towing ship's propulsion and rudder balance their tow: the
 ///   ship is not dragged about by what it tows (its heave, roll and pitch still feel the cable);
-/// - −D̂: the rest of the ship's forces (hydrodynamics: wave drift, a current's drag) low-passed
-///   with τ: D̂ follows D = M ë − F_previous − T_previous (the acceleration over the last step
-///   says what else pushed), D̂ ← D̂ + (dt/τ)(D − D̂), starting from the forces at t = 0;
+/// - −L: the ship's load on its nominal track, worked out before the run (the calm water's,
+///   a current's drag, and the waves' mean on the hull held on the track), as a dynamic
+///   positioning system feeds forward the mean wave drift;
+/// - −D̂: the rest of the ship's forces (the drift that its motions add, what the track's load
+///   misses) low-passed with τ: D̂ follows D = M ë − F_previous − T_previous − L_previous,
+///   F the command (the acceleration over the last step says what else pushed),
+///   D̂ ← D̂ + (dt/τ)(D − D̂), starting from the forces at t = 0 less L(0);
 /// - a critically damped PD of time constant τ on the track error.
 /// So a wave force at ω ≫ 1/τ moves the ship as if it were free, the loops' reaction staying
 /// below 2/(ω τ) of its inertia force (1.9 % at the reference encounter frequency, τ = 60 s),
@@ -49,11 +63,30 @@ struct TrackAutopilotSettings {
 /// depth; balanced only through a 60 s loop, each would slow it by ΔT τ/M ≈ 1.5 m/s per
 /// 100 N and leave it 100 m behind (measured before this feed-forward). Heave, roll and pitch
 /// are not touched.
+///
+/// The heading loop is faster, τ_ψ (6 s by default), and has an integral, because a 60 s loop
+/// cannot hold a hull without directional stability: the waves' mean yaw moment on the
+/// reference box grows with the heading by 66 N m/rad in beam seas (destabilising; the 3-D
+/// kernel averaged over 300 s on the fixed track), against I/τ² = 5.4 N m/rad at τ = 60 s, so
+/// the ship turned until the mean moment changed sign, 38° off with the waves at 135°. It is
+/// a PID, as a ship's autopilot is, on the heading seen through a wave filter:
+///   N = −(I/τ_ψ²) (2 τ_ψ ψ̇_f + ψ_f + ∫ψ_f dt / T_i),  T_i = 4 τ_ψ,
+/// ψ_f the heading through a critically damped second-order low-pass of ω_f = 6/τ_ψ, so that
+/// the rudder does not chase the wave-frequency yaw. Its stiffness I/τ_ψ² (544 N m/rad for the
+/// reference ship) is eight times that wave yaw stiffness; the phase margin is 40°. What it
+/// costs: at wave frequencies the loop, past its crossover, adds to the yaw amplitude
+/// |1/(1 + C F/(I s²))| − 1: 5.0 % at the reference's encounter frequency with the waves at
+/// 135° (1.63 rad/s), 9.7 % abeam (1.31 rad/s), less in shorter waves (tests/engine/
+/// track_autopilot_test.cc measures both).
 class TrackAutopilotAction : public btActionInterface {
  public:
   /// The towing cable's pull on the ship now: its world x and y force [N] and its moment about
   /// the world z axis through the CG [N m] (called once per update, after the cable's).
   using TowPull = std::function<Eigen::Vector3d()>;
+  /// ω_f τ_ψ of the heading's wave filter.
+  static constexpr double kHeadingFilterRatio = 6.0;
+  /// T_i / τ_ψ of the heading loop's integral.
+  static constexpr double kHeadingIntegralRatio = 4.0;
   TrackAutopilotAction(btRigidBody* ship, const TrackAutopilotSettings& settings,
                        const SimClock* clock, ImpulseBuffer* buffer, TowPull tow);
   void updateAction(btCollisionWorld*, btScalar dt) override;
@@ -71,7 +104,10 @@ class TrackAutopilotAction : public btActionInterface {
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tow_pull_ = Eigen::Vector3d::Zero();   // T at the last update
   Eigen::Vector3d prev_rate_ = Eigen::Vector3d::Zero();  // (v_x, v_y, r) at the last update
+  Eigen::Vector3d load_ = Eigen::Vector3d::Zero();       // L at the last update
   bool has_prev_ = false;
+  double heading_f_ = 0.0, heading_rate_f_ = 0.0;  // the wave-filtered ψ and its rate
+  double heading_integral_ = 0.0;                  // ∫ ψ_f dt
 };
 
 }  // namespace towsim

@@ -309,15 +309,16 @@ DirectionalSea DirectionalSea::WithRamp(double ramp_s) const {
   return sea;
 }
 
+double DirectionalSea::RampFactor(double t_s, double ramp_s) {
+  if (!(ramp_s > 0.0) || t_s >= ramp_s) return 1.0;
+  return 0.5 * (1.0 - std::cos(kPi * std::max(t_s, 0.0) / ramp_s));
+}
+
 void DirectionalSea::RampAt(double t, double* r, double* r_dot) const {
-  if (!(ramp_s_ > 0.0) || t >= ramp_s_) {
-    *r = 1.0;
-    *r_dot = 0.0;
-    return;
-  }
-  const double u = kPi * std::max(t, 0.0) / ramp_s_;
-  *r = 0.5 * (1.0 - std::cos(u));
-  *r_dot = 0.5 * kPi / ramp_s_ * std::sin(u);
+  *r = RampFactor(t, ramp_s_);
+  *r_dot = (ramp_s_ > 0.0 && t < ramp_s_)
+               ? 0.5 * kPi / ramp_s_ * std::sin(kPi * std::max(t, 0.0) / ramp_s_)
+               : 0.0;
 }
 
 DirectionalSea::Point DirectionalSea::Ramped(Point p, double r, double r_dot) const {

@@ -148,6 +148,8 @@ class DirectionalSea {
   /// from the start. 0: no ramp (the default). The current is not ramped.
   DirectionalSea WithRamp(double ramp_s) const;
   double ramp_s() const { return ramp_s_; }
+  /// r(t) of a ramp of `ramp_s` seconds (WithRamp): 1 without one (0) and after it.
+  static double RampFactor(double t_s, double ramp_s);
   /// 4 √(Σ ζ_i²/2): the significant height of the discretised sea.
   double significant_height_m() const;
 

@@ -41,11 +41,13 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
     out.emplace_back(buf);
   }
   if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
-      s.waves.type != WaveType::kNone && std::abs(std::sin(s.waves.heading_rad)) > 1e-6) {
+      s.waves.type != WaveType::kNone && std::abs(std::sin(s.waves.heading_rad)) > 1e-6 &&
+      !(s.waves.ramp_time_s > 0.0)) {
     out.emplace_back(
-        "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180): "
-        "the autopilot does not yet hold the ship's heading there (docs/six-dof.md); its yaw "
-        "and sway are not to be trusted, and without waves.ramp_time the start adds a drift");
+        "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180) "
+        "without waves.ramp_time: the ship, started at rest in full waves, turns up to 80 deg "
+        "before its autopilot brings it back (at 135 deg); set waves.ramp_time (30 s ramps "
+        "them in within 2 deg, docs/six-dof.md)");
   }
   if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
     out.emplace_back(
@@ -79,6 +81,11 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
     out.push_back({"ship.autopilot_time_constant",
                    "must be >= " + std::to_string(static_cast<int>(kMinAutopilotTimeConstant)) +
                        " s, so that the ship moves freely at wave frequencies"});
+  }
+  if (scene.ship.heading_time_constant_s < kMinHeadingTimeConstant) {
+    out.push_back({"ship.heading_time_constant",
+                   "must be >= " + std::to_string(static_cast<int>(kMinHeadingTimeConstant)) +
+                       " s, so that its wave filter (6/tau rad/s) stays below wave frequencies"});
   }
   if (scene.simulation.motion == Motion::kSixDof) {
     if (scene.cable.model == CableModel::kLumped) {

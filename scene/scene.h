@@ -88,6 +88,8 @@ struct ShipDef {
   double yaw_gyradius_m = 2.25;    ///< about z through the CG (6-DOF)
   /// 6-DOF: time constant of the autopilot that holds the mean track (surge, sway, yaw).
   double autopilot_time_constant_s = 60.0;
+  /// 6-DOF: time constant of the autopilot's heading loop, on the wave-filtered heading.
+  double heading_time_constant_s = 6.0;
   SurgeModel surge = SurgeModel::kAutopilot;  ///< 6-DOF: free surge or the speed imposed
   hydro::StripBodyDef hull;                   ///< body frame origin = CG
   RadiationFrequency radiation_frequency = RadiationFrequency::kEncounter;
@@ -208,11 +210,15 @@ struct SceneProblem {
 std::vector<SceneProblem> MeshHullProblems(const SceneDef& scene);
 /// The motion rules, written once (reader and model builder): what only the six-degree-of-
 /// freedom model has (short-crested seas, a current, vertical fins) needs simulation.motion:
-/// 6dof; the autopilot's time constant is at least kMinAutopilotTimeConstant.
+/// 6dof; the autopilot's time constants are at least kMinAutopilotTimeConstant (track) and
+/// kMinHeadingTimeConstant (heading).
 std::vector<SceneProblem> MotionProblems(const SceneDef& scene);
 /// The shortest autopilot time constant accepted: slow enough that the ship moves freely at
 /// wave frequencies (issue 16 asks for at least 60 s).
 inline constexpr double kMinAutopilotTimeConstant = 60.0;
+/// The shortest heading time constant accepted: its wave filter, 6/τ_ψ, is then at most
+/// 1.2 rad/s, below the encounter frequencies of the seas a towing ship meets ahead or abeam.
+inline constexpr double kMinHeadingTimeConstant = 5.0;
 
 /// Default scene: the paper's Section-5 setup with towsim's default geometry choices.
 SceneDef DefaultScene();

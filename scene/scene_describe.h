@@ -164,6 +164,10 @@ void Describe(V& v, ShipDef& d) {
            "6dof: time constant of the autopilot holding the mean track in surge, sway and yaw "
            "(>= 60)",
            Check::kPositive);
+  v.Number("heading_time_constant", d.heading_time_constant_s, "s",
+           "6dof: time constant of the autopilot's heading loop, which acts on the heading "
+           "through a wave filter of 6/tau rad/s (>= 5)",
+           Check::kPositive);
   v.Choice(
       "surge", d.surge,
       "6dof: autopilot (surge free, the mean speed held by the autopilot) or imposed (x "

@@ -119,6 +119,51 @@ WeightDriveSettings DriveSettingsOf(const ControllerDef& c, const WeightDef& w,
   return d;
 }
 
+// The ship's load on its nominal track at t (world x, y force and the moment about z at the CG):
+// the kernel's forces on the ship held upright at its calm draft, at (U t, 0), moving at U.
+Eigen::Vector3d TrackLoad(const hydro::StripBody& hull, const hydro::DirectionalSea& sea,
+                          double speed_mps, double z_m, double t_s,
+                          hydro::DirectionalSea::Column* column) {
+  hydro::RigidState st;
+  st.position_W = {speed_mps * t_s, 0.0, z_m};
+  st.velocity_W = {speed_mps, 0.0, 0.0};
+  const hydro::StripForces3 f = hull.Forces(st, sea, t_s, column);
+  return {f.total.force_W.x(), f.total.force_W.y(), f.total.moment_W.z()};
+}
+
+// The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
+// ship_wave_mean_load): the waves' mean is the average over eight encounter periods of a
+// regular long-crested wave sampled 64 times a period (exact for the harmonics below the 32nd),
+// or over the run's duration every 0.25 s in a spectrum or a short-crested sea (its mean drift
+// then varies slowly around that, which the autopilot's estimate learns).
+void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double z_m,
+                    double encounter_radps, SystemModel* m) {
+  const hydro::DirectionalSea waves = Sea3Of(scene);  // unramped: the mean of the full sea
+  SceneDef calm_scene = scene;
+  calm_scene.waves.enabled = false;
+  const hydro::DirectionalSea calm = Sea3Of(calm_scene);
+  const double U = scene.ship.speed_mps;
+  hydro::DirectionalSea::Column column;
+  m->ship_calm_load = TrackLoad(hull, calm, U, z_m, 0.0, &column);
+  if (WavesOff(scene.waves)) {
+    m->ship_wave_mean_load = m->ship_calm_load;
+    return;
+  }
+  const bool regular = !IsIrregular(scene) && scene.waves.directions <= 1;
+  int samples = 0;
+  double dt = 0.0;
+  if (regular && encounter_radps > 0.0) {
+    samples = 8 * 64;
+    dt = 2.0 * hydro::kPi / encounter_radps / 64.0;
+  } else {
+    dt = 0.25;
+    samples = std::max(1, static_cast<int>(scene.simulation.duration_s / dt));
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < samples; ++i) sum += TrackLoad(hull, waves, U, z_m, i * dt, &column);
+  m->ship_wave_mean_load = sum / samples;
+}
+
 }  // namespace
 
 bool IsIrregular(const SceneDef& scene) {
@@ -314,6 +359,8 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("ship.hull: ") + e.what());
     }
+    ShipTrackLoads(scene, *m->ship_hull, m->ship_equilibrium_z_m, m->encounter_frequency_radps,
+                   m.get());
   }
 
   // Vehicle hull, scaled to its displacement if asked.

@@ -59,6 +59,13 @@ struct SystemModel {
   AddedMassSplit6 ship_split6;
   /// 6dof: the ship's 6 × 6 added mass about its CG at the calm equilibrium.
   hydro::AddedMass6 ship_added_mass6;
+  /// 6dof: the ship's hydrodynamic load on its nominal track (x = U t, y = 0, upright at its
+  /// calm draft, moving at U along +x), world x and y force [N] and moment about z at the CG
+  /// [N m]: in calm water (the current's drag), and the waves' mean added to it (the mean over
+  /// eight encounter periods of a regular wave, over the run's duration in a spectrum). The
+  /// autopilot feeds them forward (ShipTrackLoads).
+  Eigen::Vector3d ship_calm_load = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ship_wave_mean_load = Eigen::Vector3d::Zero();
 
   // Vehicle: the strip model after displacement matching.
   std::unique_ptr<const hydro::StripBody> vehicle_hull;

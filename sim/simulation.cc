@@ -222,10 +222,14 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     TrackAutopilotSettings ap;
     ap.speed_mps = U;
     ap.time_constant_s = scene.ship.autopilot_time_constant_s;
+    ap.heading_time_constant_s = scene.ship.heading_time_constant_s;
     ap.surge_mass_kg = scene.ship.mass_kg + A(0, 0);
     ap.sway_mass_kg = scene.ship.mass_kg + A(1, 1);
     ap.yaw_inertia_kgm2 = sm.ship_inertia_B.z() + A(5, 5);
     ap.initial_disturbance = InitialShipDisturbance(sm, *m.ship);
+    ap.calm_load = sm.ship_calm_load;
+    ap.wave_mean_load = sm.ship_wave_mean_load;
+    ap.wave_ramp_s = scene.waves.ramp_time_s;
     const btRigidBody* ship = m.ship.get();
     const CatenaryCableAction* cable = m.cable.get();
     const Eigen::Vector2d towpoint = scene.ship.towpoint_B;

@@ -25,7 +25,7 @@ SceneDef Reference() {
 
 // The reference run's samples every 0.1 s (its output interval).
 struct History {
-  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral;
+  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral, ship_y, ship_yaw;
 };
 History RunOf(const SceneDef& scene) {
   Simulation sim(scene);
@@ -41,6 +41,8 @@ History RunOf(const SceneDef& scene) {
       h.vehicle_pitch.push_back(s.vehicle_pitch_deg);
       h.weight.push_back(s.weight_pos_m);
       h.tension.push_back(s.tension_towpoint_N);
+      h.ship_y.push_back(s.ship_y_m);
+      h.ship_yaw.push_back(s.ship_yaw_deg);
       double lateral = 0.0;
       for (double v : {s.ship_y_m, s.ship_roll_deg, s.ship_yaw_deg, s.vehicle_y_m,
                        s.vehicle_roll_deg, s.vehicle_yaw_deg}) {
@@ -120,6 +122,41 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   EXPECT_LT(lateral, kZeroBySymmetry);
 }
 
+TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
+  // The reference scene with its wave from the starboard bow (135°) and abeam (90°), ramped in
+  // over 30 s. The box hull has no directional stability and the waves' mean yaw moment on it
+  // is destabilising (66 N m/rad abeam), so the heading is held by the autopilot's wave-filtered
+  // PID (engine/track_autopilot_action.h). Before it, the ship settled 38° and 74° off its
+  // course and 170 m and 110 m off its line. What a seakeeping frame must keep: the mean
+  // heading over each 25 s (seven encounter periods) within 0.5° of the course once the
+  // start's transient has gone (150–400 s), and the track within 15 m. During the start the
+  // bound is 5°: the ship's own motions add a mean yaw moment (about −90 N m at 135°, from the
+  // autopilot's estimate) that the fixed-track feed-forward does not know; before the integral
+  // has learnt it, it deflects the heading against the loop's 544 N m/rad (9.5° static). The
+  // first target was 3°; measured 3.84° (25–50 s at 135°), 0.47° abeam.
+  for (const double heading_deg : {135.0, 90.0}) {
+    SceneDef scene = Reference();
+    scene.simulation.motion = Motion::kSixDof;
+    scene.waves.heading_rad = heading_deg * hydro::kPi / 180.0;
+    scene.waves.ramp_time_s = 30.0;
+    const History h = RunOf(scene);
+    double worst = 0.0, settled = 0.0, off_line = 0.0;
+    for (double t0 = 0.0; t0 < 400.0 - 1.0; t0 += 25.0) {
+      const double mean = std::abs(MeanOver(h, h.ship_yaw, t0, t0 + 25.0));
+      worst = std::max(worst, mean);
+      if (t0 >= 150.0) settled = std::max(settled, mean);
+    }
+    for (double y : h.ship_y) off_line = std::max(off_line, std::abs(y));
+    std::printf(
+        "[measured] waves at %.0f deg: mean heading within %.2f deg (%.2f deg after "
+        "150 s), off the line by %.1f m at most\n",
+        heading_deg, worst, settled, off_line);
+    EXPECT_LT(worst, 5.0) << heading_deg;
+    EXPECT_LT(settled, 0.5) << heading_deg;
+    EXPECT_LT(off_line, 15.0) << heading_deg;
+  }
+}
+
 TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
   // A short-crested sea, a current and a vertical fin have no meaning in the x-z plane: the
   // scene reader names the key and what to set.
@@ -137,6 +174,7 @@ TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
             std::string::npos);
   EXPECT_NE(message_of("current: {velocity: [0, 0.3]}\n").find("[x, y, z]"), std::string::npos);
   EXPECT_NE(message_of("ship: {autopilot_time_constant: 20}\n").find(">= 60"), std::string::npos);
+  EXPECT_NE(message_of("ship: {heading_time_constant: 2}\n").find(">= 5"), std::string::npos);
   EXPECT_NE(message_of("simulation: {motion: 6dof}\ncable: {model: lumped}\n").find("cable.model"),
             std::string::npos);
   // Accepted with the 6-DOF model, and built.

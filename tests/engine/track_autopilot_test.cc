@@ -1,0 +1,177 @@
+// The ship's autopilot (engine/track_autopilot_action.h) on a free rigid body in Bullet: its
+// heading loop against the loop's own linear transfer function (this checks the action's
+// discrete loop, the wave filter, the integral and the disturbance estimate, not hydrodynamics),
+// and its hold of a heading against a steady moment on a hull that is directionally unstable.
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <memory>
+
+#include "towsim/engine/adapters.h"
+#include "towsim/engine/track_autopilot_action.h"
+#include "towsim/hydro/attitude.h"
+
+namespace towsim {
+namespace {
+
+constexpr double kMass = 3867.97;  // the reference ship
+constexpr double kYawI = 19581.6;  // m (2.25 m)²: its yaw inertia without added mass
+constexpr double kDt = 0.01;
+
+// A yaw moment on the body from the test, M(t, ψ) [N m].
+class YawMomentAction : public btActionInterface {
+ public:
+  using Moment = std::function<double(double t, double yaw)>;
+  YawMomentAction(btRigidBody* body, const SimClock* clock, ImpulseBuffer* buffer, Moment m)
+      : body_(body), clock_(clock), buffer_(buffer), moment_(std::move(m)) {}
+  void updateAction(btCollisionWorld*, btScalar dt) override {
+    const hydro::RigidState st = ReadRigidState(*body_);
+    hydro::Wrench w;
+    w.moment_W.z() = moment_(clock_->t_s, hydro::EulerFromOrientation(st.orientation).yaw_rad);
+    buffer_->AddWrench(body_, w, dt);
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  btRigidBody* body_;
+  const SimClock* clock_;
+  ImpulseBuffer* buffer_;
+  Moment moment_;
+};
+
+// One free body with the autopilot (no tow, no track load, at rest on its track) and a moment.
+class AutopilotRig {
+ public:
+  explicit AutopilotRig(YawMomentAction::Moment moment) {
+    world_.setGravity(btVector3(0, 0, 0));
+    btRigidBody::btRigidBodyConstructionInfo info(kMass, nullptr, &shape_,
+                                                  btVector3(kYawI, kYawI, kYawI));
+    body_ = std::make_unique<btRigidBody>(info);
+    body_->setActivationState(DISABLE_DEACTIVATION);
+    world_.addRigidBody(body_.get(), 0, 0);
+    settings_.surge_mass_kg = kMass;
+    settings_.sway_mass_kg = kMass;
+    settings_.yaw_inertia_kgm2 = kYawI;
+    moment_ = std::make_unique<YawMomentAction>(body_.get(), &clock_, &impulses_, moment);
+    autopilot_ = std::make_unique<TrackAutopilotAction>(body_.get(), settings_, &clock_, &impulses_,
+                                                        [] { return Eigen::Vector3d::Zero(); });
+    for (btActionInterface* a : Actions()) world_.addAction(a);
+  }
+  ~AutopilotRig() {
+    for (btActionInterface* a : Actions()) world_.removeAction(a);
+    world_.removeRigidBody(body_.get());
+  }
+  AutopilotRig(const AutopilotRig&) = delete;
+  AutopilotRig& operator=(const AutopilotRig&) = delete;
+
+  const TrackAutopilotSettings& settings() const { return settings_; }
+  double Yaw() const {
+    return hydro::EulerFromOrientation(ReadRigidState(*body_).orientation).yaw_rad;
+  }
+  double t() const { return clock_.t_s; }
+  void Step() { world_.stepSimulation(kDt, 0, kDt); }
+
+ private:
+  std::vector<btActionInterface*> Actions() {
+    return {&clock_action_, moment_.get(), autopilot_.get(), &impulses_};
+  }
+  TrackAutopilotSettings settings_;
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_{&config_};
+  btDbvtBroadphase broadphase_;
+  btSequentialImpulseConstraintSolver solver_;
+  ContactFreeWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  btSphereShape shape_{0.1};
+  std::unique_ptr<btRigidBody> body_;
+  SimClock clock_;
+  ClockAction clock_action_{&clock_, kDt};
+  ImpulseBuffer impulses_;
+  std::unique_ptr<YawMomentAction> moment_;
+  std::unique_ptr<TrackAutopilotAction> autopilot_;
+};
+
+// The heading's response to a yaw moment at s = iω, from the loop as the header states it:
+//   I s² ψ = M − D̂ − C(s) F(s) ψ,  D̂ = M/(1 + s τ)  (the estimate low-passes what pushed),
+//   C = (I/τ_ψ²)(2 τ_ψ s + 1 + 1/(T_i s)),  F = ω_f²/(s + ω_f)²,
+// so ψ/M = (s τ/(1 + s τ)) / (I s² + C F).
+std::complex<double> HeadingPerMoment(const TrackAutopilotSettings& s, double omega) {
+  const std::complex<double> jw(0.0, omega);
+  const double tau = s.time_constant_s, tp = s.heading_time_constant_s;
+  const double wf = TrackAutopilotAction::kHeadingFilterRatio / tp;
+  const double ti = TrackAutopilotAction::kHeadingIntegralRatio * tp;
+  const double I = s.yaw_inertia_kgm2;
+  const std::complex<double> C = (I / (tp * tp)) * (2.0 * tp * jw + 1.0 + 1.0 / (ti * jw));
+  const std::complex<double> F = (wf * wf) / ((jw + wf) * (jw + wf));
+  return (jw * tau / (1.0 + jw * tau)) / (I * jw * jw + C * F);
+}
+
+// Amplitude of the ω-component of x(t) sampled over whole periods (least squares on sin, cos).
+double AmplitudeAt(const std::vector<double>& t, const std::vector<double>& x, double omega) {
+  double ss = 0, cc = 0, sc = 0, xs = 0, xc = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double s = std::sin(omega * t[i]), c = std::cos(omega * t[i]);
+    ss += s * s;
+    cc += c * c;
+    sc += s * c;
+    xs += x[i] * s;
+    xc += x[i] * c;
+  }
+  const double det = ss * cc - sc * sc;
+  const double a = (xs * cc - xc * sc) / det, b = (xc * ss - xs * sc) / det;
+  return std::hypot(a, b);
+}
+
+// A yaw moment at a wave frequency: the heading moves nearly as a free body's, M/(I ω²), changed
+// by the share the loop's transfer function says. Expected from HeadingPerMoment; 0.5 % allows
+// the loop's one-step lags (ω dt = 1.6e-2 rad of phase on a 5–10 % reaction) and the filter's
+// semi-implicit Euler (measured: 0.08 %). At the reference's encounter frequencies (1.63 rad/s
+// with the waves at 135°, 1.31 rad/s abeam) the filtered loop, past its crossover with the
+// filter's lag, adds 5.0 % and 9.7 % to the free amplitude.
+TEST(TrackAutopilot, WaveFrequencyYawIsTheLoopsTransferFunction) {
+  for (const double omega : {1.63, 1.31}) {
+    const double M0 = 500.0;
+    AutopilotRig rig([&](double t, double) { return M0 * std::sin(omega * t); });
+    std::vector<double> t, yaw;
+    const double period = 2.0 * hydro::kPi / omega;
+    const double start = 500.0, end = start + 40.0 * period;  // transients: e^(−500/60)
+    while (rig.t() < end - 0.5 * kDt) {
+      rig.Step();
+      if (rig.t() >= start) {
+        t.push_back(rig.t());
+        yaw.push_back(rig.Yaw());
+      }
+    }
+    const double expected = M0 * std::abs(HeadingPerMoment(rig.settings(), omega));
+    const double measured = AmplitudeAt(t, yaw, omega);
+    const double free = M0 / (kYawI * omega * omega);
+    std::printf("omega %.2f: yaw amplitude %.6f rad, loop %.6f, free %.6f (%+.2f %%)\n", omega,
+                measured, expected, free, 100.0 * (measured / free - 1.0));
+    EXPECT_NEAR(measured / expected, 1.0, 5e-3) << omega;
+    EXPECT_NEAR(measured / free, 1.0, 0.10) << omega;  // free to 10 % (9.6 % predicted abeam)
+  }
+}
+
+// A hull with no directional stability: a steady yaw moment of 100 N m that grows with the
+// heading by 66 N m/rad (the waves' mean moment on the reference box abeam, measured by
+// averaging the 3-D kernel on the fixed track over 300 s), switched on at t = 0. The heading
+// loop's stiffness I/τ_ψ² (544 N m/rad at 6 s) holds it below the static deflection
+// 100/(544 − 66) rad = 12°, and its integral (and the estimate) bring it back to the course.
+TEST(TrackAutopilot, HoldsTheHeadingOfAnUnstableHullAgainstASteadyMoment) {
+  AutopilotRig rig([](double, double yaw) { return 100.0 + 66.0 * yaw; });
+  double peak = 0.0;
+  while (rig.t() < 600.0 - 0.5 * kDt) {
+    rig.Step();
+    peak = std::max(peak, std::abs(rig.Yaw()));
+  }
+  const double K = kYawI / std::pow(rig.settings().heading_time_constant_s, 2);
+  std::printf("peak %.3f deg (static %.3f deg), at 600 s %.2e deg\n", peak / hydro::kPi * 180,
+              100.0 / (K - 66.0) / hydro::kPi * 180, rig.Yaw() / hydro::kPi * 180);
+  EXPECT_LT(peak, 100.0 / (K - 66.0));
+  EXPECT_LT(std::abs(rig.Yaw()), 1e-3 * hydro::kPi / 180.0);  // 0.001°: the modes' e^(−600/60)
+}
+
+}  // namespace
+}  // namespace towsim
