@@ -164,7 +164,15 @@ std::string SummaryJson(const SystemModel& model, const std::vector<Sample>& sam
         "     \"tension_vehicle_N\": " + StatsJson(stats(&Sample::tension_vehicle_N), true) + ",\n";
     j += "     \"towpoint_z_m\": " + StatsJson(stats(&Sample::towpoint_z_m), true) + ",\n";
     j += "     \"ship_heave_m\": " + StatsJson(stats(&Sample::ship_heave_m), true) + ",\n";
-    j += "     \"ship_pitch_deg\": " + StatsJson(stats(&Sample::ship_pitch_deg), true) + "}";
+    j += "     \"ship_pitch_deg\": " + StatsJson(stats(&Sample::ship_pitch_deg), true) + ",\n";
+    // The 6-DOF columns (in the planar model ship_x_m is U t and the rest are 0).
+    j += "     \"ship_x_m\": " + StatsJson(stats(&Sample::ship_x_m), false) + ",\n";
+    j += "     \"ship_y_m\": " + StatsJson(stats(&Sample::ship_y_m), false) + ",\n";
+    j += "     \"ship_roll_deg\": " + StatsJson(stats(&Sample::ship_roll_deg), true) + ",\n";
+    j += "     \"ship_yaw_deg\": " + StatsJson(stats(&Sample::ship_yaw_deg), true) + ",\n";
+    j += "     \"vehicle_y_m\": " + StatsJson(stats(&Sample::vehicle_y_m), true) + ",\n";
+    j += "     \"vehicle_roll_deg\": " + StatsJson(stats(&Sample::vehicle_roll_deg), true) + ",\n";
+    j += "     \"vehicle_yaw_deg\": " + StatsJson(stats(&Sample::vehicle_yaw_deg), true) + "}";
   }
   j += "\n  ]\n}\n";
   return j;

@@ -65,6 +65,9 @@ TEST(Run, WritesTheThreeFilesWithTheDocumentedColumns) {
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
   EXPECT_NE(summary.find("\"stage_1\""), std::string::npos);
   EXPECT_NE(summary.find("\"warnings\": [],"), std::string::npos);  // the reference wave is gentle
+  // The 6-DOF columns' stage figures are there; in the planar model roll and yaw are zero.
+  EXPECT_NE(summary.find("\"ship_yaw_deg\": {\"mean\": 0, \"amplitude\": 0,"), std::string::npos);
+  EXPECT_NE(summary.find("\"vehicle_roll_deg\": {\"mean\": 0,"), std::string::npos);
   // The scene as run loads back to the same scene.
   const SceneDef back = LoadSceneFile((dir / "scene.yaml").string());
   EXPECT_EQ(SceneToYaml(back), SceneToYaml(Short(20.0)));
