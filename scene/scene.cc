@@ -109,6 +109,9 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
   if (scene.current.velocity_mps != Eigen::Vector3d::Zero()) {
     out.push_back({"current.velocity", "a current" + needs});
   }
+  if (scene.ship.initial_roll_rad != 0.0) {
+    out.push_back({"ship.initial_roll_deg", "a roll" + needs});
+  }
   for (const auto& [key, hull] :
        {std::pair<std::string, const hydro::StripBodyDef*>{"ship.hull", &scene.ship.hull},
         std::pair<std::string, const hydro::StripBodyDef*>{"vehicle.hull", &scene.vehicle.hull}}) {

@@ -95,6 +95,11 @@ struct ShipDef {
   RadiationFrequency radiation_frequency = RadiationFrequency::kEncounter;
   double radiation_frequency_radps = 0.0;                ///< used when radiation_frequency is fixed
   Eigen::Vector2d towpoint_B = Eigen::Vector2d::Zero();  ///< P_s in the ship's body frame
+  /// The ship's pose at t = 0, from rest: its CG's z above the calm-water equilibrium, its roll
+  /// (6-DOF only) and pitch. All 0: floating at rest, upright.
+  double initial_heave_m = 0.0;
+  double initial_roll_rad = 0.0;
+  double initial_pitch_rad = 0.0;
 };
 
 /// The internal shifting weight, on a slider along the vehicle's x axis (L positive aft).

@@ -173,6 +173,12 @@ void Describe(V& v, ShipDef& d) {
       "6dof: autopilot (surge free, the mean speed held by the autopilot) or imposed (x "
       "moves at the speed exactly, as in the planar model)",
       {std::pair{"autopilot", SurgeModel::kAutopilot}, std::pair{"imposed", SurgeModel::kImposed}});
+  v.Number("initial_heave", d.initial_heave_m, "m",
+           "z of the CG at t = 0 above its calm-water equilibrium (the ship starts at rest)",
+           Check::kAny);
+  v.Number("initial_roll_deg", d.initial_roll_rad, "deg",
+           "6dof: roll at t = 0, starboard side down", Check::kAny);
+  v.Number("initial_pitch_deg", d.initial_pitch_rad, "deg", "pitch at t = 0, nose up", Check::kAny);
   v.Section("hull", d.hull, "strip model of the hull; body origin at the CG");
   v.Choice("radiation_frequency", d.radiation_frequency,
            "radiation damping of the hull: encounter (b33 at the regular wave's encounter "

@@ -400,7 +400,11 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   m->blowup_advice = BlowupAdvice(scene, m->vehicle_split.bullet_mass_kg);
 
   // Vehicle start: the cable just short of taut, behind and below the towing point.
-  const Eigen::Vector2d p_s = Eigen::Vector2d(0.0, m->ship_equilibrium_z_m) + scene.ship.towpoint_B;
+  // (at the ship's start pose in the x–z plane: its heave and pitch; a start roll moves the
+  // towing point sideways by its height times sin φ, which the cable takes up at once)
+  const Eigen::Vector2d p_s =
+      Eigen::Vector2d(0.0, m->ship_equilibrium_z_m + scene.ship.initial_heave_m) +
+      hydro::BodyToWorld(scene.ship.initial_pitch_rad, scene.ship.towpoint_B);
   const Eigen::Vector2d attach_W = hydro::BodyToWorld(vd.initial_pitch_rad, vd.attach_B);
   const double chord = vd.initial_chord_ratio * scene.cable.length_m;
   const double dz = p_s.y() - (vd.initial_depth_m + attach_W.y());

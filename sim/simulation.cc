@@ -35,13 +35,15 @@ std::unique_ptr<btRigidBody> MakePlanarBody(btCollisionShape* shape, double mass
 }
 
 // A free rigid body (simulation.motion: 6dof) with principal inertia `inertia_B` about its body
-// axes, at `position` with pitch θ (nose up).
+// axes, at `position` with pitch θ (nose up) and roll φ (starboard down).
 std::unique_ptr<btRigidBody> MakeFreeBody(btCollisionShape* shape, double mass,
                                           const Eigen::Vector3d& inertia_B,
-                                          const btVector3& position, double pitch_rad) {
+                                          const btVector3& position, double pitch_rad,
+                                          double roll_rad = 0.0) {
   btRigidBody::btRigidBodyConstructionInfo info(
       mass, nullptr, shape, btVector3(inertia_B.x(), inertia_B.y(), inertia_B.z()));
-  info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 1, 0), -pitch_rad), position);
+  const Eigen::Quaterniond q = hydro::OrientationFromEuler({roll_rad, pitch_rad, 0.0});
+  info.m_startWorldTransform = btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), position);
   auto body = std::make_unique<btRigidBody>(info);
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setDamping(0, 0);
@@ -128,13 +130,14 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   m.world.getSolverInfo().m_numIterations = scene.simulation.solver_iterations;
 
   const bool six_dof = scene.simulation.motion == Motion::kSixDof;
-  const btVector3 ship_start(0, 0, sm.ship_equilibrium_z_m);
+  const ShipDef& sd = scene.ship;
+  const btVector3 ship_start(0, 0, sm.ship_equilibrium_z_m + sd.initial_heave_m);
   const btVector3 vehicle_start(sm.vehicle_start_W.x(), 0, sm.vehicle_start_W.y());
   const double wr = 0.1;  // radius of gyration of the weight block itself [m]
   if (six_dof) {
     // Free rigid bodies: Bullet's mass and inertia hold the 6-DOF split's implicit added mass.
     m.ship = MakeFreeBody(&m.marker, sm.ship_split6.bullet_mass_kg, sm.ship_split6.bullet_inertia_B,
-                          ship_start, 0.0);
+                          ship_start, sd.initial_pitch_rad, sd.initial_roll_rad);
     m.vehicle =
         MakeFreeBody(&m.marker, sm.vehicle_split6.bullet_mass_kg,
                      sm.vehicle_split6.bullet_inertia_B, vehicle_start, vd.initial_pitch_rad);
@@ -144,8 +147,8 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   } else {
     // Ship body: heave and pitch free, surge at the constant speed U (linear factor 0 in x).
     m.ship = MakePlanarBody(&m.marker, sm.ship_split.bullet_mass_kg,
-                            sm.ship_split.bullet_pitch_inertia_kgm2, ship_start, 0.0,
-                            btVector3(0, 0, 1));
+                            sm.ship_split.bullet_pitch_inertia_kgm2, ship_start,
+                            sd.initial_pitch_rad, btVector3(0, 0, 1));
     // Vehicle, at its start behind and below the towing point.
     m.vehicle = MakePlanarBody(&m.marker, sm.vehicle_split.bullet_mass_kg,
                                sm.vehicle_split.bullet_pitch_inertia_kgm2, vehicle_start,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "towsim/scene/scene_io.h"
+#include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/study/stats.h"
 
@@ -154,6 +155,64 @@ TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
     EXPECT_LT(worst, 5.0) << heading_deg;
     EXPECT_LT(settled, 0.5) << heading_deg;
     EXPECT_LT(off_line, 15.0) << heading_deg;
+  }
+}
+
+TEST(SixDofWorld, TheShipStartsAtItsInitialPoseAndRollsAtItsNaturalPeriod) {
+  // ship.initial_heave / initial_roll_deg / initial_pitch_deg start the ship from rest at that
+  // pose; in calm water it then rolls freely, towing the vehicle. Its roll period against the
+  // free-decay closed form 2π √((I44 + A44)/(ρ g ∇ GM_T)): I44 = m (0.7 m)², A44 the model's
+  // roll added inertia about the CG (its 6 × 6 added mass, the 2-D solver's sections at the
+  // model's radiation frequency), GM_T = T/2 + B²/(12 T) − KG of the 9 × 2 m box (T the
+  // draft, KG = 0.8 m). 3 % as for the free hull (tests/engine/six_dof_test.cc: +0.07 % there);
+  // here the cable, the vehicle and the autopilot are attached, and sway–roll coupling moves the
+  // period too (below 0.1 % on the free hull).
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.enabled = false;
+  scene.simulation.duration_s = 30.0;
+  scene.ship.initial_heave_m = 0.02;
+  scene.ship.initial_roll_rad = 5.0 * hydro::kPi / 180.0;
+  scene.ship.initial_pitch_rad = 0.5 * hydro::kPi / 180.0;
+  Simulation sim(scene);
+  const Sample s0 = sim.CurrentSample();
+  EXPECT_NEAR(s0.ship_heave_m, 0.02, 1e-12);
+  EXPECT_NEAR(s0.ship_roll_deg, 5.0, 1e-9);
+  EXPECT_NEAR(s0.ship_pitch_deg, 0.5, 1e-9);
+  std::vector<double> t, roll;
+  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  for (long i = 0; i < steps; ++i) {
+    ASSERT_TRUE(sim.Step().ok());
+    const Sample s = sim.CurrentSample();
+    t.push_back(s.t_s);
+    roll.push_back(s.ship_roll_deg);
+  }
+  std::vector<double> up;
+  for (size_t i = 1; i < roll.size(); ++i) {
+    if (roll[i - 1] < 0.0 && roll[i] >= 0.0) {
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * roll[i - 1] / (roll[i - 1] - roll[i]));
+    }
+  }
+  ASSERT_GE(up.size(), 5u);
+  const double period = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+  const auto model = BuildSystemModel(scene);
+  const ShipDef& sd = scene.ship;
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  const double L = sd.hull.length_m, B = sd.hull.beam_m;
+  const double T = sd.mass_kg / (rho * L * B);
+  const double gm = 0.5 * T + B * B / (12.0 * T) - 0.8;
+  const double i44 = sd.mass_kg * sd.roll_gyradius_m * sd.roll_gyradius_m;
+  const double a44 = model->ship_added_mass6.matrix(3, 3);
+  const double expected = 2.0 * hydro::kPi * std::sqrt((i44 + a44) / (rho * g * L * B * T * gm));
+  std::printf("[measured] roll period %.4f s, closed form %.4f s (%+.2f %%), GM_T %.4f m\n", period,
+              expected, 100.0 * (period / expected - 1.0), gm);
+  EXPECT_NEAR(period / expected, 1.0, 0.03);
+  // Planar runs have no roll: the key names what to set.
+  try {
+    LoadSceneFromString("ship: {initial_roll_deg: 5}\n", "test.yaml");
+    ADD_FAILURE() << "a planar roll was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("ship.initial_roll_deg"), std::string::npos);
   }
 }
 
