@@ -116,7 +116,9 @@ Vec3 HydrostaticAndFroudeKrylovForce(const DirectionalSea& sea, const Strip& s,
 // widest point). One C_D for both directions (the scene's crossflow_drag_coefficient).
 Eigen::Vector2d CrossFlowDragForce(double rho, double drag_coefficient, const TiltedImmersion& wet,
                                    double v_rel, double w_rel) {
-  const double speed = std::hypot(v_rel, w_rel);
+  // √(v² + w²), not std::hypot: no overflow to guard against at these speeds, and hypot's
+  // care cost 6 % of a 6-DOF reference run (perf).
+  const double speed = std::sqrt(v_rel * v_rel + w_rel * w_rel);
   const double q = 0.5 * rho * drag_coefficient * speed;
   return {-q * wet.height_zeta_m * v_rel, -q * wet.breadth_y_m * w_rel};
 }
