@@ -37,6 +37,7 @@ add_executable(towsim_engine_tests
   engine/game_host_test.cc
   engine/planar_solver_test.cc
   engine/six_dof_test.cc
+  engine/beam_sea_rao_test.cc
   engine/track_autopilot_test.cc
   engine/lumped_cable_action_test.cc
   scene/scene_io_test.cc

@@ -10,153 +10,17 @@
 #include <memory>
 #include <vector>
 
-#include "towsim/engine/adapters.h"
-#include "towsim/engine/hydro_body_action_3d.h"
-#include "towsim/hydro/attitude.h"
+#include "free_hull.h"
 
 namespace towsim {
 namespace {
 
-constexpr double kRho = 1025.0, kG = 9.80665;
+constexpr double kRho = BoxHull::kRho, kG = BoxHull::kG;
 constexpr double kDeg = hydro::kPi / 180.0;
 // What stays zero by symmetry stays at round-off of the states: double-precision Bullet keeps
 // it below 1e-12 here; single-precision Bullet rounds the states to ε = 1.2e-7 of their size
 // (angles of a few degrees, positions of metres), so 1e-5 there.
 constexpr double kZeroBySymmetry = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-5;
-
-// A box hull with its sections solved at the calm draft and radiating at ω.
-struct BoxHull {
-  double length_m, beam_m, height_m, mass_kg, kg_m;  // kg_m: the CG above the keel
-  double roll_gyradius_m, pitch_gyradius_m;
-  int strips = 20;
-
-  hydro::StripBody Model(double omega, double* heave_z) const {
-    hydro::StripBodyDef d;
-    d.shape = hydro::HullShape::kBox;
-    d.length_m = length_m;
-    d.beam_m = beam_m;
-    d.height_m = height_m;
-    d.hull_center_B = {0.0, 0.5 * height_m - kg_m};
-    d.strips = strips;
-    d.crossflow_drag_coefficient = 0.0;
-    d.radiation_frequency_radps = omega;
-    const hydro::StripBody bare = hydro::StripBody::Create(d);
-    *heave_z = bare.FloatingHeave(mass_kg, kRho);
-    return bare.WithSectionRadiation(*heave_z, kRho, kG);
-  }
-  Eigen::Vector3d Inertia() const {
-    return mass_kg * Eigen::Vector3d(roll_gyradius_m * roll_gyradius_m,
-                                     pitch_gyradius_m * pitch_gyradius_m,
-                                     pitch_gyradius_m * pitch_gyradius_m);
-  }
-  double Draft() const { return mass_kg / (kRho * length_m * beam_m); }
-  // GM_T = KB + BM_T − KG of the box.
-  double Gm() const {
-    const double T = Draft();
-    return 0.5 * T + beam_m * beam_m / (12.0 * T) - kg_m;
-  }
-};
-
-// One hull alone in its own Bullet world, as towsim sets bodies up (engine/adapters.h): free in
-// six degrees of freedom with HydroBodyAction3, or held in the x–z plane with the planar
-// HydroBodyAction (`planar`); `surge_locked` keeps x at the start's velocity. Adapters in the
-// documented order: clock, gravity, hydro, impulse buffer.
-class FreeHull {
- public:
-  FreeHull(const BoxHull& hull, double omega, const hydro::RegularWave& wave, bool planar,
-           bool surge_locked, const hydro::EulerAngles& start_attitude, double start_speed)
-      : model_(hull.Model(omega, &heave_z_)),
-        wave_(wave),
-        sea_(hydro::DirectionalSea::FromRegular(wave)) {
-    hydro::RigidState eq;
-    eq.position_W = {0.0, 0.0, heave_z_};
-    world_.setGravity(btVector3(0, 0, 0));
-    const Eigen::Vector3d I = hull.Inertia();
-    double mass = 0.0;
-    btVector3 inertia;
-    if (planar) {
-      planar_split_ =
-          SplitAddedMass(hull.mass_kg, I.y(), model_.AddedMassAt(hydro::ToPlanar(eq), kRho), false);
-      mass = planar_split_.bullet_mass_kg;
-      inertia = btVector3(1, 1, 1) * planar_split_.bullet_pitch_inertia_kgm2;
-    } else {
-      split_ = SplitAddedMass6(hull.mass_kg, I, model_.AddedMass6At(eq, kRho));
-      mass = split_.bullet_mass_kg;
-      const Eigen::Vector3d& J = split_.bullet_inertia_B;
-      inertia = btVector3(J.x(), J.y(), J.z());
-    }
-    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, &shape_, inertia);
-    const Eigen::Quaterniond q = hydro::OrientationFromEuler(start_attitude);
-    info.m_startWorldTransform.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-    info.m_startWorldTransform.setOrigin(btVector3(0, 0, heave_z_));
-    body_ = std::make_unique<btRigidBody>(info);
-    if (planar) {
-      body_->setLinearFactor(btVector3(0, 0, 1));
-      body_->setAngularFactor(btVector3(0, 1, 0));
-    } else if (surge_locked) {
-      body_->setLinearFactor(btVector3(0, 1, 1));
-    }
-    body_->setActivationState(DISABLE_DEACTIVATION);
-    body_->setLinearVelocity(btVector3(start_speed, 0, 0));
-    world_.addRigidBody(body_.get(), 0, 0);
-    gravity_ = std::make_unique<GravityAction>(body_.get(), hull.mass_kg, kG, &impulses_);
-    if (planar) {
-      hydro_ = std::make_unique<HydroBodyAction>(body_.get(), &model_, &wave_, &clock_,
-                                                 planar_split_, &impulses_);
-    } else {
-      hydro3_ = std::make_unique<HydroBodyAction3>(body_.get(), &model_, &sea_, &clock_, split_,
-                                                   &impulses_);
-    }
-    for (btActionInterface* a : Actions()) world_.addAction(a);
-  }
-  ~FreeHull() {
-    for (btActionInterface* a : Actions()) world_.removeAction(a);
-    world_.removeRigidBody(body_.get());
-  }
-  FreeHull(const FreeHull&) = delete;
-  FreeHull& operator=(const FreeHull&) = delete;
-
-  const hydro::StripBody& model() const { return model_; }
-  const AddedMassSplit6& split() const { return split_; }
-  double heave_z() const { return heave_z_; }
-  hydro::RigidState state() const { return ReadRigidState(*body_); }
-  hydro::EulerAngles attitude() const { return hydro::EulerFromOrientation(state().orientation); }
-  void Step(double dt) { world_.stepSimulation(dt, 0, dt); }
-
- private:
-  std::vector<btActionInterface*> Actions() {
-    return {&clock_action_, gravity_.get(),
-            hydro_ ? static_cast<btActionInterface*>(hydro_.get()) : hydro3_.get(), &impulses_};
-  }
-  double heave_z_ = 0.0;
-  hydro::StripBody model_;
-  hydro::RegularWave wave_;
-  hydro::DirectionalSea sea_;
-  AddedMassSplit planar_split_;
-  AddedMassSplit6 split_;
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_{&config_};
-  btDbvtBroadphase broadphase_;
-  btSequentialImpulseConstraintSolver solver_;
-  ContactFreeWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
-  btSphereShape shape_{0.1};
-  std::unique_ptr<btRigidBody> body_;
-  SimClock clock_;
-  ClockAction clock_action_{&clock_};
-  ImpulseBuffer impulses_;
-  std::unique_ptr<GravityAction> gravity_;
-  std::unique_ptr<HydroBodyAction> hydro_;
-  std::unique_ptr<HydroBodyAction3> hydro3_;
-};
-
-// Times of the upward zero crossings of x sampled every dt, linearly interpolated.
-std::vector<double> UpCrossings(const std::vector<double>& x, double dt) {
-  std::vector<double> t;
-  for (size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0.0 && x[i] >= 0.0) t.push_back(dt * (i - 1 + x[i - 1] / (x[i - 1] - x[i])));
-  }
-  return t;
-}
 
 // The roll natural frequency of the box with A44(ω) about the CG from its own sections:
 // ω = √(ρ g ∇ GM_T / (I44 + A44(ω))), iterated to a fixed point; A44 the (p, p) entry of the
@@ -203,8 +67,8 @@ TEST(SixDof, BoxBargeRollFreeDecayPeriodIsTheClosedForm) {
     const double expected = 2.0 * hydro::kPi / rn.omega_radps;
     const double coupled =
         expected * std::sqrt(1.0 - rn.a24 * rn.a24 / ((hull.mass_kg + rn.a22) * (I44 + rn.a44)));
-    FreeHull h(hull, rn.omega_radps, hydro::RegularWave::Calm(kRho, kG), false, false,
-               {4.0 * kDeg, 0.0, 0.0}, 0.0);
+    FreeHull h(hull, rn.omega_radps, hydro::RegularWave::Calm(kRho, kG),
+               {.start_attitude = {4.0 * kDeg, 0.0, 0.0}});
     const double dt = expected / 200.0;
     std::vector<double> roll;
     for (int i = 0; i < 1600; ++i) {
@@ -228,7 +92,7 @@ TEST(SixDof, LevelHullStaysLevelAndOnItsCentrePlane) {
   // hull's forces are symmetric), so sway, roll and yaw stay at round-off and the heave at its
   // equilibrium (the floating heave's bisection ends at 1e-12 m).
   const BoxHull ship{9.0, 2.0, 2.09, 3867.97, 0.8, 0.7, 2.25, 36};
-  FreeHull h(ship, 1.757, hydro::RegularWave::Calm(kRho, kG), false, false, {}, 0.0);
+  FreeHull h(ship, 1.757, hydro::RegularWave::Calm(kRho, kG));
   for (int i = 0; i < 2000; ++i) h.Step(0.01);
   const hydro::RigidState s = h.state();
   const hydro::EulerAngles a = h.attitude();
@@ -255,8 +119,8 @@ TEST(SixDof, HeadSeaHeaveAndPitchAreThePlanarAdaptersAndNothingLateralMoves) {
   ws.length_m = 36.0;
   const hydro::RegularWave wave = hydro::RegularWave::Create(ws);
   const double U = 2.572, we = wave.encounter_frequency_radps(U), dt = 0.01;
-  FreeHull planar(ship, we, wave, true, true, {}, U);
-  FreeHull six(ship, we, wave, false, true, {}, U);
+  FreeHull planar(ship, we, wave, {.planar = true, .surge_locked = true, .start_speed_mps = U});
+  FreeHull six(ship, we, wave, {.surge_locked = true, .start_speed_mps = U});
   const int n = static_cast<int>(std::lround(30.0 * 2.0 * hydro::kPi / we / dt));
   const int tail = static_cast<int>(std::lround(10.0 * 2.0 * hydro::kPi / we / dt));
   double heave2[2] = {0, 0}, pitch2[2] = {0, 0}, lateral = 0.0;
