@@ -399,6 +399,23 @@ BodyState Simulation::StateOf(Body body) const {
   return s;
 }
 
+void Simulation::Kick(Body body, const Eigen::Vector3d& dv_mps, const Eigen::Vector3d& dw_radps) {
+  Impl& m = *impl_;
+  const btVector3 dv(dv_mps.x(), dv_mps.y(), dv_mps.z());
+  const btVector3 dw(dw_radps.x(), dw_radps.y(), dw_radps.z());
+  // Through each body's linear and angular factors: the planar model's bodies stay planar.
+  const auto kick = [](btRigidBody& b, const btVector3& v, const btVector3& w) {
+    b.setLinearVelocity(b.getLinearVelocity() + v * b.getLinearFactor());
+    b.setAngularVelocity(b.getAngularVelocity() + w * b.getAngularFactor());
+  };
+  btRigidBody& b = body == Body::kShip ? *m.ship : body == Body::kVehicle ? *m.vehicle : *m.weight;
+  kick(b, dv, dw);
+  if (body == Body::kVehicle) {
+    const btVector3 r = m.weight->getCenterOfMassPosition() - m.vehicle->getCenterOfMassPosition();
+    kick(*m.weight, dv + dw.cross(r), dw);
+  }
+}
+
 CableEndForces Simulation::CableForces() const {
   const Impl& m = *impl_;
   CableEndForces f;

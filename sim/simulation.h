@@ -81,6 +81,12 @@ class Simulation {
   std::span<const Eigen::Vector2d> LumpedCableNodes_W() const;
   /// A body's pose and velocities now.
   BodyState StateOf(Body body) const;
+  /// Adds a velocity change to a body before the next step, for disturbance and stability
+  /// studies: Δv [m/s] to its centre of mass and Δω [rad/s] to its angular velocity, world
+  /// axes. A kick of the vehicle moves the weight on its slider with it (Δv + Δω × r, r from
+  /// the vehicle's origin to the weight's). The hydrodynamics see it as the acceleration Δv/dt
+  /// over one step, so the added mass takes its share of the kick as it would of a blow.
+  void Kick(Body body, const Eigen::Vector3d& dv_mps, const Eigen::Vector3d& dw_radps);
   /// The cable's end forces of the last step (at t = 0: those the first step starts with).
   CableEndForces CableForces() const;
   /// controller.mode external: the weight speed [m/s, positive aft] to command from the next

@@ -3,11 +3,18 @@
 // what only the 6-DOF model has.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "towsim/hydro/catenary.h"
+#include "towsim/hydro/strip_body.h"
 #include "towsim/scene/scene_io.h"
 #include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
@@ -213,6 +220,223 @@ TEST(SixDofWorld, TheShipStartsAtItsInitialPoseAndRollsAtItsNaturalPeriod) {
     ADD_FAILURE() << "a planar roll was accepted";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("ship.initial_roll_deg"), std::string::npos);
+  }
+}
+
+// The vehicle with its weight as one rigid body about its steady tow, linearised: positions of
+// the composite centre of mass c and a small rotation δθ about it (world axes), and their
+// rates. Its generalised force (the force and the moment about c, world axes) is the sum of
+// what the world applies: the 3-D strip kernel on the hull (HydroBodyAction3's model), the
+// dry weights of body and shifting weight, and the catenary at the attachment point with the
+// towing point held still (SolveCatenary3d, the cable action's solver). M is the rigid-body
+// mass about c plus the hull's 6 × 6 added mass moved there; the state matrix is
+// [[0, 1], [M⁻¹ K, M⁻¹ C]], K and C the central differences of that force.
+struct TowedVehicleLinearisation {
+  Eigen::Matrix<double, 12, 12> A = Eigen::Matrix<double, 12, 12>::Zero();
+  Eigen::Matrix<double, 6, 1> residual = Eigen::Matrix<double, 6, 1>::Zero();  // W at the state
+};
+Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+TowedVehicleLinearisation LineariseTowedVehicle(const SystemModel& m, const BodyState& vehicle,
+                                                const BodyState& weight,
+                                                const Eigen::Vector3d& towpoint_W, double t) {
+  const SceneDef& sc = m.scene;
+  const double g = sc.simulation.gravity_mps2, rho = sc.water.density_kgpm3;
+  const double mb = m.vehicle_body_mass_kg, mw = sc.vehicle.weight.mass_kg, mt = mb + mw;
+  const Eigen::Vector3d c0 = (mb * vehicle.position_m + mw * weight.position_m) / mt;
+  const Eigen::Vector3d rO0 = vehicle.position_m - c0, rW0 = weight.position_m - c0;
+  const Eigen::Vector3d attach_B(sc.vehicle.attach_B.x(), 0.0, sc.vehicle.attach_B.y());
+  const Eigen::Matrix3d R0 = vehicle.orientation.toRotationMatrix();
+  const Eigen::Vector3d v0 = (mb * vehicle.velocity_mps + mw * weight.velocity_mps) / mt;
+  const Eigen::Vector3d w0 = vehicle.angular_velocity_radps;
+  // The force and the moment about c at the perturbed state (δp, δθ, δv, δω).
+  const auto wrench = [&](const Eigen::Matrix<double, 12, 1>& x) {
+    const Eigen::Vector3d dp = x.segment<3>(0), dth = x.segment<3>(3);
+    const Eigen::Vector3d v = v0 + x.segment<3>(6), w = w0 + x.segment<3>(9);
+    const Eigen::Matrix3d dR =
+        dth.norm() > 0 ? Eigen::AngleAxisd(dth.norm(), dth.normalized()).toRotationMatrix()
+                       : Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d c = c0 + dp, rO = dR * rO0, rW = dR * rW0;
+    const Eigen::Matrix3d R = dR * R0;
+    hydro::RigidState st;
+    st.position_W = c + rO;
+    st.orientation = Eigen::Quaterniond(R);
+    st.velocity_W = v + w.cross(rO);
+    st.angular_velocity_W = w;
+    hydro::DirectionalSea::Column column;
+    const hydro::StripForces3 h = m.vehicle_hull->Forces(st, m.sea3, t, &column);
+    Eigen::Vector3d F = h.total.force_W, M = h.total.moment_W + rO.cross(h.total.force_W);
+    const Eigen::Vector3d Fb(0, 0, -mb * g), Fw(0, 0, -mw * g);
+    F += Fb + Fw;
+    M += rO.cross(Fb) + rW.cross(Fw);
+    const Eigen::Vector3d p_attach = st.position_W + R * attach_B;
+    hydro::CatenaryWarmStart warm;
+    const hydro::CatenarySolution3d cab =
+        hydro::SolveCatenary3d(m.catenary, p_attach, towpoint_W, &warm);
+    F += cab.force_on_bottom_N;
+    M += (p_attach - c).cross(cab.force_on_bottom_N);
+    Eigen::Matrix<double, 6, 1> out;
+    out << F, M;
+    return out;
+  };
+  TowedVehicleLinearisation lin;
+  lin.residual = wrench(Eigen::Matrix<double, 12, 1>::Zero());
+  Eigen::Matrix<double, 6, 12> J;
+  for (int k = 0; k < 12; ++k) {
+    const double h = 1e-6;
+    Eigen::Matrix<double, 12, 1> x = Eigen::Matrix<double, 12, 1>::Zero();
+    x(k) = h;
+    const Eigen::Matrix<double, 6, 1> fp = wrench(x);
+    x(k) = -h;
+    J.col(k) = (fp - wrench(x)) / (2 * h);
+  }
+  // Mass about c, world axes: the bodies' inertia (the weight a 0.1 m gyradius block, as the
+  // world builds it) and the hull's added mass about O in body axes, mapped by
+  // (v_O, ω)_B = [[Rᵀ, −Rᵀ [r_O]×], [0, Rᵀ]] (v_c, ω)_W.
+  Eigen::Matrix<double, 6, 6> Mm = Eigen::Matrix<double, 6, 6>::Zero();
+  Mm.topLeftCorner<3, 3>() = mt * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d Ib = R0 * m.vehicle_inertia_B.asDiagonal() * R0.transpose();
+  const auto parallel = [](double mass, const Eigen::Vector3d& r) {
+    return mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  };
+  Mm.bottomRightCorner<3, 3>() =
+      Ib + parallel(mb, rO0) + mw * 0.01 * Eigen::Matrix3d::Identity() + parallel(mw, rW0);
+  hydro::RigidState st0;
+  st0.position_W = vehicle.position_m;
+  st0.orientation = vehicle.orientation;
+  const Eigen::Matrix<double, 6, 6> Aadd = m.vehicle_hull->AddedMass6At(st0, rho).matrix;
+  Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Zero();
+  T.topLeftCorner<3, 3>() = R0.transpose();
+  T.topRightCorner<3, 3>() = -R0.transpose() * Skew(rO0);
+  T.bottomRightCorner<3, 3>() = R0.transpose();
+  Mm += T.transpose() * Aadd * T;
+  const Eigen::Matrix<double, 6, 6> Minv = Mm.inverse();
+  lin.A.topRightCorner<6, 6>() = Eigen::Matrix<double, 6, 6>::Identity();
+  lin.A.bottomLeftCorner<6, 6>() = Minv * J.leftCols<6>();
+  lin.A.bottomRightCorner<6, 6>() = Minv * J.rightCols<6>();
+  return lin;
+}
+
+// The rates λ of the damped exponentials in x sampled every dt (the matrix pencil method, Hua &
+// Sarkar 1990): Y = the Hankel matrix of x with pencil L, its `order` leading right singular
+// vectors V, the eigenvalues z of pinv(V without its last row) × (V without its first row);
+// λ = ln z / dt.
+std::vector<std::complex<double>> PencilRates(const std::vector<double>& x, double dt, int order) {
+  const int n = static_cast<int>(x.size()), L = n / 3;
+  Eigen::MatrixXd Y(n - L, L + 1);
+  for (int r = 0; r < n - L; ++r) {
+    for (int c = 0; c <= L; ++c) Y(r, c) = x[r + c];
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Y, Eigen::ComputeThinV);
+  const Eigen::MatrixXd V = svd.matrixV().leftCols(order);
+  const Eigen::MatrixXd V1 = V.topRows(L), V2 = V.bottomRows(L);
+  const Eigen::MatrixXd P = V1.completeOrthogonalDecomposition().pseudoInverse() * V2;
+  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(P).eigenvalues();
+  std::vector<std::complex<double>> out;
+  for (int k = 0; k < z.size(); ++k) out.push_back(std::log(z(k)) / dt);
+  return out;
+}
+
+// The measured rate nearest to λ.
+std::complex<double> Nearest(const std::vector<std::complex<double>>& rates,
+                             std::complex<double> lambda) {
+  std::complex<double> best = rates.front();
+  for (const auto& r : rates) {
+    if (std::abs(r - lambda) < std::abs(best - lambda)) best = r;
+  }
+  return best;
+}
+
+TEST(SixDofWorld, TheVehicleReturnsFromYawAndRollAtTheLinearisedRates) {
+  // Directional and roll stability of the towed vehicle (issue 16): towed steadily in calm water
+  // (controller off, 100 s), kicked in yaw (0.02 rad/s) and in roll (0.05 rad/s), it returns,
+  // at the rates of the model linearised about that tow (LineariseTowedVehicle: the same
+  // kernel, weights and catenary, with the 6 × 6 added mass that the world splits between
+  // Bullet and its explicit remainder). Its lateral modes: a yaw–roll–sway oscillation
+  // (≈ −0.26 ± 1.25i: the cable pulls the nose back, the centre of gravity below the centre of
+  // buoyancy rights the roll), a slow sway pendulum on the cable (≈ −0.06 ± 0.10i), a real
+  // roll–yaw mode (≈ −0.49) and a fast one (≈ −85, gone within a step). The measured rates are
+  // the matrix pencil's five exponentials fitted to 40 s of the kicked angle. Within 10 % (the
+  // issue's bound) of the linearised decay rate, and of the frequency: the oscillation after
+  // either kick; the real mode after the roll kick (the yaw kick barely excites it: its fit is
+  // 12 % off there); the pendulum after the yaw kick (0.65 of its cycles in the window, the
+  // least sure fit). What differs between the two models: the world's weight rides a slider
+  // (a constraint; here a rigid part), the added mass's remainder is applied from the predicted
+  // acceleration, and the ship at the towing point moves (held still here).
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.enabled = false;
+  scene.controller.enabled = false;
+  const double dt = scene.simulation.dt_s;
+  std::complex<double> oscillation, pendulum;
+  double real_mode = 0.0;
+  for (const bool yaw_kick : {true, false}) {
+    Simulation sim(scene);
+    while (sim.time_s() < 100.0 - 0.5 * dt) ASSERT_TRUE(sim.Step().ok());
+    if (yaw_kick) {
+      const BodyState ship = sim.StateOf(Body::kShip);
+      const Eigen::Vector3d tp_B(scene.ship.towpoint_B.x(), 0.0, scene.ship.towpoint_B.y());
+      const TowedVehicleLinearisation lin = LineariseTowedVehicle(
+          sim.model(), sim.StateOf(Body::kVehicle), sim.StateOf(Body::kWeight),
+          ship.position_m + ship.orientation * tp_B, sim.time_s());
+      // The tow is steady: what is left of the force is the longitudinal settling's, small
+      // beside the 1.9 kN the vehicle weighs, and nothing lateral.
+      std::printf("[linearised] residual force %.3g %.3g %.3g N, moment %.3g %.3g %.3g N m\n",
+                  lin.residual(0), lin.residual(1), lin.residual(2), lin.residual(3),
+                  lin.residual(4), lin.residual(5));
+      const Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>> es(lin.A);
+      for (int i = 0; i < 12; ++i) {
+        const std::complex<double> l = es.eigenvalues()(i);
+        double lateral = 0.0;  // the share of y, roll, yaw and their rates in the mode
+        for (int k : {1, 3, 5, 7, 9, 11}) lateral += std::norm(es.eigenvectors()(k, i));
+        lateral /= es.eigenvectors().col(i).squaredNorm();
+        std::printf("[linearised] %+.5f %+.5fi, lateral share %.3f\n", l.real(), l.imag(), lateral);
+        if (lateral < 0.99) continue;
+        if (l.imag() > 0.5) oscillation = l;
+        if (l.imag() > 0.0 && l.imag() < 0.5) pendulum = l;
+        if (l.imag() == 0.0 && l.real() > -10.0) real_mode = l.real();
+      }
+      ASSERT_GT(oscillation.imag(), 0.0);
+      ASSERT_GT(pendulum.imag(), 0.0);
+      ASSERT_LT(real_mode, 0.0);
+    }
+    sim.Kick(Body::kVehicle, Eigen::Vector3d::Zero(),
+             yaw_kick ? Eigen::Vector3d(0, 0, 0.02) : Eigen::Vector3d(0.05, 0, 0));
+    std::vector<double> angle;  // every 0.1 s over 40 s
+    for (int i = 0; i < 4000; ++i) {
+      ASSERT_TRUE(sim.Step().ok());
+      if (i % 10 == 9) {
+        const Sample s = sim.CurrentSample();
+        angle.push_back(yaw_kick ? s.vehicle_yaw_deg : s.vehicle_roll_deg);
+      }
+    }
+    const std::vector<std::complex<double>> rates = PencilRates(angle, 0.1, 5);
+    const auto check = [&](const char* what, std::complex<double> expected) {
+      const std::complex<double> got = Nearest(rates, expected);
+      std::printf("[measured] %s kick, %s: %+.4f %+.4fi against %+.4f %+.4fi (rate %+.2f %%)\n",
+                  yaw_kick ? "yaw" : "roll", what, got.real(), got.imag(), expected.real(),
+                  expected.imag(), 100.0 * (got.real() / expected.real() - 1.0));
+      EXPECT_NEAR(got.real() / expected.real(), 1.0, 0.10) << what;
+      if (expected.imag() != 0.0) {
+        EXPECT_NEAR(got.imag() / expected.imag(), 1.0, 0.10) << what;
+      }
+    };
+    check("yaw-roll-sway oscillation", oscillation);
+    if (yaw_kick) {
+      check("sway pendulum", pendulum);
+    } else {
+      check("real roll-yaw mode", real_mode);
+    }
+    // And it returns: the kicked angle's last second is within 1/5 of its largest excursion.
+    double peak = 0.0, last = 0.0;
+    for (size_t i = 0; i < angle.size(); ++i) {
+      peak = std::max(peak, std::abs(angle[i]));
+      if (i + 10 >= angle.size()) last = std::max(last, std::abs(angle[i]));
+    }
+    EXPECT_LT(last, 0.2 * peak);
   }
 }
 
