@@ -34,11 +34,14 @@ struct Axes3 {
 // section centre S): where the plane meets the incident surface, linearised across the section
 // about S's vertical (height η and slope ∇η there). A point (y, ζ) of the section is at
 // p_WS + y y_B + ζ z_B; it is on the surface when its z equals η + ∇η · (its horizontal offset).
+// The height h is the surface's; the slope m across the section is that of the isobar p = 0
+// through the surface point with the horizontal slope `across` (below, SectionCutSlope).
 struct SectionWaterline {
   double h = 0.0, slope = 0.0;
 };
 SectionWaterline WaterlineInSection(const Strip& s, const Vec3& p_WS, const Axes3& axes,
-                                    const DirectionalSea::Column& c) {
+                                    const DirectionalSea::Column& c,
+                                    const Eigen::Vector2d& across) {
   const Vec3& ey = axes.By_W;
   const Vec3& ez = axes.Bz_W;
   const double den = ez.z() - (c.slope_x * ez.x() + c.slope_y * ez.y());
@@ -51,8 +54,35 @@ SectionWaterline WaterlineInSection(const Strip& s, const Vec3& p_WS, const Axes
     return w;
   }
   w.h = (c.eta_m - p_WS.z()) / den;
-  w.slope = (c.slope_x * ey.x() + c.slope_y * ey.y() - ey.z()) / den;
+  w.slope = (across.x() * ey.x() + across.y() * ey.y() - ey.z()) / den;
   return w;
+}
+
+// The horizontal slope of the cut across a section: the slope of the isobar p = 0 at the
+// section's keel depth z_K (the bottom of its centreline), ∇_h p_d / (ρ g − ∂p_d/∂z),
+// which for one wave is the surface's slope times e^{k z_K}. Cut with the surface's own slope,
+// the section's immersed centroid moved across as under a hydrostatic heel of the whole slope,
+// which gives the roll moment its BM_T part at full strength where the pressure on the bottom
+// has only e^{k z_K} of it: the exact Froude–Krylov moment of a box in beam seas,
+// −i k ρ g [B³/12 e^{−kT} + B ∫(z − z_G) e^{kz} dz] (study/rao.h), has its B³/12 from the
+// bottom. Cut by the keel's isobar the box's moment is right to first order in kT (the sides'
+// part comes from the gradient at the centroid, e^{k z_C}); the surface-slope cut overstated
+// it by (1 − e^{−kT}) BM_T/GM_T, 6.6 % for the reference box in the 4.8 s wave
+// (tests/engine/beam_sea_rao_test.cc). For a rounded section the keel's depth is the deepest
+// of its pressure; the cut is then a little too flat.
+Eigen::Vector2d SectionCutSlope(const Strip& s, const Vec3& p_WS, const Axes3& axes,
+                                const DirectionalSea& sea, const DirectionalSea::Column& c) {
+  // Next to nothing across the section (calm water; head or following seas on a body whose yaw
+  // is at round-off): the cut is level to 1e-9 whatever the depth, and the extra sea
+  // evaluation (a tenth of a 6-DOF run's cost) is saved.
+  if (std::abs(c.slope_x * axes.By_W.x() + c.slope_y * axes.By_W.y()) <= 1e-9) return {0.0, 0.0};
+  // The keel on the section's centreline (not its bounding box's lowest corner, whose depth
+  // would grow with |heel|, a first-order and rectified change of the cut that moved the
+  // reference box's roll RAO at 3 s by 2.5 %).
+  const double z_keel = p_WS.z() - 0.5 * s.section.height_m * axes.Bz_W.z();
+  const DirectionalSea::Point at_K = sea.PointAt(c, std::min(z_keel, c.eta_m));
+  const double dz = sea.density_kgpm3() * sea.gravity_mps2() - at_K.dynamic_gradient.z();
+  return {at_K.dynamic_gradient.x() / dz, at_K.dynamic_gradient.y() / dz};
 }
 
 // A strip S in the sea: where it is, its section cut by the local waterline, and the sea at
@@ -73,7 +103,8 @@ StripInSea LocateStrip(const Strip& s, const SectionPolygon& polygon, const Vec3
   S.p_BoS_W = axes.ToWorld(s.x_B, 0.0, s.center_z_B);
   S.p_WS = p_WBo + S.p_BoS_W;
   sea.ColumnAt(S.p_WS.x(), S.p_WS.y(), t, column);
-  S.waterline = WaterlineInSection(s, S.p_WS, axes, *column);
+  S.waterline =
+      WaterlineInSection(s, S.p_WS, axes, *column, SectionCutSlope(s, S.p_WS, axes, sea, *column));
   // A waterline clear of the section's bounding box leaves it whole or dry without a clip (the
   // box taken 0.1 % large: an ellipse's polygon, scaled to its area, reaches 2e-4 beyond it).
   const double half_height = 0.5005 * s.section.height_m;

@@ -109,22 +109,23 @@ Rao MeasureBeamSea(const BoxHull& hull, double period_s) {
 
 // The Froude–Krylov force of the strip kernel's own linearisation on the barge at rest, per unit
 // amplitude, relative to the centreline's elevation (hydro/strip_body_3d.cc): each section is cut
-// by the surface linearised across it, η₀ + s y with the slope s = −ik at the centreline, and
-// takes the total pressure's gradient at the immersed centroid C (on the centreline, at −T/2)
-// times its area, acting at C. To first order the area is B (T + η₀) and C is s B²/(12 T) off the
+// by the line through the surface above its centre with the slope of the isobar p = 0 at its
+// keel, s e^{−kT} (s = −ik the surface's slope at the centreline; SectionCutSlope), and takes the
+// total pressure's gradient at the immersed centroid C (on the centreline, at −T/2) times its
+// area, acting at C. To first order the area is B (T + η₀) and C is s e^{−kT} B²/(12 T) off the
 // centreline, so per length
 //   sway  F2 = −B T ∂p_d/∂y = i k ρ g B T e^{−kT/2},
 //   heave F3 = ρ g B η₀ − B T ∂p_d/∂z = ρ g B (1 − k T e^{−kT/2}),
-//   roll  M4 = ρ g B T y_C − (z_C − z_G) F2 = −i k ρ g [B³/12 − B T e^{−kT/2} (T/2 + z_G)]
-// against BoxBeamSeaFroudeKrylov's exact integrals over the mean wetted section. The two agree
-// in long waves (both → the slope's hydrostatics, −i k ρ g ∇ GM_T in roll); in shorter waves the
-// kernel misses the pressure's variation across the beam (sway and heave high by 1/sinc(kB/2),
-// 3.4 % for the reference box at 3 s) and, in roll, the pressure's decay below the surface: the
-// waterline cut's moment ρ g s B³/12 carries the surface's slope undecayed where the bottom's
-// pressure has e^{−kT} of it. That is an error of (1 − e^{−kT}) BM_T/GM_T of the roll moment,
-// first order in kT (the kernel's force errors are of second order): +18 % for the reference box
-// at 3 s (kT = 0.094, BM_T/GM_T = 1.8), +6.6 % at 4.8 s; for the deeper barge (BM_T/GM_T = 3),
-// +10 % even at 20 s.
+//   roll  M4 = ρ g B T y_C − (z_C − z_G) F2
+//            = −i k ρ g [B³/12 e^{−kT} − B T e^{−kT/2} (T/2 + z_G)]
+// against BoxBeamSeaFroudeKrylov's exact integrals over the mean wetted section,
+// −i k ρ g [B³/12 e^{−kT} + B ∫(z − z_G) e^{kz} dz] in roll when kB is small. The two agree in
+// long waves (both → the slope's hydrostatics, −i k ρ g ∇ GM_T in roll) and, in roll, to first
+// order in kT; in shorter waves the kernel misses the pressure's variation across the beam
+// (sway and heave high by 1/sinc(kB/2), 3.4 % for the reference box at 3 s, and far more for the
+// deeper barge, kB/2 = 1.3 at 3 s). Cut with the surface's own slope, as the kernel was before,
+// the roll moment was (1 − e^{−kT}) BM_T/GM_T too large: +18 % for the reference box at 3 s,
+// +6.6 % at 4.8 s, +10 % for the deeper barge even at 20 s.
 study::BeamSeaExcitation KernelFroudeKrylov(const study::BoxBarge& b, double k) {
   const double rho_g = b.density_kgpm3 * b.gravity_mps2, L = b.length_m, B = b.beam_m;
   const double T = b.draft_m(), z_g = b.kg_m - T, decay = std::exp(-0.5 * k * T);
@@ -132,7 +133,8 @@ study::BeamSeaExcitation KernelFroudeKrylov(const study::BoxBarge& b, double k) 
   study::BeamSeaExcitation f;
   f.sway_N = i * k * rho_g * B * T * decay * L;
   f.heave_N = rho_g * B * (1.0 - k * T * decay) * L;
-  f.roll_Nm = -i * k * rho_g * L * (B * B * B / 12.0 - B * T * decay * (0.5 * T + z_g));
+  f.roll_Nm =
+      -i * k * rho_g * L * (B * B * B / 12.0 * std::exp(-k * T) - B * T * decay * (0.5 * T + z_g));
   return f;
 }
 
@@ -216,16 +218,15 @@ TEST(BeamSeaRao, BoxSwayHeaveAndRollAreTheClosedFormWhereTheKernelsForceIsExact)
   // section; within the issue's 5 % and 3°. Periods away from the roll resonances (2.15 s and
   // 7.0 s). Where the kernel's linearised Froude–Krylov force departs from the exact one by more
   // than a few per cent (KernelFroudeKrylov's comment), the mode is left to the next test and to
-  // DISABLED_BoxRollAndTheDeeperBargeInShortWavesAreTheClosedForm: the reference box's roll at 3
-  // and 4.8 s (+18 %, +6.6 % in the moment); the deeper barge below 8 s in every mode (its kB/2
-  // is 1.3 at 3 s) and its roll at any period here.
+  // DISABLED_TheDeeperBargeInShortWavesIsTheClosedForm: the deeper barge below 8 s in every mode
+  // (its kB/2 is 1.3 at 3 s) and its roll at 8 s (near its resonance).
   ExpectCases("closed form",
-              {{&kReferenceBox, 3.0, {true, true, false}},
-               {&kReferenceBox, 4.8, {true, true, false}},
+              {{&kReferenceBox, 3.0, {}},
+               {&kReferenceBox, 4.8, {}},
                {&kReferenceBox, 8.0, {}},
                {&kReferenceBox, 20.0, {}},
                {&kDeeperBarge, 8.0, {true, true, false}},
-               {&kDeeperBarge, 20.0, {true, true, false}}},
+               {&kDeeperBarge, 20.0, {}}},
               ClosedForm, kIssueTolerance, kIssuePhaseTolerance);
 }
 
@@ -269,20 +270,17 @@ TEST(BeamSeaRao, TimeDomainIsTheKernelsLinearisationSolvedInTheFrequencyDomain) 
               KernelLinearisedRao, 0.02, 2.0 * kDeg);
 }
 
-// Disabled: fails for a real reason, the kernel's Froude–Krylov roll moment (KernelFroudeKrylov's
-// comment), not the time-domain integration (the test above, within 0.6 %). Measured against
-// BoxBeamSeaRao: the reference box's roll +19 % at 3 s, +6.8 % at 4.8 s; the deeper barge's roll
-// ×12 at 3 s, ×2.5 at 4.8 s, +5.5 % at 20 s, its sway +26 % and +4.5 %, its heave −29 % and
-// +6.5 % at 3 and 4.8 s. Enable it when the kernel integrates the wave pressure over the section
-// (or decays the waterline cut's moment).
-TEST(BeamSeaRao, DISABLED_BoxRollAndTheDeeperBargeInShortWavesAreTheClosedForm) {
-  ExpectCases("closed form",
-              {{&kReferenceBox, 3.0, {false, false, true}},
-               {&kReferenceBox, 4.8, {false, false, true}},
-               {&kDeeperBarge, 3.0, {}},
-               {&kDeeperBarge, 4.8, {}},
-               {&kDeeperBarge, 20.0, {false, false, true}}},
-              ClosedForm, kIssueTolerance, kIssuePhaseTolerance);
+// Disabled: fails for a real reason, the kernel's Froude–Krylov force on a section as wide as a
+// third of the wavelength (KernelFroudeKrylov's comment: the pressure linearised across the
+// beam), not the time-domain integration (the test above, within 2 %). Measured against
+// BoxBeamSeaRao on the deeper barge (6 m beam): at 3 s sway +19 %, heave −29 %, roll ×0.38
+// (near a cancellation of its moment); at 4.8 s sway +1.8 %, heave +6.5 %, roll −18 %. (Before
+// the keel-isobar cut the reference box's roll was also here: +19 % at 3 s, +6.8 % at 4.8 s;
+// now +1.0 % and +0.1 %.) Enable it when the kernel integrates the wave pressure over the
+// section.
+TEST(BeamSeaRao, DISABLED_TheDeeperBargeInShortWavesIsTheClosedForm) {
+  ExpectCases("closed form", {{&kDeeperBarge, 3.0, {}}, {&kDeeperBarge, 4.8, {}}}, ClosedForm,
+              kIssueTolerance, kIssuePhaseTolerance);
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
   // bound is 5°: the ship's own motions add a mean yaw moment (about −90 N m at 135°, from the
   // autopilot's estimate) that the fixed-track feed-forward does not know; before the integral
   // has learnt it, it deflects the heading against the loop's 544 N m/rad (9.5° static). The
-  // first target was 3°; measured 3.84° (25–50 s at 135°), 0.47° abeam.
+  // first target was 3°; measured 3.56° (25–50 s at 135°), 0.46° abeam.
   for (const double heading_deg : {135.0, 90.0}) {
     SceneDef scene = Reference();
     scene.simulation.motion = Motion::kSixDof;
