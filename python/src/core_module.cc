@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -300,6 +301,12 @@ class PySimulation {
   }
   BodyState state(Body b) const { return sim_->StateOf(b); }
   CableEndForces cable_forces() const { return sim_->CableForces(); }
+  void kick(Body b, const std::array<double, 3>& dv, const std::array<double, 3>& dw) {
+    for (double x : {dv[0], dv[1], dv[2], dw[0], dw[1], dw[2]}) {
+      if (!std::isfinite(x)) throw std::invalid_argument("kick: dv and dw must be finite");
+    }
+    sim_->Kick(b, {dv[0], dv[1], dv[2]}, {dw[0], dw[1], dw[2]});
+  }
   void set_weight_command(double mps) {
     if (!std::isfinite(mps)) {
       throw std::invalid_argument("set_weight_command: the speed must be finite, got " +
@@ -625,6 +632,11 @@ PYBIND11_MODULE(_core, m) {
                              [](const PySimulation& s) { return s.state(Body::kVehicle); })
       .def_property_readonly("weight", [](const PySimulation& s) { return s.state(Body::kWeight); })
       .def("cable_forces", &PySimulation::cable_forces)
+      .def("kick", &PySimulation::kick, py::arg("body"), py::arg("dv") = std::array<double, 3>{},
+           py::arg("dw") = std::array<double, 3>{},
+           "Adds dv [m/s] to a body's velocity and dw [rad/s] to its angular velocity (world "
+           "axes) before the next step, for disturbance and stability studies; a kick of the "
+           "vehicle carries the weight with it. Planar bodies keep only their plane's part.")
       .def("cable_nodes", &PySimulation::cable_nodes)
       .def("set_weight_command", &PySimulation::set_weight_command, py::arg("mps"),
            "controller.mode external: the weight speed [m/s, positive aft] from the next "

@@ -44,6 +44,21 @@ def test_sample_states_and_forces_agree(scene_path):
     assert sim.cable_nodes().shape == (0, 2)  # the catenary has no nodes
 
 
+def test_kick_changes_the_body_velocity_and_keeps_planar_bodies_planar(scene_path):
+    six = towsim.Simulation(scene_path, set={**SHORT, "simulation.motion": "6dof"})
+    six.step(100)
+    before = six.vehicle.angular_velocity.copy()
+    six.kick(towsim.Body.vehicle, dw=[0.0, 0.0, 0.02])
+    assert six.vehicle.angular_velocity[2] == pytest.approx(before[2] + 0.02, abs=1e-15)
+    six.step(100)
+    assert abs(six.sample()["vehicle_yaw_deg"]) > 0.1  # it turned
+    planar = towsim.Simulation(scene_path, set=SHORT)
+    planar.kick(towsim.Body.vehicle, dv=[0.0, 1.0, 0.0], dw=[0.0, 0.0, 0.02])
+    assert planar.vehicle.velocity[1] == 0.0 and planar.vehicle.angular_velocity[2] == 0.0
+    with pytest.raises(ValueError):
+        six.kick(towsim.Body.ship, dv=[math.nan, 0.0, 0.0])
+
+
 def test_lumped_cable_nodes(scene_path):
     sim = towsim.Simulation(scene_path, set={**SHORT, "cable.model": "lumped"})
     sim.step(10)
