@@ -39,6 +39,7 @@ Eigen::Vector3d PointVelocity(const btRigidBody& body, const btVector3& p_W,
 
 Eigen::Vector3d LumpedCableAction::WaveWater::VelocityAt(const Eigen::Vector3d& p_W,
                                                          double t_s) const {
+  if (sea3) return sea3->Velocity(p_W.x(), p_W.y(), p_W.z(), t_s);
   const Eigen::Vector2d v = waves->Velocity(p_W.x(), p_W.z(), t_s);
   return {v.x(), 0.0, v.y()};
 }
@@ -47,7 +48,7 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
                                      btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
                                      const hydro::LumpedCableParams& params,
                                      const hydro::Sea* waves, const SimClock* clock, double dt_s,
-                                     ImpulseBuffer* buffer)
+                                     ImpulseBuffer* buffer, const hydro::DirectionalSea* sea3)
     : top_(top_body),
       top_B_(top_B),
       bottom_(bottom_body),
@@ -56,6 +57,7 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
       clock_(clock),
       buffer_(buffer) {
   water_.waves = waves;
+  water_.sea3 = sea3;
   const int n = cable_.segments();
   // Sub-steps per world step, refused if absurd (segments up, or an extreme stiffness).
   const double substeps = std::ceil(dt_s / cable_.axial_substep_s());
@@ -110,8 +112,13 @@ void LumpedCableAction::updateAction(btCollisionWorld*, btScalar dt) {
       return;
     }
   }
-  buffer_->AddForceAt(top_, Planar(state_.force_on_top_N), p_top, dt);
-  buffer_->AddForceAt(bottom_, Planar(state_.force_on_bottom_N), p_bot, dt);
+  if (water_.sea3) {
+    buffer_->AddForceAt(top_, state_.force_on_top_N, p_top, dt);
+    buffer_->AddForceAt(bottom_, state_.force_on_bottom_N, p_bot, dt);
+  } else {
+    buffer_->AddForceAt(top_, Planar(state_.force_on_top_N), p_top, dt);
+    buffer_->AddForceAt(bottom_, Planar(state_.force_on_bottom_N), p_bot, dt);
+  }
 }
 
 }  // namespace towsim

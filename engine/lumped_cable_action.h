@@ -3,9 +3,11 @@
 // step, the end forces applied to the two bodies through the ImpulseBuffer. The water moves
 // with the sea (orbital velocity at each node).
 //
-// The cable is three-dimensional (its ends are the attachment points in towsim's world x, y, z);
-// the ImpulseBuffer takes planar forces, so the bodies receive the x and z of the end forces
-// (the y part, zero while the bodies and the sea are planar, is not applied yet).
+// The cable is three-dimensional (its ends are the attachment points in towsim's world x, y, z).
+// Given the 3-D sea (`sea3`, simulation.motion: 6dof) its water is that sea's and the bodies
+// receive the whole end forces; given only the planar sea they receive the x and z (the y part
+// is zero there: the bodies and the sea are planar), as the planar model has always applied
+// them, so its runs keep their bytes.
 //
 // Step-order contract (as for every adapter, engine/adapters.h): Bullet calls
 // updateAction after it has integrated the bodies; the cable then advances from the previous
@@ -23,6 +25,7 @@
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/engine/clock.h"
 #include "towsim/engine/impulse_buffer.h"
+#include "towsim/hydro/directional_sea.h"
 #include "towsim/hydro/lumped_cable.h"
 #include "towsim/hydro/sea.h"
 
@@ -33,13 +36,14 @@ namespace towsim {
 /// (moving with them), so a scene starts as it would with the quasi-static cable.
 class LumpedCableAction : public btActionInterface {
  public:
-  /// `waves` and `clock` must outlive the action. Throws std::invalid_argument (naming the scene
-  /// key) if the parameters are invalid or the sub-stepping would need more than 1e7 segment
-  /// updates per world step of dt_s.
+  /// `waves` (or `sea3`, which replaces it when given) and `clock` must outlive the action. Throws
+  /// std::invalid_argument (naming the scene key) if the parameters are invalid or the sub-stepping
+  /// would need more than 1e7 segment updates per world step of dt_s.
   LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
                     btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
                     const hydro::LumpedCableParams& params, const hydro::Sea* waves,
-                    const SimClock* clock, double dt_s, ImpulseBuffer* buffer);
+                    const SimClock* clock, double dt_s, ImpulseBuffer* buffer,
+                    const hydro::DirectionalSea* sea3 = nullptr);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
 
@@ -53,10 +57,12 @@ class LumpedCableAction : public btActionInterface {
   const std::string& failure() const { return failure_; }
 
  private:
-  // The wave's orbital velocity as the cable's water field: the planar sea's (u, w) at the
-  // node's (x, z), with 0 across (y); the sea does not vary in y yet.
+  // The wave's orbital velocity as the cable's water field: the 3-D sea's at the node (six
+  // degrees of freedom), or the planar sea's (u, w) at the node's (x, z) with 0 across (y).
+  // The current is the cable parameters' own (LumpedCableParams::current_mps).
   struct WaveWater : hydro::WaterVelocityField {
     const hydro::Sea* waves = nullptr;
+    const hydro::DirectionalSea* sea3 = nullptr;
     Eigen::Vector3d VelocityAt(const Eigen::Vector3d& p_W, double t_s) const override;
   };
 

@@ -88,10 +88,6 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
                        " s, so that its wave filter (6/tau rad/s) stays below wave frequencies"});
   }
   if (scene.simulation.motion == Motion::kSixDof) {
-    if (scene.cable.model == CableModel::kLumped) {
-      out.push_back({"cable.model",
-                     "lumped is not yet available with simulation.motion: 6dof (the catenary is)"});
-    }
     if (scene.ship.radiation_frequency == RadiationFrequency::kMemory) {
       out.push_back({"ship.radiation_frequency",
                      "memory is not yet available with simulation.motion: 6dof (encounter or "

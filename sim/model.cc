@@ -132,7 +132,8 @@ Eigen::Vector3d TrackLoad(const hydro::StripBody& hull, const hydro::Directional
 }
 
 // The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
-// ship_wave_mean_load): the waves' mean is the average over eight encounter periods of a
+// ship_wave_mean_load; of the waves' mean only the yaw moment): the waves' mean is the average
+// over eight encounter periods of a
 // regular long-crested wave sampled 64 times a period (exact for the harmonics below the 32nd),
 // or over the run's duration every 0.25 s in a spectrum or a short-crested sea (its mean drift
 // then varies slowly around that, which the autopilot's estimate learns).
@@ -161,7 +162,12 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < samples; ++i) sum += TrackLoad(hull, waves, U, z_m, i * dt, &column);
-  m->ship_wave_mean_load = sum / samples;
+  // Only the moment: the mean surge and sway force on the hull held on its track is mostly the
+  // cross-flow drag of the water's orbital velocity, which a hull that sways with the water
+  // (its sway RAO is near 1 in long waves) does not meet. Fed forward, it put the ship 28 m off
+  // its line in beam seas with a 0.5 m/s cross current (2.8 m without it).
+  m->ship_wave_mean_load = m->ship_calm_load;
+  m->ship_wave_mean_load.z() = sum.z() / samples;
 }
 
 }  // namespace
@@ -291,6 +297,7 @@ hydro::LumpedCableParams LumpedCableParamsOf(const SceneDef& scene) {
   p.tangential_drag_coefficient = c.tangential_drag_coefficient;
   p.added_mass_coefficient = c.added_mass_coefficient;
   p.internal_damping_Ns = c.internal_damping_Ns;
+  p.current_mps = scene.current.velocity_mps;  // 0 in the planar model, which refuses a current
   return p;
 }
 

@@ -61,9 +61,10 @@ struct SystemModel {
   hydro::AddedMass6 ship_added_mass6;
   /// 6dof: the ship's hydrodynamic load on its nominal track (x = U t, y = 0, upright at its
   /// calm draft, moving at U along +x), world x and y force [N] and moment about z at the CG
-  /// [N m]: in calm water (the current's drag), and the waves' mean added to it (the mean over
-  /// eight encounter periods of a regular wave, over the run's duration in a spectrum). The
-  /// autopilot feeds them forward (ShipTrackLoads).
+  /// [N m]: in calm water (the current's drag), and with the waves' mean yaw moment in place of
+  /// the calm one (the mean over eight encounter periods of a regular wave, over the run's
+  /// duration in a spectrum; their mean surge and sway force is left to the autopilot's
+  /// estimate, model.cc says why). The autopilot feeds them forward.
   Eigen::Vector3d ship_calm_load = Eigen::Vector3d::Zero();
   Eigen::Vector3d ship_wave_mean_load = Eigen::Vector3d::Zero();
 

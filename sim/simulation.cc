@@ -50,10 +50,10 @@ std::unique_ptr<btRigidBody> MakeFreeBody(btCollisionShape* shape, double mass,
   return body;
 }
 
-// The cable's pull on the ship: its world x and y force and its moment about z at the CG.
+// The cable's pull f on the ship at its towing point: its world x and y force and its moment
+// about z at the CG.
 Eigen::Vector3d TowPullOn(const btRigidBody& ship, const Eigen::Vector2d& towpoint_B,
-                          const CatenaryCableAction& cable) {
-  const Eigen::Vector3d f = cable.last_solution3d().force_on_top_N;
+                          const Eigen::Vector3d& f) {
   const btVector3 p = BodyPointInTowsim(ship, towpoint_B);
   const btVector3 g = ship.getCenterOfMassPosition();
   const Eigen::Vector3d m = Eigen::Vector3d(p.x() - g.x(), p.y() - g.y(), p.z() - g.z()).cross(f);
@@ -209,9 +209,9 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   }
   btActionInterface* cable_action = nullptr;
   if (scene.cable.model == CableModel::kLumped) {
-    m.lumped = std::make_unique<LumpedCableAction>(m.ship.get(), scene.ship.towpoint_B,
-                                                   m.vehicle.get(), vd.attach_B, sm.lumped, &sm.sea,
-                                                   &m.clock, dt, &m.impulses);
+    m.lumped = std::make_unique<LumpedCableAction>(
+        m.ship.get(), scene.ship.towpoint_B, m.vehicle.get(), vd.attach_B, sm.lumped, &sm.sea,
+        &m.clock, dt, &m.impulses, six_dof ? &sm.sea3 : nullptr);
     cable_action = m.lumped.get();
   } else {
     m.cable =
@@ -235,10 +235,14 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     ap.wave_ramp_s = scene.waves.ramp_time_s;
     const btRigidBody* ship = m.ship.get();
     const CatenaryCableAction* cable = m.cable.get();
+    const LumpedCableAction* lumped = m.lumped.get();
     const Eigen::Vector2d towpoint = scene.ship.towpoint_B;
     m.autopilot = std::make_unique<TrackAutopilotAction>(
-        m.ship.get(), ap, &m.clock, &m.impulses,
-        [ship, cable, towpoint] { return TowPullOn(*ship, towpoint, *cable); });
+        m.ship.get(), ap, &m.clock, &m.impulses, [ship, cable, lumped, towpoint] {
+          return TowPullOn(
+              *ship, towpoint,
+              cable ? cable->last_solution3d().force_on_top_N : lumped->state().force_on_top_N);
+        });
   }
   m.drive =
       std::make_unique<WeightDriveAction>(m.slider.get(), m.vehicle.get(), m.weight.get(),

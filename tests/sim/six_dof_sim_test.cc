@@ -72,17 +72,11 @@ double MeanOver(const History& h, const std::vector<double>& x, double t0, doubl
 // The summary windows of the reference schedule: the last 50 s of each 100 s stage.
 constexpr double kWindows[][2] = {{50, 100}, {150, 200}, {250, 300}, {350, 400}};
 
-TEST(SixDofWorld, HeadSeaReferenceRunHasThePlanarStageMeans) {
-  // The reference scene in head seas, the ship's speed imposed (ship.surge: imposed): the 6-DOF
-  // world must give the planar model's stage means. What differs is the 3-D kernel's sections
-  // normal to x_B (the planar kernel's are vertical, 1e-3 of a section's immersion at the ship's
-  // 2.5° of pitch) and the explicit added-mass remainder (the 6-DOF split predicts this step's
-  // acceleration, the planar split lags it by a step); measured: depth 0.03 %, pitch 0.41 %,
-  // tension 0.03 %, weight 9.6e-4 m; 0.5 % is the bound. The weight's position is
-  // compared on the travel (0.4 m), as its free-stage mean is 1e-11 m. Sway, roll and yaw of both
-  // bodies stay at round-off: the sea and the bodies are symmetric about y = 0 (kZeroBySymmetry;
-  // measured 1.2e-13).
-  const SceneDef planar = Reference();
+// The 6-DOF world with the ship's speed imposed against the planar world on `planar` in head
+// seas: the stage means of depth, pitch and tension within 0.5 % (the bound), the
+// weight's position within 0.5 % of its travel (0.4 m; its free-stage mean is 1e-11 m), and
+// sway, roll and yaw of both bodies at round-off (kZeroBySymmetry).
+void ExpectHeadSeaStageMeansOfThePlanarModel(const SceneDef& planar, const char* label) {
   SceneDef six = planar;
   six.simulation.motion = Motion::kSixDof;
   six.ship.surge = SurgeModel::kImposed;
@@ -95,17 +89,40 @@ TEST(SixDofWorld, HeadSeaReferenceRunHasThePlanarStageMeans) {
     const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
     const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
     std::printf(
-        "[measured] %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
+        "[measured] %s %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
         "weight %+.2e m\n",
-        w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
-    EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0));
-    EXPECT_NEAR(p1, p0, 0.005 * std::abs(p0));
-    EXPECT_NEAR(T1, T0, 0.005 * T0);
-    EXPECT_NEAR(L1, L0, 0.005 * 0.4);
+        label, w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
+    EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0)) << label;
+    EXPECT_NEAR(p1, p0, 0.005 * std::abs(p0)) << label;
+    EXPECT_NEAR(T1, T0, 0.005 * T0) << label;
+    EXPECT_NEAR(L1, L0, 0.005 * 0.4) << label;
   }
   double lateral = 0.0;
   for (double v : b.lateral) lateral = std::max(lateral, v);
-  EXPECT_LT(lateral, kZeroBySymmetry);
+  std::printf("[measured] %s: lateral motions at most %.2e\n", label, lateral);
+  EXPECT_LT(lateral, kZeroBySymmetry) << label;
+}
+
+TEST(SixDofWorld, HeadSeaReferenceRunHasThePlanarStageMeans) {
+  // The reference scene in head seas, the ship's speed imposed (ship.surge: imposed): the 6-DOF
+  // world must give the planar model's stage means. What differs is the 3-D kernel's sections
+  // normal to x_B (the planar kernel's are vertical, 1e-3 of a section's immersion at the ship's
+  // 2.5° of pitch) and the explicit added-mass remainder (the 6-DOF split predicts this step's
+  // acceleration, the planar split lags it by a step); measured: depth 0.03 %, pitch 0.41 %,
+  // tension 0.03 %, weight 9.6e-4 m; 0.5 % is the bound. The weight's position is
+  // compared on the travel (0.4 m), as its free-stage mean is 1e-11 m. Sway, roll and yaw of both
+  // bodies stay at round-off: the sea and the bodies are symmetric about y = 0 (kZeroBySymmetry;
+  // measured 1.2e-13).
+  ExpectHeadSeaStageMeansOfThePlanarModel(Reference(), "catenary");
+}
+
+TEST(SixDofWorld, HeadSeaLumpedCableRunHasThePlanarStageMeans) {
+  // The lumped cable in the 6-DOF world (its 3-D end forces on the bodies, the 3-D sea's water
+  // at its nodes) against the planar world's lumped cable: the same bounds, for the same
+  // differences (measured: depth 0.03 %, pitch 0.15 %, tension 0.03 %, weight 8.8e-4 m).
+  SceneDef planar = Reference();
+  planar.cable.model = CableModel::kLumped;
+  ExpectHeadSeaStageMeansOfThePlanarModel(planar, "lumped");
 }
 
 TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
@@ -141,7 +158,7 @@ TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
   // bound is 5°: the ship's own motions add a mean yaw moment (about −90 N m at 135°, from the
   // autopilot's estimate) that the fixed-track feed-forward does not know; before the integral
   // has learnt it, it deflects the heading against the loop's 544 N m/rad (9.5° static). The
-  // first target was 3°; measured 3.56° (25–50 s at 135°), 0.46° abeam.
+  // first target was 3°; measured 3.54° (25–50 s at 135°), 0.46° abeam.
   for (const double heading_deg : {135.0, 90.0}) {
     SceneDef scene = Reference();
     scene.simulation.motion = Motion::kSixDof;
@@ -458,8 +475,7 @@ TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
   EXPECT_NE(message_of("current: {velocity: [0, 0.3]}\n").find("[x, y, z]"), std::string::npos);
   EXPECT_NE(message_of("ship: {autopilot_time_constant: 20}\n").find(">= 60"), std::string::npos);
   EXPECT_NE(message_of("ship: {heading_time_constant: 2}\n").find(">= 5"), std::string::npos);
-  EXPECT_NE(message_of("simulation: {motion: 6dof}\ncable: {model: lumped}\n").find("cable.model"),
-            std::string::npos);
+  EXPECT_EQ(message_of("simulation: {motion: 6dof}\ncable: {model: lumped}\n"), "no error");
   // Accepted with the 6-DOF model, and built.
   const std::string accepted =
       "simulation: {motion: 6dof}\nwaves: {type: jonswap, directions: 8}\n"
