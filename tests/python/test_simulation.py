@@ -49,7 +49,10 @@ def test_kick_changes_the_body_velocity_and_keeps_planar_bodies_planar(scene_pat
     six.step(100)
     before = six.vehicle.angular_velocity.copy()
     six.kick(towsim.Body.vehicle, dw=[0.0, 0.0, 0.02])
-    assert six.vehicle.angular_velocity[2] == pytest.approx(before[2] + 0.02, abs=1e-15)
+    # To the state's rounding: exact in double; single-precision Bullet keeps 0.02 rad/s to
+    # eps = 1.2e-7 of it (measured 4.5e-10).
+    tol = 1e-15 if towsim.BULLET_DOUBLE else 1e-8
+    assert six.vehicle.angular_velocity[2] == pytest.approx(before[2] + 0.02, abs=tol)
     six.step(100)
     assert abs(six.sample()["vehicle_yaw_deg"]) > 0.1  # it turned
     planar = towsim.Simulation(scene_path, set=SHORT)

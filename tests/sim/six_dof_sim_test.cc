@@ -200,9 +200,14 @@ TEST(SixDofWorld, TheShipStartsAtItsInitialPoseAndRollsAtItsNaturalPeriod) {
   scene.ship.initial_pitch_rad = 0.5 * hydro::kPi / 180.0;
   Simulation sim(scene);
   const Sample s0 = sim.CurrentSample();
-  EXPECT_NEAR(s0.ship_heave_m, 0.02, 1e-12);
-  EXPECT_NEAR(s0.ship_roll_deg, 5.0, 1e-9);
-  EXPECT_NEAR(s0.ship_pitch_deg, 0.5, 1e-9);
+  // The pose as given, to the state's rounding: double-precision Bullet 1e-12 m and 1e-9°;
+  // single precision keeps the CG's z (0.6 m) to ε = 1.2e-7 of it and the quaternion to ε,
+  // 7e-6°: 1e-6 m and 1e-4°.
+  const double pose_m = TOWSIM_BULLET_DOUBLE ? 1e-12 : 1e-6;
+  const double pose_deg = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-4;
+  EXPECT_NEAR(s0.ship_heave_m, 0.02, pose_m);
+  EXPECT_NEAR(s0.ship_roll_deg, 5.0, pose_deg);
+  EXPECT_NEAR(s0.ship_pitch_deg, 0.5, pose_deg);
   std::vector<double> t, roll;
   const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
   for (long i = 0; i < steps; ++i) {
