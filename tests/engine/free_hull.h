@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
 #include "towsim/engine/hydro_body_action_3d.h"
 #include "towsim/hydro/attitude.h"
@@ -155,11 +156,8 @@ class FreeHull {
   hydro::DirectionalSea sea_;
   AddedMassSplit planar_split_;
   AddedMassSplit6 split_;
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_{&config_};
-  btDbvtBroadphase broadphase_;
-  btSequentialImpulseConstraintSolver solver_;
-  ContactFreeWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  ContactFreeTestWorld bullet_;
+  ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;
   SimClock clock_;

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
 #include "towsim/hydro/sections.h"
 
@@ -97,11 +98,8 @@ class FreeHull {
   hydro::StripBody model_;
   hydro::RegularWave waves_;
   AddedMassSplit split_;
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_{&config_};
-  btDbvtBroadphase broadphase_;
-  btSequentialImpulseConstraintSolver solver_;
-  ContactFreeWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  ContactFreeTestWorld bullet_;
+  ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;
   SimClock clock_;

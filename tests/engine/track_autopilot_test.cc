@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 
+#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
 #include "towsim/engine/track_autopilot_action.h"
 #include "towsim/hydro/attitude.h"
@@ -79,11 +80,8 @@ class AutopilotRig {
     return {&clock_action_, moment_.get(), autopilot_.get(), &impulses_};
   }
   TrackAutopilotSettings settings_;
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_{&config_};
-  btDbvtBroadphase broadphase_;
-  btSequentialImpulseConstraintSolver solver_;
-  ContactFreeWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
+  ContactFreeTestWorld bullet_;
+  ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;
   SimClock clock_;
