@@ -2,8 +2,8 @@
 
 namespace towsim {
 
-CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
-                                         btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
+CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const btVector3& top_B,
+                                         btRigidBody* bottom_body, const btVector3& bottom_B,
                                          const hydro::CatenaryParams& params, ImpulseBuffer* buffer)
     : top_(top_body),
       top_B_(top_B),
@@ -11,6 +11,12 @@ CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vec
       bottom_B_(bottom_B),
       params_(params),
       buffer_(buffer) {}
+
+CatenaryCableAction::CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_B,
+                                         btRigidBody* bottom_body, const Eigen::Vector2d& bottom_B,
+                                         const hydro::CatenaryParams& params, ImpulseBuffer* buffer)
+    : CatenaryCableAction(top_body, BodyPoint(top_B), bottom_body, BodyPoint(bottom_B), params,
+                          buffer) {}
 
 void CatenaryCableAction::Evaluate() {
   const btVector3 p_top = BodyPointInTowsim(*top_, top_B_, buffer_->frame());

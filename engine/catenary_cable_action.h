@@ -17,6 +17,11 @@ namespace towsim {
 /// points at y = 0 its forces are the planar SolveCatenary's bit for bit.
 class CatenaryCableAction : public btActionInterface {
  public:
+  /// The two points in their bodies' frames (x_B, y_B, z_B).
+  CatenaryCableAction(btRigidBody* top_body, const btVector3& top_point_B, btRigidBody* bottom_body,
+                      const btVector3& bottom_point_B, const hydro::CatenaryParams& params,
+                      ImpulseBuffer* buffer);
+  /// Points (x_B, z_B) on the bodies' centre planes.
   CatenaryCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
                       btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
                       const hydro::CatenaryParams& params, ImpulseBuffer* buffer);
@@ -36,9 +41,9 @@ class CatenaryCableAction : public btActionInterface {
 
  private:
   btRigidBody* top_;
-  Eigen::Vector2d top_B_;
+  btVector3 top_B_;
   btRigidBody* bottom_;
-  Eigen::Vector2d bottom_B_;
+  btVector3 bottom_B_;
   hydro::CatenaryParams params_;
   ImpulseBuffer* buffer_;
   hydro::CatenaryWarmStart warm_;

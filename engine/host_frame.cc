@@ -85,15 +85,23 @@ btVector3 BodyForwardInHost(const btRigidBody& body, const HostFrame& frame) {
   return frame.identity() ? basis.getColumn(0) : basis * frame.ToHost(btVector3(1, 0, 0));
 }
 
+btVector3 BodyPointInHost(const btRigidBody& body, const btVector3& p_B, const HostFrame& frame) {
+  // p_B is a point of towsim's body frame; the host's body frame has it at ToHost(p_B).
+  return body.getCenterOfMassTransform() * frame.ToHost(p_B);
+}
+
 btVector3 BodyPointInHost(const btRigidBody& body, const Eigen::Vector2d& p_B,
                           const HostFrame& frame) {
-  // (x_B, z_B) is a point of towsim's body frame; the host's body frame has it at ToHost(...).
-  return body.getCenterOfMassTransform() * frame.ToHost(btVector3(p_B.x(), 0.0, p_B.y()));
+  return BodyPointInHost(body, BodyPoint(p_B), frame);
+}
+
+btVector3 BodyPointInTowsim(const btRigidBody& body, const btVector3& p_B, const HostFrame& frame) {
+  return frame.ToTowsim(BodyPointInHost(body, p_B, frame));
 }
 
 btVector3 BodyPointInTowsim(const btRigidBody& body, const Eigen::Vector2d& p_B,
                             const HostFrame& frame) {
-  return frame.ToTowsim(BodyPointInHost(body, p_B, frame));
+  return BodyPointInTowsim(body, BodyPoint(p_B), frame);
 }
 
 }  // namespace towsim

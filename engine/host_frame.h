@@ -68,13 +68,23 @@ hydro::RigidState ReadRigidState(const btRigidBody& body,
 /// ToHost(x) turned by the body's rotation.
 btVector3 BodyForwardInHost(const btRigidBody& body, const HostFrame& frame = HostFrame::ZUp());
 
-/// Position in towsim's world (z up, hydro/frames.h) of a point (x_B, z_B) of towsim's body
-/// frame of a body; what the adapters compute with.
+/// Position in towsim's world (z up, hydro/frames.h) of a point (x_B, y_B, z_B) of towsim's
+/// body frame of a body; what the adapters compute with.
+btVector3 BodyPointInTowsim(const btRigidBody& body, const btVector3& p_B,
+                            const HostFrame& frame = HostFrame::ZUp());
+/// A point (x_B, z_B) on the body's centre plane: (x_B, 0, z_B).
 btVector3 BodyPointInTowsim(const btRigidBody& body, const Eigen::Vector2d& p_B,
                             const HostFrame& frame = HostFrame::ZUp());
 
-/// The same point in the host's own world: where a host draws or attaches to it.
+/// The same points in the host's own world: where a host draws or attaches to them.
+btVector3 BodyPointInHost(const btRigidBody& body, const btVector3& p_B,
+                          const HostFrame& frame = HostFrame::ZUp());
 btVector3 BodyPointInHost(const btRigidBody& body, const Eigen::Vector2d& p_B,
                           const HostFrame& frame = HostFrame::ZUp());
+
+/// The body point (x_B, z_B) of the centre plane with its y_B: (x_B, y_B, z_B).
+inline btVector3 BodyPoint(const Eigen::Vector2d& xz_B, double y_B = 0.0) {
+  return btVector3(xz_B.x(), y_B, xz_B.y());
+}
 
 }  // namespace towsim

@@ -49,6 +49,14 @@ LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2
                                      const hydro::LumpedCableParams& params,
                                      const hydro::Sea* waves, const SimClock* clock, double dt_s,
                                      ImpulseBuffer* buffer, const hydro::DirectionalSea* sea3)
+    : LumpedCableAction(top_body, BodyPoint(top_B), bottom_body, BodyPoint(bottom_B), params, waves,
+                        clock, dt_s, buffer, sea3) {}
+
+LumpedCableAction::LumpedCableAction(btRigidBody* top_body, const btVector3& top_B,
+                                     btRigidBody* bottom_body, const btVector3& bottom_B,
+                                     const hydro::LumpedCableParams& params,
+                                     const hydro::Sea* waves, const SimClock* clock, double dt_s,
+                                     ImpulseBuffer* buffer, const hydro::DirectionalSea* sea3)
     : top_(top_body),
       top_B_(top_B),
       bottom_(bottom_body),

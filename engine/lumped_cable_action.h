@@ -39,6 +39,12 @@ class LumpedCableAction : public btActionInterface {
   /// `waves` (or `sea3`, which replaces it when given) and `clock` must outlive the action. Throws
   /// std::invalid_argument (naming the scene key) if the parameters are invalid or the sub-stepping
   /// would need more than 1e7 segment updates per world step of dt_s.
+  /// The two points are in their bodies' frames (x_B, y_B, z_B).
+  LumpedCableAction(btRigidBody* top_body, const btVector3& top_point_B, btRigidBody* bottom_body,
+                    const btVector3& bottom_point_B, const hydro::LumpedCableParams& params,
+                    const hydro::Sea* waves, const SimClock* clock, double dt_s,
+                    ImpulseBuffer* buffer, const hydro::DirectionalSea* sea3 = nullptr);
+  /// Points (x_B, z_B) on the bodies' centre planes.
   LumpedCableAction(btRigidBody* top_body, const Eigen::Vector2d& top_point_B,
                     btRigidBody* bottom_body, const Eigen::Vector2d& bottom_point_B,
                     const hydro::LumpedCableParams& params, const hydro::Sea* waves,
@@ -67,9 +73,9 @@ class LumpedCableAction : public btActionInterface {
   };
 
   btRigidBody* top_;
-  Eigen::Vector2d top_B_;
+  btVector3 top_B_;
   btRigidBody* bottom_;
-  Eigen::Vector2d bottom_B_;
+  btVector3 bottom_B_;
   hydro::LumpedCable cable_;
   WaveWater water_;
   const SimClock* clock_;

@@ -108,6 +108,12 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
   if (scene.ship.initial_roll_rad != 0.0) {
     out.push_back({"ship.initial_roll_deg", "a roll" + needs});
   }
+  if (scene.ship.towpoint_y_B_m != 0.0) {
+    out.push_back({"ship.towpoint", "a towing point off the centre plane (y != 0)" + needs});
+  }
+  if (scene.vehicle.attach_y_B_m != 0.0) {
+    out.push_back({"vehicle.attach", "an attachment off the centre plane (y != 0)" + needs});
+  }
   for (const auto& [key, hull] :
        {std::pair<std::string, const hydro::StripBodyDef*>{"ship.hull", &scene.ship.hull},
         std::pair<std::string, const hydro::StripBodyDef*>{"vehicle.hull", &scene.vehicle.hull}}) {
@@ -115,6 +121,10 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
       if (hull->surfaces[i].orientation == hydro::SurfaceOrientation::kVertical) {
         out.push_back({key + ".surfaces[" + std::to_string(i) + "].orientation",
                        "a vertical surface" + needs});
+      }
+      if (hull->surfaces[i].center_y_B_m != 0.0) {
+        out.push_back({key + ".surfaces[" + std::to_string(i) + "].position",
+                       "a surface off the centre plane (y != 0)" + needs});
       }
     }
   }

@@ -94,7 +94,8 @@ struct ShipDef {
   hydro::StripBodyDef hull;                   ///< body frame origin = CG
   RadiationFrequency radiation_frequency = RadiationFrequency::kEncounter;
   double radiation_frequency_radps = 0.0;                ///< used when radiation_frequency is fixed
-  Eigen::Vector2d towpoint_B = Eigen::Vector2d::Zero();  ///< P_s in the ship's body frame
+  Eigen::Vector2d towpoint_B = Eigen::Vector2d::Zero();  ///< P_s in the ship's body frame (x, z)
+  double towpoint_y_B_m = 0.0;  ///< P_s's y_B (6-DOF; 0: on the centre plane)
   /// The ship's pose at t = 0, from rest: its CG's z above the calm-water equilibrium, its roll
   /// (6-DOF only) and pitch. All 0: floating at rest, upright.
   double initial_heave_m = 0.0;
@@ -125,7 +126,8 @@ struct VehicleDef {
   double roll_gyradius_m = 0.15;    ///< 6-DOF: about x_B through O_2
   double yaw_gyradius_m = 0.5;      ///< 6-DOF: about z_B through O_2
   hydro::StripBodyDef hull;
-  Eigen::Vector2d attach_B = Eigen::Vector2d::Zero();  ///< P_t in the vehicle frame
+  Eigen::Vector2d attach_B = Eigen::Vector2d::Zero();  ///< P_t in the vehicle frame (x, z)
+  double attach_y_B_m = 0.0;  ///< P_t's y_B (6-DOF; 0: on the centre plane)
   WeightDef weight;
   double initial_depth_m = -15.5;  ///< z of O_2 at t = 0
   double initial_pitch_rad = 0.0;

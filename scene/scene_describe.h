@@ -16,7 +16,8 @@ template <class V>
 void Describe(V& v, hydro::LiftingSurfaceDef& d) {
   v.Number("area", d.area_m2, "m^2", "planform area S", Check::kPositive);
   v.Number("span", d.span_m, "m", "span b (aspect ratio b^2/S)", Check::kPositive);
-  v.Point("position", d.center_B, "m", "aerodynamic centre [x, z] in the body frame");
+  v.Point("position", d.center_B, &d.center_y_B_m, "m",
+          "aerodynamic centre [x, z] or [x, y, z] in the body frame (y != 0: 6dof)");
   v.Number("incidence_deg", d.incidence_rad, "deg", "incidence to the body axis, leading edge up",
            Check::kAny);
   v.Number("section_lift_slope", d.section_lift_slope_per_rad, "1/rad",
@@ -46,7 +47,8 @@ void Describe(V& v, hydro::StripBodyDef& d) {
   v.Number("length", d.length_m, "m", "hull length along the body x axis", Check::kPositive);
   v.Number("beam", d.beam_m, "m", "largest beam", Check::kPositive);
   v.Number("height", d.height_m, "m", "largest section height", Check::kPositive);
-  v.Point("center", d.hull_center_B, "m", "hull's geometric centre [x, z] in the body frame");
+  v.Point("center", d.hull_center_B, nullptr, "m",
+          "hull's geometric centre [x, z] in the body frame (on the centre plane: y = 0)");
   v.Integer("strips", d.strips, "number of strips along the hull", 2, 100000);
   v.Number("crossflow_drag_coefficient", d.crossflow_drag_coefficient, "-",
            "C_D of normal (cross) flow on the wetted breadth", Check::kNonNegative);
@@ -189,7 +191,8 @@ void Describe(V& v, ShipDef& d) {
             std::pair{"memory", RadiationFrequency::kMemory}});
   v.Number("radiation_frequency_fixed", d.radiation_frequency_radps, "rad/s",
            "radiation frequency when radiation_frequency is fixed", Check::kNonNegative);
-  v.Point("towpoint", d.towpoint_B, "m", "towing point P_s [x, z] in the ship's body frame");
+  v.Point("towpoint", d.towpoint_B, &d.towpoint_y_B_m, "m",
+          "towing point P_s [x, z] or [x, y, z] in the ship's body frame (y != 0: 6dof)");
 }
 
 template <class V>
@@ -225,7 +228,8 @@ void Describe(V& v, VehicleDef& d) {
   v.Number("yaw_gyradius", d.yaw_gyradius_m, "m",
            "6dof: yaw radius of gyration of the body without the weight", Check::kPositive);
   v.Section("hull", d.hull, "strip model; body origin O_2 = CG without the weight");
-  v.Point("attach", d.attach_B, "m", "cable attachment P_t [x, z] in the vehicle frame");
+  v.Point("attach", d.attach_B, &d.attach_y_B_m, "m",
+          "cable attachment P_t [x, z] or [x, y, z] in the vehicle frame (y != 0: 6dof)");
   v.Section("weight", d.weight, "internal shifting weight");
   v.Number("initial_depth", d.initial_depth_m, "m", "z of O_2 at t = 0", Check::kAny);
   v.Number("initial_pitch_deg", d.initial_pitch_rad, "deg", "pitch at t = 0", Check::kAny);

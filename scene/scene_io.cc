@@ -190,8 +190,27 @@ class Reader {
          "must be one of " + names + ", got '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
   }
 
-  void Point(const char* key, Eigen::Vector2d& x, const char*, const char*) {
-    FixedList(key, x.data(), 2, "must be a pair [x, z]");
+  // A body point: [x, z] (y = 0, on the centre plane) or [x, y, z]. Without `y` the point must
+  // lie on the centre plane (a hull's centre: its strips are symmetric about y_B = 0).
+  void Point(const char* key, Eigen::Vector2d& x, double* y, const char*, const char*) {
+    const YAML::Node n = Get(key);
+    if (!n.IsDefined() || n.IsNull()) return;
+    const bool triple = n.IsSequence() && n.size() == 3;
+    double v[3] = {x[0], y ? *y : 0.0, x[1]};
+    if (triple) {
+      FixedList(key, v, 3, "");
+    } else {
+      FixedList(key, x.data(), 2, "must be a pair [x, z] or a triple [x, y, z]");
+      v[0] = x[0], v[1] = 0.0, v[2] = x[1];
+    }
+    if (!y && v[1] != 0.0) {
+      Fail(n[1], Path(key),
+           "must lie on the centre plane (y = 0): the hull's strips are symmetric about y_B = 0; "
+           "move the body's origin (its CG) instead, got y = " +
+               n[1].Scalar());
+    }
+    x = {v[0], v[2]};
+    if (y) *y = v[1];
   }
 
   void Vector(const char* key, Eigen::Vector3d& x, const char*, const char*) {
@@ -287,9 +306,11 @@ class Writer {
       if (value == x) out_ << YAML::Key << key << YAML::Value << name;
     }
   }
-  void Point(const char* key, Eigen::Vector2d& x, const char*, const char*) {
-    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatNumber(x[0])
-         << FormatNumber(x[1]) << YAML::EndSeq;
+  // [x, z] on the centre plane (as scenes wrote before points had a y), else [x, y, z].
+  void Point(const char* key, Eigen::Vector2d& x, double* y, const char*, const char*) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatNumber(x[0]);
+    if (y && *y != 0.0) out_ << FormatNumber(*y);
+    out_ << FormatNumber(x[1]) << YAML::EndSeq;
   }
   void Vector(const char* key, Eigen::Vector3d& x, const char*, const char*) {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatNumber(x[0])
@@ -343,8 +364,9 @@ class DocWriter {
     }
     Row(key, "-", def, doc);
   }
-  void Point(const char* key, Eigen::Vector2d& x, const char* unit, const char* doc) {
-    Row(key, unit, "[" + FormatNumber(x[0]) + ", " + FormatNumber(x[1]) + "]", doc);
+  void Point(const char* key, Eigen::Vector2d& x, double* y, const char* unit, const char* doc) {
+    const std::string mid = y && *y != 0.0 ? FormatNumber(*y) + ", " : "";
+    Row(key, unit, "[" + FormatNumber(x[0]) + ", " + mid + FormatNumber(x[1]) + "]", doc);
   }
   void Vector(const char* key, Eigen::Vector3d& x, const char* unit, const char* doc) {
     Row(key, unit,

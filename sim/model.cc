@@ -422,6 +422,7 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   }
   const double x_t = p_s.x() - std::sqrt(chord * chord - dz * dz);
   m->vehicle_start_W = {x_t - attach_W.x(), vd.initial_depth_m};
+  m->vehicle_start_y_m = scene.ship.towpoint_y_B_m - vd.attach_y_B_m;
   m->weight_neutral_B = {0.0, vd.weight.z_B_m};
   m->drive = DriveSettingsOf(scene.controller, vd.weight, scene.sensor.depth);
 

@@ -76,8 +76,10 @@ struct SystemModel {
   /// 6dof: the vehicle's principal inertia about O_2 (without the weight) and its split.
   Eigen::Vector3d vehicle_inertia_B = Eigen::Vector3d::Zero();
   AddedMassSplit6 vehicle_split6;
-  /// Where the vehicle's origin starts (world x, z), the cable just short of taut.
+  /// Where the vehicle's origin starts (world x, z), the cable just short of taut, and its y
+  /// (6-DOF): its attachment straight behind the towing point.
   Eigen::Vector2d vehicle_start_W = Eigen::Vector2d::Zero();
+  double vehicle_start_y_m = 0.0;
   Eigen::Vector2d weight_neutral_B = Eigen::Vector2d::Zero();  ///< the weight at L = 0
   WeightDriveSettings drive;
 

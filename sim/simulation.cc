@@ -52,7 +52,7 @@ std::unique_ptr<btRigidBody> MakeFreeBody(btCollisionShape* shape, double mass,
 
 // The cable's pull f on the ship at its towing point: its world x and y force and its moment
 // about z at the CG.
-Eigen::Vector3d TowPullOn(const btRigidBody& ship, const Eigen::Vector2d& towpoint_B,
+Eigen::Vector3d TowPullOn(const btRigidBody& ship, const btVector3& towpoint_B,
                           const Eigen::Vector3d& f) {
   const btVector3 p = BodyPointInTowsim(ship, towpoint_B);
   const btVector3 g = ship.getCenterOfMassPosition();
@@ -132,7 +132,11 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   const bool six_dof = scene.simulation.motion == Motion::kSixDof;
   const ShipDef& sd = scene.ship;
   const btVector3 ship_start(0, 0, sm.ship_equilibrium_z_m + sd.initial_heave_m);
-  const btVector3 vehicle_start(sm.vehicle_start_W.x(), 0, sm.vehicle_start_W.y());
+  const btVector3 vehicle_start(sm.vehicle_start_W.x(), sm.vehicle_start_y_m,
+                                sm.vehicle_start_W.y());
+  // The cable's two ends in their bodies' frames (x_B, y_B, z_B).
+  const btVector3 towpoint_B = BodyPoint(sd.towpoint_B, sd.towpoint_y_B_m);
+  const btVector3 attach_B = BodyPoint(scene.vehicle.attach_B, scene.vehicle.attach_y_B_m);
   const double wr = 0.1;  // radius of gyration of the weight block itself [m]
   if (six_dof) {
     // Free rigid bodies: Bullet's mass and inertia hold the 6-DOF split's implicit added mass.
@@ -209,14 +213,13 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   }
   btActionInterface* cable_action = nullptr;
   if (scene.cable.model == CableModel::kLumped) {
-    m.lumped = std::make_unique<LumpedCableAction>(
-        m.ship.get(), scene.ship.towpoint_B, m.vehicle.get(), vd.attach_B, sm.lumped, &sm.sea,
-        &m.clock, dt, &m.impulses, six_dof ? &sm.sea3 : nullptr);
+    m.lumped = std::make_unique<LumpedCableAction>(m.ship.get(), towpoint_B, m.vehicle.get(),
+                                                   attach_B, sm.lumped, &sm.sea, &m.clock, dt,
+                                                   &m.impulses, six_dof ? &sm.sea3 : nullptr);
     cable_action = m.lumped.get();
   } else {
-    m.cable =
-        std::make_unique<CatenaryCableAction>(m.ship.get(), scene.ship.towpoint_B, m.vehicle.get(),
-                                              vd.attach_B, sm.catenary, &m.impulses);
+    m.cable = std::make_unique<CatenaryCableAction>(m.ship.get(), towpoint_B, m.vehicle.get(),
+                                                    attach_B, sm.catenary, &m.impulses);
     cable_action = m.cable.get();
   }
   if (six_dof) {
@@ -236,7 +239,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     const btRigidBody* ship = m.ship.get();
     const CatenaryCableAction* cable = m.cable.get();
     const LumpedCableAction* lumped = m.lumped.get();
-    const Eigen::Vector2d towpoint = scene.ship.towpoint_B;
+    const btVector3 towpoint = towpoint_B;
     m.autopilot = std::make_unique<TrackAutopilotAction>(
         m.ship.get(), ap, &m.clock, &m.impulses, [ship, cable, lumped, towpoint] {
           return TowPullOn(
@@ -332,7 +335,8 @@ Sample Simulation::CurrentSample() const {
   const SceneDef& scene = m.model->scene;
   Sample s;
   s.t_s = m.clock.t_s;
-  const btVector3 p_s = BodyPointInTowsim(*m.ship, scene.ship.towpoint_B);
+  const btVector3 p_s =
+      BodyPointInTowsim(*m.ship, BodyPoint(scene.ship.towpoint_B, scene.ship.towpoint_y_B_m));
   s.towpoint_z_m = p_s.z();
   s.weight_pos_m = m.drive->WeightPosition();
   const btVector3 r = m.weight->getCenterOfMassPosition() - m.vehicle->getCenterOfMassPosition();

@@ -151,5 +151,28 @@ TEST(NoAllocation, StepAndCurrentSampleInAJonswapSea) {
   ExpectNoAllocationWhileStepping(scene, 120.0);
 }
 
+// Six degrees of freedom (simulation.motion: 6dof): the 3-D kernel's section clips, the
+// 6 x 6 added-mass split, the autopilot and the 3-D catenary allocate nothing per step either,
+// over 120 s of the reference run through the start of control at 100 s; and in a
+// short-crested JONSWAP sea from 135 deg with the lumped cable in a cross current, where the
+// 3-D sea's sum and the cable's 3-D nodes are in the loop.
+TEST(NoAllocation, StepAndCurrentSampleInSixDegreesOfFreedom) {
+  SceneDef scene = ReferenceScene();
+  scene.simulation.motion = Motion::kSixDof;
+  ExpectNoAllocationWhileStepping(scene, 120.0);
+}
+
+TEST(NoAllocation, StepAndCurrentSampleInSixDegreesOfFreedomInAShortCrestedSea) {
+  SceneDef scene = ReferenceScene();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.type = WaveType::kJonswap;
+  scene.waves.directions = 4;
+  scene.waves.heading_rad = 0.75 * hydro::kPi;  // 135 deg: from the starboard bow
+  scene.waves.ramp_time_s = 20.0;
+  scene.current.velocity_mps = Eigen::Vector3d(0.0, 0.2, 0.0);
+  scene.cable.model = CableModel::kLumped;
+  ExpectNoAllocationWhileStepping(scene, 30.0);
+}
+
 }  // namespace
 }  // namespace towsim

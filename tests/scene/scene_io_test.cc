@@ -96,6 +96,51 @@ TEST(SceneIo, OverridesAreCheckedAndNamed) {
   EXPECT_THROW(ParseOverride("waves.height"), SceneError);
 }
 
+TEST(SceneIo, BodyPointsTakeAnOptionalY) {
+  // [x, z] is [x, 0, z]; [x, y, z] gives the y (6dof only); a hull's centre stays on the
+  // centre plane; the scene as run writes [x, z] for y = 0, so old scenes keep their bytes.
+  const std::string six = "simulation: {motion: 6dof}\n";
+  const SceneDef a = LoadSceneFromString(six + "ship: {towpoint: [-4.5, 0.3, -0.69]}\n", "t.yaml");
+  EXPECT_EQ(a.ship.towpoint_B, Eigen::Vector2d(-4.5, -0.69));
+  EXPECT_EQ(a.ship.towpoint_y_B_m, 0.3);
+  const SceneDef b = LoadSceneFromString(six + "ship: {towpoint: [-4.5, 0, -0.69]}\n", "t.yaml");
+  const SceneDef c = LoadSceneFromString(six + "ship: {towpoint: [-4.5, -0.69]}\n", "t.yaml");
+  EXPECT_EQ(b.ship.towpoint_y_B_m, 0.0);
+  EXPECT_EQ(SceneToYaml(b), SceneToYaml(c));
+  EXPECT_NE(SceneToYaml(c).find("towpoint: [-4.5, -0.69]"), std::string::npos);
+  const std::string yaml = SceneToYaml(a);
+  EXPECT_NE(yaml.find("towpoint: [-4.5, 0.3, -0.69]"), std::string::npos);
+  EXPECT_EQ(SceneToYaml(LoadSceneFromString(yaml, "as_run.yaml")), yaml);
+  const SceneDef d =
+      LoadSceneFromString(six +
+                              "vehicle:\n  attach: [0.2, -0.1, 0.4]\n  hull:\n    surfaces:\n"
+                              "      - {area: 1, span: 1, position: [-0.05, 0.25, 0]}\n",
+                          "t.yaml");
+  EXPECT_EQ(d.vehicle.attach_y_B_m, -0.1);
+  EXPECT_EQ(d.vehicle.hull.surfaces[0].center_y_B_m, 0.25);
+  EXPECT_EQ(d.vehicle.hull.surfaces[0].center_B, Eigen::Vector2d(-0.05, 0.0));
+  const SceneDef e =
+      LoadSceneFromString(six, "t.yaml", {ParseOverride("ship.towpoint=[-4.5, -0.2, -0.69]")});
+  EXPECT_EQ(e.ship.towpoint_y_B_m, -0.2);
+  // Errors name the file, line, column and key.
+  EXPECT_EQ(ErrorOf("ship: {towpoint: [1, 2, 3, 4]}\n"),
+            "t.yaml:1:18: ship.towpoint: must be a pair [x, z] or a triple [x, y, z]");
+  EXPECT_EQ(ErrorOf(six + "ship:\n  hull: {center: [0, 0.1, 0.245]}\n"),
+            "t.yaml:3:22: ship.hull.center: must lie on the centre plane (y = 0): the hull's "
+            "strips are symmetric about y_B = 0; move the body's origin (its CG) instead, got "
+            "y = 0.1");
+  // The planar model has no y: it names the key and what to set.
+  EXPECT_NE(ErrorOf("ship: {towpoint: [-4.5, 0.3, -0.69]}\n")
+                .find("ship.towpoint: a towing point "
+                      "off the centre plane"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("vehicle: {attach: [0.2, 0.1, 0.4]}\n").find("vehicle.attach"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("vehicle:\n  hull:\n    surfaces: [{area: 1, span: 1, position: [0, 1, 0]}]\n")
+                .find("vehicle.hull.surfaces[0].position"),
+            std::string::npos);
+}
+
 TEST(SceneIo, SceneAsRunRoundTrips) {
   SceneDef s = DefaultScene();
   s.waves.height_m = 0.123456789012345;

@@ -372,6 +372,71 @@ std::complex<double> Nearest(const std::vector<std::complex<double>>& rates,
   return best;
 }
 
+TEST(SixDofWorld, AnOffCentreTowingPointHeelsTheShipByTheWallSidedFormula) {
+  // ship.towpoint given as [x, y, z]: towed from 0.5 m to port in calm water, the cable's pull
+  // down at the towing point heels the ship to port (roll negative: starboard side up) until the
+  // hull's righting moment balances the cable's moment about the CG. Expected from the box's
+  // wall-sided stability, independent of the kernel: ρ g ∇' sin φ (GM' + ½ BM' tan² φ) =
+  // (r × F)_x, with F the cable's force on the ship and r the towing point from the CG (both as
+  // simulated), ∇' = (m g − F_z)/(ρ g) the volume that carries the ship and the cable's pull
+  // down, T' = ∇'/(L B), GM' = T'/2 + B²/(12 T') − KG (KG = 0.8 m). The formula is exact for the
+  // box upright in pitch; the ship trims about 0.3° under the pull, which changes GM_T by
+  // O(θ²) (1e-5) and the waterline's breadth not at all. 0.5 % covers what is left: the
+  // autopilot's yaw moment and the mean over the last 20 s of a motion that is not yet still.
+  // The cable trails straight behind the towing point (no current, no waves): the vehicle's y
+  // relative to it is that of its attachment, 0, to a few millimetres, and the heading holds.
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.enabled = false;
+  scene.controller.schedule.clear();
+  scene.simulation.duration_s = 150.0;
+  scene.ship.towpoint_y_B_m = 0.5;
+  Simulation sim(scene);
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  const ShipDef& sd = scene.ship;
+  const double L = sd.hull.length_m, B = sd.hull.beam_m;
+  double roll_deg = 0.0, moment = 0.0, fz = 0.0, vehicle_y = 0.0, yaw_deg = 0.0;
+  int n = 0;
+  const long steps = std::lround(scene.simulation.duration_s / scene.simulation.dt_s);
+  for (long i = 0; i < steps; ++i) {
+    ASSERT_TRUE(sim.Step().ok());
+    if (sim.time_s() < scene.simulation.duration_s - 20.0) continue;
+    const Sample s = sim.CurrentSample();
+    const BodyState ship = sim.StateOf(Body::kShip);
+    const Eigen::Vector3d r =
+        ship.orientation * Eigen::Vector3d(sd.towpoint_B.x(), sd.towpoint_y_B_m, sd.towpoint_B.y());
+    const Eigen::Vector3d f = sim.CableForces().on_ship_N;
+    roll_deg += s.ship_roll_deg, yaw_deg += s.ship_yaw_deg, vehicle_y += s.vehicle_y_m;
+    moment += r.cross(f).x(), fz += f.z();
+    ++n;
+  }
+  roll_deg /= n, moment /= n, fz /= n, vehicle_y /= n, yaw_deg /= n;
+  const double volume = (sd.mass_kg * g - fz) / (rho * g);
+  const double T = volume / (L * B);
+  const double gm = 0.5 * T + B * B / (12.0 * T) - 0.8, bm = B * B / (12.0 * T);
+  // Solve the wall-sided balance for φ by Newton's method from the small-angle value.
+  double phi = moment / (rho * g * volume * gm);
+  for (int k = 0; k < 20; ++k) {
+    const double t2 = std::tan(phi) * std::tan(phi);
+    const double f_phi = rho * g * volume * std::sin(phi) * (gm + 0.5 * bm * t2) - moment;
+    const double df = rho * g * volume *
+                      (std::cos(phi) * (gm + 0.5 * bm * t2) +
+                       std::sin(phi) * bm * std::tan(phi) / (std::cos(phi) * std::cos(phi)));
+    phi -= f_phi / df;
+  }
+  const double expected_deg = phi * 180.0 / hydro::kPi;
+  std::printf(
+      "[measured] towed from y = 0.5 m: cable F_z %.1f N, moment %.2f N m, roll %.4f deg, "
+      "wall-sided %.4f deg (%+.3f %%); heading %.2e deg, vehicle y %.2e m\n",
+      fz, moment, roll_deg, expected_deg, 100.0 * (roll_deg / expected_deg - 1.0), yaw_deg,
+      vehicle_y);
+  EXPECT_LT(fz, 0.0);        // the cable pulls the ship down ...
+  EXPECT_LT(roll_deg, 0.0);  // ... so the port side goes down: roll negative
+  EXPECT_NEAR(roll_deg / expected_deg, 1.0, 0.005);
+  EXPECT_LT(std::abs(yaw_deg), 0.05);
+  EXPECT_LT(std::abs(vehicle_y), 0.005);
+}
+
 TEST(SixDofWorld, TheVehicleReturnsFromYawAndRollAtTheLinearisedRates) {
   // Directional and roll stability of the towed vehicle (issue 16): towed steadily in calm water
   // (controller off, 100 s), kicked in yaw (0.02 rad/s) and in roll (0.05 rad/s), it returns,
