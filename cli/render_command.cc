@@ -101,10 +101,16 @@ struct Plan {
   std::unique_ptr<render::SystemView> view;  // what the scene implies for drawing
 };
 
+constexpr render::CameraKind kCameras[] = {render::CameraKind::kSide, render::CameraKind::kFollow,
+                                           render::CameraKind::kOrbit, render::CameraKind::kTop,
+                                           render::CameraKind::kCable};
+
+// The camera `--camera` names (CLI11 has checked it is one of kCameras' names).
 render::CameraKind ParseCamera(const std::string& s) {
-  if (s == "follow") return render::CameraKind::kFollow;
-  if (s == "orbit") return render::CameraKind::kOrbit;
-  return render::CameraKind::kSide;
+  for (render::CameraKind k : kCameras) {
+    if (s == render::CameraName(k)) return k;
+  }
+  throw BadInput("--camera: unknown camera '" + s + "'");
 }
 
 // Checks the options and works out what to render. Throws BadInput.
@@ -385,7 +391,7 @@ int Run(const RenderOptions& o) {
     for (std::size_t i = 0; i < n && !g_interrupted.load(); ++i) {
       const Sample& sample = states[i].sample;
       const render::SystemPose pose = view->PoseOf(sample, states[i].cable_nodes);
-      std::vector<std::string> overlay = render::StateOverlay(sample);
+      std::vector<std::string> overlay = render::StateOverlay(sample, view->six_dof());
       overlay.insert(overlay.begin(), plan.titles[i]);
       const render::VisualScene vs = render::BuildVisualScene(
           *view, models, pose, render::MakeCamera(*view, pose, plan.camera, aspect), plan.width,
@@ -461,8 +467,12 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "frames per simulated second (default 25)");
   cmd->add_option("--from", o->from_s, "first frame time [s] (default: the start)");
   cmd->add_option("--to", o->to_s, "last frame time [s] (default: the end)");
-  cmd->add_option("--camera", o->camera, "side (default), follow or orbit")
-      ->check(CLI::IsMember({"side", "follow", "orbit"}));
+  std::vector<std::string> cameras;
+  for (render::CameraKind k : kCameras) cameras.emplace_back(render::CameraName(k));
+  cmd->add_option("--camera", o->camera,
+                  "side (default), follow, orbit, top (from above) or cable (down the cable at "
+                  "the vehicle)")
+      ->check(CLI::IsMember(cameras));
   cmd->add_option("--video", o->video, "write an H.264 video here through ffmpeg, not PNGs");
   cmd->add_option("--from-run", o->from_run,
                   "draw a run's results (DIR/timeseries.csv, scene.yaml)");

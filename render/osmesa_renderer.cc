@@ -46,8 +46,22 @@ uniform vec4 eta4[128];
 uniform int eta_n;
 uniform float eta_x0, eta_dx, surface_z, bottom_z;
 uniform vec4 shallow, deep;
+// A surface varying in y too: the grid of samples in a one-channel float texture, bilinear
+// between them as the mesh is (texelFetch: no filtering state).
+uniform int water_grid;
+uniform sampler2D eta_grid;
+uniform ivec2 grid_n;
+uniform float eta_y0, eta_dy;
 out vec4 frag;
 float Eta(int i) { return eta4[i >> 2][i & 3]; }
+float GridEta(vec2 p) {
+  vec2 u = clamp((p - vec2(eta_x0, eta_y0)) / vec2(eta_dx, eta_dy), vec2(0.0), vec2(grid_n - 1));
+  ivec2 i = min(ivec2(u), grid_n - 2);
+  vec2 f = u - vec2(i);
+  float lo = mix(texelFetch(eta_grid, i, 0).r, texelFetch(eta_grid, i + ivec2(1, 0), 0).r, f.x);
+  float hi = mix(texelFetch(eta_grid, i + ivec2(0, 1), 0).r, texelFetch(eta_grid, i + 1, 0).r, f.x);
+  return mix(lo, hi, f.y);
+}
 void main() {
   vec4 c = v_color * tint;
   if (lit != 0) {
@@ -55,9 +69,14 @@ void main() {
     c.rgb *= 0.45 + 0.55 * d;
   }
   if (water_on != 0) {
-    float u = clamp((v_world.x - eta_x0) / eta_dx, 0.0, float(eta_n - 1));
-    int i = min(int(u), eta_n - 2);
-    float eta = mix(Eta(i), Eta(i + 1), u - float(i));
+    float eta;
+    if (water_grid != 0) {
+      eta = GridEta(v_world.xy);
+    } else {
+      float u = clamp((v_world.x - eta_x0) / eta_dx, 0.0, float(eta_n - 1));
+      int i = min(int(u), eta_n - 2);
+      eta = mix(Eta(i), Eta(i + 1), u - float(i));
+    }
     if (v_world.z < eta) {
       vec4 w = mix(shallow, deep, clamp((v_world.z - surface_z) / (bottom_z - surface_z), 0.0, 1.0));
       c.rgb = mix(c.rgb, w.rgb, w.a);
@@ -150,18 +169,36 @@ struct OsMesaRenderer::Impl {
   GLint u_view_projection = -1, u_model = -1, u_tint = -1, u_light = -1, u_lit = -1;
   GLint u_water_on = -1, u_eta4 = -1, u_eta_n = -1, u_eta_x0 = -1, u_eta_dx = -1;
   GLint u_surface_z = -1, u_bottom_z = -1, u_shallow = -1, u_deep = -1;
+  GLint u_water_grid = -1, u_eta_grid = -1, u_grid_n = -1, u_eta_y0 = -1, u_eta_dy = -1;
+  GLuint grid_texture = 0;  // the tint's surface grid (texture unit 0)
   std::vector<float> eta_packed;
   bool water_on = false;  // the tint applies to the items drawn next that are marked tinted
 
   // Sets the underwater tint's uniforms (or switches it off).
   void SetWater(const UnderwaterTint* t) {
-    water_on = t != nullptr && t->enabled && t->eta.size() >= 2;
+    water_on = t != nullptr && t->enabled &&
+               (t->eta.size() >= 2 || (t->nx >= 2 && t->ny >= 2 && !t->eta_grid.empty()));
     if (!water_on) return;
-    const std::size_t n = std::min<std::size_t>(t->eta.size(), UnderwaterTint::kMaxSamples);
-    eta_packed.assign(UnderwaterTint::kMaxSamples, 0.0f);
-    std::copy(t->eta.begin(), t->eta.begin() + static_cast<std::ptrdiff_t>(n), eta_packed.begin());
-    glUniform4fv(u_eta4, UnderwaterTint::kMaxSamples / 4, eta_packed.data());
-    glUniform1i(u_eta_n, static_cast<GLint>(n));
+    const bool grid = !t->eta_grid.empty();
+    glUniform1i(u_water_grid, grid ? 1 : 0);
+    if (grid) {
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, grid_texture);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, t->nx, t->ny, 0, GL_RED, GL_FLOAT,
+                   t->eta_grid.data());
+      glUniform1i(u_eta_grid, 0);
+      glUniform2i(u_grid_n, t->nx, t->ny);
+      glUniform1f(u_eta_y0, t->y0);
+      glUniform1f(u_eta_dy, t->dy);
+    } else {
+      const std::size_t n = std::min<std::size_t>(t->eta.size(), UnderwaterTint::kMaxSamples);
+      eta_packed.assign(UnderwaterTint::kMaxSamples, 0.0f);
+      std::copy(t->eta.begin(), t->eta.begin() + static_cast<std::ptrdiff_t>(n),
+                eta_packed.begin());
+      glUniform4fv(u_eta4, UnderwaterTint::kMaxSamples / 4, eta_packed.data());
+      glUniform1i(u_eta_n, static_cast<GLint>(n));
+    }
     glUniform1f(u_eta_x0, t->x0);
     glUniform1f(u_eta_dx, t->dx);
     glUniform1f(u_surface_z, t->surface_z);
@@ -265,6 +302,16 @@ OsMesaRenderer::OsMesaRenderer(int width_px, int height_px) : impl_(std::make_un
   m.u_bottom_z = glGetUniformLocation(m.program, "bottom_z");
   m.u_shallow = glGetUniformLocation(m.program, "shallow");
   m.u_deep = glGetUniformLocation(m.program, "deep");
+  m.u_water_grid = glGetUniformLocation(m.program, "water_grid");
+  m.u_eta_grid = glGetUniformLocation(m.program, "eta_grid");
+  m.u_grid_n = glGetUniformLocation(m.program, "grid_n");
+  m.u_eta_y0 = glGetUniformLocation(m.program, "eta_y0");
+  m.u_eta_dy = glGetUniformLocation(m.program, "eta_dy");
+  glGenTextures(1, &m.grid_texture);
+  glBindTexture(GL_TEXTURE_2D, m.grid_texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
   CreateBuffers(&m.stream);
 }
 
@@ -274,6 +321,7 @@ OsMesaRenderer::~OsMesaRenderer() {
   if (OSMesaMakeCurrent(m.context, m.rgba.data(), GL_UNSIGNED_BYTE, m.width, m.height)) {
     for (auto& [key, g] : m.persistent) DeleteBuffers(&g);
     DeleteBuffers(&m.stream);
+    glDeleteTextures(1, &m.grid_texture);
     glDeleteProgram(m.program);
   }
   OSMesaDestroyContext(m.context);

@@ -35,48 +35,108 @@ Rgba WallColor(const WaterVolume& w, double z) {
   return Rgba(c.x(), c.y(), c.z(), 1.0f);
 }
 
-// A vertical wall along x at y = y_wall, from the floor to the wave profile.
-std::shared_ptr<VisualMesh> LongWall(const WaterVolume& w, double y_wall, double side,
-                                     const Eigen::Vector3d& origin) {
+// A vertical wall from the floor up to the surface points `top` (in order along the wall).
+std::shared_ptr<VisualMesh> Wall(const WaterVolume& w, const std::vector<Eigen::Vector3d>& top,
+                                 const Eigen::Vector3f& normal, const Eigen::Vector3d& origin) {
   auto m = std::make_shared<VisualMesh>();
   m->name = "water wall";
-  const Eigen::Vector3f n(0.0f, static_cast<float>(side), 0.0f);
-  for (std::size_t i = 0; i + 1 < w.profile.size(); ++i) {
-    const Eigen::Vector2d a = w.profile[i], b = w.profile[i + 1];
-    const std::array<Eigen::Vector3f, 4> p = {
-        Local({a.x(), y_wall, w.bottom_z_m}, origin), Local({b.x(), y_wall, w.bottom_z_m}, origin),
-        Local({b.x(), y_wall, b.y()}, origin), Local({a.x(), y_wall, a.y()}, origin)};
-    const Rgba lo = WallColor(w, w.bottom_z_m);
-    AddQuad(*m, p, {lo, lo, WallColor(w, b.y()), WallColor(w, a.y())}, n);
+  const Rgba lo = WallColor(w, w.bottom_z_m);
+  for (std::size_t i = 0; i + 1 < top.size(); ++i) {
+    const Eigen::Vector3d& a = top[i];
+    const Eigen::Vector3d& b = top[i + 1];
+    const std::array<Eigen::Vector3f, 4> p = {Local({a.x(), a.y(), w.bottom_z_m}, origin),
+                                              Local({b.x(), b.y(), w.bottom_z_m}, origin),
+                                              Local(b, origin), Local(a, origin)};
+    AddQuad(*m, p, {lo, lo, WallColor(w, b.z()), WallColor(w, a.z())}, normal);
   }
   return m;
 }
 
-// A vertical wall across y at the box's end x = profile end.
-std::shared_ptr<VisualMesh> EndWall(const WaterVolume& w, bool at_max_x,
-                                    const Eigen::Vector3d& origin) {
-  auto m = std::make_shared<VisualMesh>();
-  m->name = "water wall";
+// The box's horizontal extent: the profile's x and ±half_width, or the grid's.
+Eigen::AlignedBox2d Extent(const WaterVolume& w) {
+  if (!w.grid.empty()) {
+    return Eigen::AlignedBox2d(Eigen::Vector2d(w.grid.x0_m, w.grid.y0_m),
+                               Eigen::Vector2d(w.grid.x1_m(), w.grid.y1_m()));
+  }
+  return Eigen::AlignedBox2d(Eigen::Vector2d(w.profile.front().x(), -w.half_width_m),
+                             Eigen::Vector2d(w.profile.back().x(), w.half_width_m));
+}
+
+// The surface along a wall of the box along x, at its side y < 0 (side −1) or y > 0 (+1).
+std::vector<Eigen::Vector3d> LongEdge(const WaterVolume& w, double side) {
+  std::vector<Eigen::Vector3d> top;
+  if (!w.grid.empty()) {
+    const int j = side < 0.0 ? 0 : w.grid.ny - 1;
+    const double y = w.grid.y0_m + j * w.grid.dy_m;
+    for (int i = 0; i < w.grid.nx; ++i) {
+      top.emplace_back(w.grid.x0_m + i * w.grid.dx_m, y, w.grid.At(i, j));
+    }
+    return top;
+  }
+  for (const Eigen::Vector2d& q : w.profile) top.emplace_back(q.x(), side * w.half_width_m, q.y());
+  return top;
+}
+
+// The surface along a wall across y at the box's end, from its −s y side to its +s y side.
+std::vector<Eigen::Vector3d> EndEdge(const WaterVolume& w, bool at_max_x) {
+  const double s = at_max_x ? 1.0 : -1.0;
+  std::vector<Eigen::Vector3d> top;
+  if (!w.grid.empty()) {
+    const int i = at_max_x ? w.grid.nx - 1 : 0;
+    const double x = w.grid.x0_m + i * w.grid.dx_m;
+    for (int k = 0; k < w.grid.ny; ++k) {
+      const int j = at_max_x ? k : w.grid.ny - 1 - k;
+      top.emplace_back(x, w.grid.y0_m + j * w.grid.dy_m, w.grid.At(i, j));
+    }
+    return top;
+  }
   const Eigen::Vector2d e = at_max_x ? w.profile.back() : w.profile.front();
-  const double s = at_max_x ? 1.0 : -1.0, hw = w.half_width_m;
-  std::array<Eigen::Vector3f, 4> p = {
-      Local({e.x(), -s * hw, w.bottom_z_m}, origin), Local({e.x(), s * hw, w.bottom_z_m}, origin),
-      Local({e.x(), s * hw, e.y()}, origin), Local({e.x(), -s * hw, e.y()}, origin)};
-  const Rgba lo = WallColor(w, w.bottom_z_m), hi = WallColor(w, e.y());
-  AddQuad(*m, p, {lo, lo, hi, hi}, Eigen::Vector3f(static_cast<float>(s), 0.0f, 0.0f));
-  return m;
+  const double hw = w.half_width_m;
+  return {{e.x(), -s * hw, e.y()}, {e.x(), s * hw, e.y()}};
 }
 
 std::shared_ptr<VisualMesh> Floor(const WaterVolume& w, const Eigen::Vector3d& origin) {
   auto m = std::make_shared<VisualMesh>();
   m->name = "water floor";
-  const double x0 = w.profile.front().x(), x1 = w.profile.back().x(), hw = w.half_width_m;
+  const Eigen::AlignedBox2d box = Extent(w);
+  const double x0 = box.min().x(), x1 = box.max().x(), y0 = box.min().y(), y1 = box.max().y();
   const double z = w.bottom_z_m;
   const Rgba c = WallColor(w, z);
   AddQuad(*m,
-          {Local({x0, -hw, z}, origin), Local({x0, hw, z}, origin), Local({x1, hw, z}, origin),
-           Local({x1, -hw, z}, origin)},
+          {Local({x0, y0, z}, origin), Local({x0, y1, z}, origin), Local({x1, y1, z}, origin),
+           Local({x1, y0, z}, origin)},
           {c, c, c, c}, Eigen::Vector3f(0, 0, -1));
+  return m;
+}
+
+// The grid surface: normals from central differences, brighter on the crests.
+std::shared_ptr<VisualMesh> GridSurface(const WaterVolume& w, const Eigen::Vector3d& origin) {
+  const SurfaceGrid& g = w.grid;
+  auto m = std::make_shared<VisualMesh>();
+  m->name = "water surface";
+  double largest = 0.0;
+  for (double eta : g.eta_m) largest = std::max(largest, std::abs(eta));
+  const double gain = largest > 0.0 ? (w.crest_brightness - 1.0) / largest : 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, g.ny - 1);
+    for (int i = 0; i < g.nx; ++i) {
+      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, g.nx - 1);
+      const double sx = (g.At(i1, j) - g.At(i0, j)) / ((i1 - i0) * g.dx_m);
+      const double sy = (g.At(i, j1) - g.At(i, j0)) / ((j1 - j0) * g.dy_m);
+      const double eta = g.At(i, j);
+      m->positions.push_back(Local({g.x0_m + i * g.dx_m, g.y0_m + j * g.dy_m, eta}, origin));
+      m->normals.push_back(Eigen::Vector3d(-sx, -sy, 1.0).normalized().cast<float>());
+      const auto b = static_cast<float>(1.0 + gain * eta);
+      m->colors.push_back(Rgba(b, b, b, 1.0f));
+    }
+  }
+  const auto nx = static_cast<std::uint32_t>(g.nx);
+  for (std::uint32_t j = 0; j + 1 < static_cast<std::uint32_t>(g.ny); ++j) {
+    for (std::uint32_t i = 0; i + 1 < nx; ++i) {
+      const std::uint32_t a = j * nx + i, b = a + 1, c = a + nx + 1, d = a + nx;
+      for (std::uint32_t k : {a, b, c, a, c, d}) m->indices.push_back(k);
+    }
+  }
   return m;
 }
 
@@ -212,6 +272,20 @@ double ProfileElevation(const WaterVolume& water, double x_m) {
   return a.y() + (b.y() - a.y()) * (x_m - a.x()) / (b.x() - a.x());
 }
 
+double SurfaceGrid::Elevation(double x_m, double y_m) const {
+  const double u = std::clamp((x_m - x0_m) / dx_m, 0.0, static_cast<double>(nx - 1));
+  const double v = std::clamp((y_m - y0_m) / dy_m, 0.0, static_cast<double>(ny - 1));
+  const int i = std::min(static_cast<int>(u), nx - 2), j = std::min(static_cast<int>(v), ny - 2);
+  const double fu = u - i, fv = v - j;
+  const double lo = At(i, j) + fu * (At(i + 1, j) - At(i, j));
+  const double hi = At(i, j + 1) + fu * (At(i + 1, j + 1) - At(i, j + 1));
+  return lo + fv * (hi - lo);
+}
+
+double SurfaceElevation(const WaterVolume& water, double x_m, double y_m) {
+  return water.grid.empty() ? ProfileElevation(water, x_m) : water.grid.Elevation(x_m, y_m);
+}
+
 DrawList BuildDrawList(const VisualScene& scene) {
   DrawList d;
   d.width_px = scene.width_px;
@@ -227,8 +301,9 @@ DrawList BuildDrawList(const VisualScene& scene) {
 
   // Water walls facing away from the eye are the opaque backdrop; the tint replaces the others.
   const WaterVolume& w = scene.water;
-  if (w.profile.size() >= 2) {
-    const double hw = w.half_width_m;
+  const bool has_water = w.profile.size() >= 2 || (w.grid.nx >= 2 && w.grid.ny >= 2);
+  if (has_water) {
+    const Eigen::AlignedBox2d box = Extent(w);
     auto backdrop = [&](std::shared_ptr<VisualMesh> mesh, bool faces_eye) {
       if (faces_eye) return;
       DrawItem item;
@@ -239,23 +314,42 @@ DrawList BuildDrawList(const VisualScene& scene) {
       d.opaque.push_back(std::move(item));
     };
     for (double side : {-1.0, 1.0}) {
-      backdrop(LongWall(w, side * hw, side, o), side * (eye.y() - side * hw) > 0.0);
+      const bool faces_eye = side < 0.0 ? eye.y() < box.min().y() : eye.y() > box.max().y();
+      backdrop(Wall(w, LongEdge(w, side), Eigen::Vector3f(0.0f, static_cast<float>(side), 0.0f), o),
+               faces_eye);
     }
-    backdrop(EndWall(w, false, o), eye.x() < w.profile.front().x());
-    backdrop(EndWall(w, true, o), eye.x() > w.profile.back().x());
+    for (bool at_max_x : {false, true}) {
+      const float s = at_max_x ? 1.0f : -1.0f;
+      backdrop(Wall(w, EndEdge(w, at_max_x), Eigen::Vector3f(s, 0.0f, 0.0f), o),
+               at_max_x ? eye.x() > box.max().x() : eye.x() < box.min().x());
+    }
     backdrop(Floor(w, o), false);
 
-    // The tint's profile: the surface resampled at even spacing.
+    // The tint's surface: the grid as it is, or the profile resampled at even spacing.
     UnderwaterTint& t = d.underwater;
     t.enabled = true;
-    const double x0 = w.profile.front().x(), x1 = w.profile.back().x();
-    const int n = UnderwaterTint::kMaxSamples;
-    t.x0 = static_cast<float>(x0 - o.x());
-    t.dx = static_cast<float>((x1 - x0) / (n - 1));
-    t.eta.resize(n);
-    for (int i = 0; i < n; ++i) {
-      t.eta[static_cast<std::size_t>(i)] =
-          static_cast<float>(ProfileElevation(w, x0 + (x1 - x0) * i / (n - 1)) - o.z());
+    if (!w.grid.empty()) {
+      const SurfaceGrid& g = w.grid;
+      t.x0 = static_cast<float>(g.x0_m - o.x());
+      t.dx = static_cast<float>(g.dx_m);
+      t.y0 = static_cast<float>(g.y0_m - o.y());
+      t.dy = static_cast<float>(g.dy_m);
+      t.nx = g.nx;
+      t.ny = g.ny;
+      t.eta_grid.resize(g.eta_m.size());
+      for (std::size_t k = 0; k < g.eta_m.size(); ++k) {
+        t.eta_grid[k] = static_cast<float>(g.eta_m[k] - o.z());
+      }
+    } else {
+      const double x0 = w.profile.front().x(), x1 = w.profile.back().x();
+      const int n = UnderwaterTint::kMaxSamples;
+      t.x0 = static_cast<float>(x0 - o.x());
+      t.dx = static_cast<float>((x1 - x0) / (n - 1));
+      t.eta.resize(n);
+      for (int i = 0; i < n; ++i) {
+        t.eta[static_cast<std::size_t>(i)] =
+            static_cast<float>(ProfileElevation(w, x0 + (x1 - x0) * i / (n - 1)) - o.z());
+      }
     }
     t.surface_z = static_cast<float>(-o.z());
     t.bottom_z = static_cast<float>(w.bottom_z_m - o.z());
@@ -281,9 +375,9 @@ DrawList BuildDrawList(const VisualScene& scene) {
     item.persistent = false;
     d.opaque.push_back(std::move(item));
   }
-  if (w.profile.size() >= 2) {
+  if (has_water) {
     DrawItem surface;
-    surface.mesh = Surface(w, o);
+    surface.mesh = w.grid.empty() ? Surface(w, o) : GridSurface(w, o);
     surface.color = w.surface_color;
     surface.persistent = false;
     surface.tinted = false;

@@ -34,16 +34,36 @@ struct MeshInstance {
   Rgba color = Rgba(1, 1, 1, 1);                             ///< multiplies the vertex colours
 };
 
+/// The sea surface η(x, y) on a regular grid: the 3-D sea (an oblique or short-crested one) as it
+/// is, not a profile extruded across y. Sample (i, j) is at (x0 + i dx, y0 + j dy).
+struct SurfaceGrid {
+  double x0_m = 0.0, y0_m = 0.0;
+  double dx_m = 1.0, dy_m = 1.0;  ///< spacings, > 0
+  int nx = 0, ny = 0;             ///< samples along x and y, each >= 2 when used
+  std::vector<double> eta_m;      ///< nx · ny elevations, x fastest: eta_m[j · nx + i]
+  bool empty() const { return eta_m.empty(); }
+  double x1_m() const { return x0_m + (nx - 1) * dx_m; }
+  double y1_m() const { return y0_m + (ny - 1) * dy_m; }
+  double At(int i, int j) const { return eta_m[static_cast<std::size_t>(j) * nx + i]; }
+  /// η at (x, y): bilinear between the samples, clamped to the grid's edges.
+  double Elevation(double x_m, double y_m) const;
+};
+
 /// The sea, drawn as a box of water around the towed system; what is inside is tinted as if seen
-/// through its near walls. Waves are long-crested, so the
-/// surface is one elevation profile along x extruded over y ∈ [−half_width, half_width].
+/// through its near walls. The surface is either one elevation profile along x extruded over
+/// y ∈ [−half_width, half_width] (the planar model's long-crested sea), or, when `grid` is not
+/// empty, the grid (6-DOF: the 3-D sea), which then also gives the box's extent.
 struct WaterVolume {
   std::vector<Eigen::Vector2d> profile;  ///< (x, η) [m], x strictly increasing, >= 2 samples
   double half_width_m = 8.0;             ///< y extent of the box
+  SurfaceGrid grid;                      ///< η(x, y); when set, profile and half_width unused
   double bottom_z_m = -40.0;  ///< z of the box's floor (a drawing limit, not the sea bed)
   Rgba surface_color = Rgba(0.16f, 0.45f, 0.62f, 0.55f);  ///< the wave surface seen from above
   Rgba shallow_color = Rgba(0.10f, 0.42f, 0.60f, 0.42f);  ///< side walls at z = 0
   Rgba deep_color = Rgba(0.02f, 0.12f, 0.28f, 0.70f);     ///< side walls at the floor
+  /// The grid surface's brightness at the highest crest over the grid's largest |η| (and 2 −
+  /// this in the deepest trough), so that a short-crested sea reads from above; 1 for none.
+  float crest_brightness = 1.3f;
 };
 
 /// A cable or other line, drawn as a tube.
@@ -124,6 +144,12 @@ struct UnderwaterTint {
   float bottom_z = -40.0f;
   Rgba shallow_color = Rgba(0, 0, 0, 0);  ///< at the calm surface
   Rgba deep_color = Rgba(0, 0, 0, 0);     ///< at the bottom (linear in z between)
+  /// A surface varying in y too (WaterVolume's grid): its samples at (x0 + i dx, y0 + j dy),
+  /// eta_grid[j · nx + i], relative to the origin; when not empty it is used instead of eta.
+  std::vector<float> eta_grid;
+  int nx = 0, ny = 0;
+  float y0 = 0.0f;
+  float dy = 1.0f;
 };
 
 /// The visual scene as triangles, in drawing order: what backends consume.
@@ -147,5 +173,9 @@ DrawList BuildDrawList(const VisualScene& scene);
 
 /// The surface profile's elevation at x (linear between samples, clamped at the ends).
 double ProfileElevation(const WaterVolume& water, double x_m);
+
+/// The surface's elevation at (x, y) as drawn: the grid's (SurfaceGrid::Elevation) when the
+/// water has one, else the profile's at x.
+double SurfaceElevation(const WaterVolume& water, double x_m, double y_m);
 
 }  // namespace towsim::render

@@ -4,6 +4,7 @@ add_executable(towsim_render_tests
   models_test.cc
   scene_builder_test.cc
   osmesa_renderer_test.cc
+  six_dof_test.cc
 )
 target_link_libraries(towsim_render_tests PRIVATE towsim::render towsim::study GTest::gtest_main towsim_warnings)
 target_compile_definitions(towsim_render_tests PRIVATE TOWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

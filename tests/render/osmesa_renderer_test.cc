@@ -92,7 +92,7 @@ TEST_F(RendererTest, WaterBelowTheSurfaceSkyAbove) {
   // A column ahead of the ship, where nothing but water and sky is. On the near wall (y = −8 m)
   // the surface is at the profile's η; 4 m below it is water (blue well above red), 4 m above
   // it is the sky's vertical gradient, zenith at the top row to horizon at the bottom.
-  const double x = pose_.ship_W.x() + 6.0, y = -v.water.half_width_m;
+  const double x = pose_.ship_W.translation().x() + 6.0, y = -v.water.half_width_m;
   const double eta = ProfileElevation(v.water, x);
   const Eigen::Vector2d under = *ProjectToPixel(v, {x, y, eta - 4.0});
   const Eigen::Vector2d over = *ProjectToPixel(v, {x, y, eta + 4.0});

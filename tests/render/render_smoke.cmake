@@ -92,6 +92,20 @@ if(NOT LAST_ERR MATCHES "cable_nodes.csv is missing .*drawn as the catenary")
   message(FATAL_ERROR "no warning for a lumped run without cable_nodes.csv: ${LAST_ERR}")
 endif()
 
+# Six degrees of freedom: a run in bow-quartering waves drawn from its results by the top and
+# cable cameras, and a scene with the lumped cable rendered from above as it runs.
+set(SIXDOF --set simulation.duration=2 --set simulation.motion=6dof --set waves.heading_deg=135
+           --set waves.ramp_time=1)
+expect_run(0 ${TOWSIM} run ${SCENE} ${SIXDOF} --out ${WORK}/six --quiet)
+foreach(camera top cable side)
+  expect_run(0 ${TOWSIM} render --from-run ${WORK}/six --out ${WORK}/six_${camera} --frames
+             --fps 10 --from 1.5 --to 1.6 --size 160x90 --camera ${camera} --quiet)
+  expect_files(${WORK}/six_${camera}/frame_00000.png ${WORK}/six_${camera}/frame_00001.png)
+endforeach()
+expect_run(0 ${TOWSIM} render ${SCENE} ${SIXDOF} --set cable.model=lumped --out ${WORK}/six_live
+           --frames --fps 10 --from 1 --to 1 --size 160x90 --camera top --quiet)
+expect_files(${WORK}/six_live/frame_00000.png)
+
 # Bad options: exit 2 with one line naming the problem, nothing written.
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --size 10x10)
 if(NOT LAST_ERR MATCHES "--size: width and height must be in")
@@ -104,7 +118,10 @@ expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --
 if(NOT LAST_ERR MATCHES "--at V: no such stage")
   message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
 endif()
-expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --camera top)
+expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --camera sideways)
+if(NOT LAST_ERR MATCHES "--camera: sideways not in {side,follow,orbit,top,cable}")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --from 5 --to 1)
 expect_run(2 ${TOWSIM} render --from-run ${WORK}/missing --out ${WORK}/bad --frames)
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --frames --models ${WORK}/nomodels)

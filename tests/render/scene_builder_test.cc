@@ -42,10 +42,10 @@ TEST(SystemView, PoseAgreesWithTheSimulation) {
   // single-precision Bullet every step rounds x (~32 m here) by up to 2e-6 m: over 1234 steps
   // up to 2.3 mm, which moves the wave seen at the ship by ζa k δx = 1e-4 m.
   const double tol = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-4;
-  EXPECT_NEAR(p.towpoint_W.y(), s.towpoint_z_m, tol);
-  EXPECT_NEAR(view.waves().Elevation(p.ship_W.x(), s.t_s), s.wave_at_ship_m, tol);
-  EXPECT_NEAR(p.vehicle_W.y(), s.vehicle_z_m, 0.0);
-  EXPECT_NEAR(p.vehicle_W.x() - p.towpoint_W.x(), s.vehicle_x_m, 1e-12);
+  EXPECT_NEAR(p.towpoint_W.z(), s.towpoint_z_m, tol);
+  EXPECT_NEAR(view.waves().Elevation(p.ship_W.translation().x(), s.t_s), s.wave_at_ship_m, tol);
+  EXPECT_NEAR(p.vehicle_W.translation().z(), s.vehicle_z_m, 0.0);
+  EXPECT_NEAR(p.vehicle_W.translation().x() - p.towpoint_W.x(), s.vehicle_x_m, 1e-12);
 }
 
 TEST(SystemView, CableHangsBelowItsChordBetweenItsEnds) {
@@ -57,9 +57,8 @@ TEST(SystemView, CableHangsBelowItsChordBetweenItsEnds) {
   const std::vector<Eigen::Vector3d> c = view.CableShape(p, 32);
   ASSERT_EQ(c.size(), 32u);
   // Ends: the catenary meets both end points to its solver tolerance (1e-10 × 26.5 m).
-  EXPECT_NEAR((c.front() - Eigen::Vector3d(p.towpoint_W.x(), 0, p.towpoint_W.y())).norm(), 0.0,
-              1e-8);
-  EXPECT_NEAR((c.back() - Eigen::Vector3d(p.attach_W.x(), 0, p.attach_W.y())).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((c.front() - p.towpoint_W).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((c.back() - p.attach_W).norm(), 0.0, 1e-8);
   // A weighted cable sags: every interior point lies strictly below the straight chord.
   for (std::size_t i = 1; i + 1 < c.size(); ++i) {
     const double f = (c[i].x() - c.front().x()) / (c.back().x() - c.front().x());
@@ -115,9 +114,8 @@ TEST(SystemView, LumpedCableIsDrawnThroughItsSimulatedNodesNotTheCatenary) {
   // Its ends are the drawn bodies' attachment points (towing point x from U t; see
   // PoseAgreesWithTheSimulation for the single-precision build's drift).
   const double tol = TOWSIM_BULLET_DOUBLE ? 1e-9 : 5e-3;
-  EXPECT_NEAR((line.front() - Eigen::Vector3d(p.towpoint_W.x(), 0, p.towpoint_W.y())).norm(), 0.0,
-              tol);
-  EXPECT_NEAR((line.back() - Eigen::Vector3d(p.attach_W.x(), 0, p.attach_W.y())).norm(), 0.0, tol);
+  EXPECT_NEAR((line.front() - p.towpoint_W).norm(), 0.0, tol);
+  EXPECT_NEAR((line.back() - p.attach_W).norm(), 0.0, tol);
   // It is not the catenary through the same two ends: drag bows the simulated cable away from
   // it (measured: the farthest node 0.45 m off a 26.5 m cable).
   const std::vector<Eigen::Vector3d> catenary = view.CableShape(view.PoseOf(s), 400);
@@ -273,11 +271,12 @@ TEST(BuildVisualScene, PlacesTheModelsAtTheirPoses) {
   // Ship at x = U t = 25.72 m; its bow (body x = +4.5) rises with the 2° nose-up pitch.
   const Eigen::Vector3d bow = v.meshes[0].pose_W * Eigen::Vector3d(4.5, 0, 0);
   EXPECT_NEAR(bow.x(), 25.72 + 4.5 * std::cos(2.0 * hydro::kPi / 180.0), 1e-9);
-  EXPECT_GT(bow.z(), p.ship_W.y());
+  EXPECT_GT(bow.z(), p.ship_W.translation().z());
   // The weight at L = 0.3 m aft along the pitched vehicle axis, on its track 0.1 m below O_2.
   const Eigen::Vector3d w = v.meshes[3].pose_W.translation();
   const double th = -3.0 * hydro::kPi / 180.0;
-  EXPECT_NEAR(w.x(), p.vehicle_W.x() - 0.3 * std::cos(th) + 0.1 * std::sin(th), 1e-12);
+  EXPECT_NEAR(w.x(), p.vehicle_W.translation().x() - 0.3 * std::cos(th) + 0.1 * std::sin(th),
+              1e-12);
   EXPECT_NEAR(w.z(), -15.0 - 0.3 * std::sin(th) - 0.1 * std::cos(th), 1e-12);
   // The water profile is the wave at t.
   for (const Eigen::Vector2d& q : v.water.profile) {
