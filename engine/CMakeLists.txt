@@ -2,7 +2,7 @@
 # the contact-free world, the host frame, the clock, the impulse buffer, the added-mass split,
 # each action, the depth PID. Bullet and Eigen only: no scene files, no meshes.
 add_library(towsim_engine
-  planar_joint_solver.cc
+  joint_solver.cc
   contact_free_world.cc
   host_frame.cc
   impulse_buffer.cc

@@ -18,7 +18,7 @@
 #include "towsim/engine/hydro_body_action.h"
 #include "towsim/engine/hydro_body_action_3d.h"
 #include "towsim/engine/impulse_buffer.h"
+#include "towsim/engine/joint_solver.h"
 #include "towsim/engine/lumped_cable_action.h"
-#include "towsim/engine/planar_joint_solver.h"
 #include "towsim/engine/track_autopilot_action.h"
 #include "towsim/engine/weight_drive_action.h"

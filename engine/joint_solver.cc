@@ -1,4 +1,4 @@
-#include "towsim/engine/planar_joint_solver.h"
+#include "towsim/engine/joint_solver.h"
 
 #include <bit>
 #include <cmath>
@@ -9,44 +9,57 @@ namespace towsim {
 
 namespace {
 
-// The in-plane components of one side of a row. The linear effect is Bullet's
-// c.m_contactNormal * body.internalGetInvMass(), component by component.
-template <typename Side>
-Side MakeRowSide(int body, const btVector3& normal, const btVector3& relpos_cross_normal,
-                 const btVector3& angular_component, const btVector3& inv_mass) {
+// The components a layout keeps of a body's linear and angular vectors, in its order: planar
+// (N = 3) x and z of the linear, y of the angular; free (N = 6) all.
+template <int N>
+std::array<double, N> Kept(const btVector3& linear, const btVector3& angular) {
+  if constexpr (N == 3) {
+    return {linear.x(), linear.z(), angular.y()};
+  } else {
+    return {linear.x(), linear.y(), linear.z(), angular.x(), angular.y(), angular.z()};
+  }
+}
+
+template <int N>
+JointSolver::LeanSide<N> MakeRowSide(int body, const btVector3& normal,
+                                     const btVector3& relpos_cross_normal,
+                                     const btVector3& angular_component,
+                                     const btVector3& inv_mass) {
+  // The linear effect is Bullet's c.m_contactNormal * body.internalGetInvMass(), component by
+  // component.
   const btVector3 linear = normal * inv_mass;
-  Side s;
+  JointSolver::LeanSide<N> s;
   s.body = body;
-  s.n_x = normal.x();
-  s.n_z = normal.z();
-  s.r_y = relpos_cross_normal.y();
-  s.l_x = linear.x();
-  s.l_z = linear.z();
-  s.w_y = angular_component.y();
+  s.sees = Kept<N>(normal, relpos_cross_normal);
+  s.moves = Kept<N>(linear, angular_component);
   return s;
 }
 
-// Bullet's normal·Δv + (relpos × normal)·Δω without the locked (exactly zero) components.
-template <typename Side, typename Body>
-double Sees(const Side& s, const Body& b) {
-  return (s.n_x * b.dv_x + s.n_z * b.dv_z) + s.r_y * b.dw_y;
+// Bullet's normal·Δv + (relpos × normal)·Δω, with btVector3::dot's order of additions; planar,
+// without the locked (exactly zero) components.
+template <int N>
+double Sees(const JointSolver::LeanSide<N>& s, const std::array<double, N>& d) {
+  const auto& c = s.sees;
+  if constexpr (N == 3) {
+    return (c[0] * d[0] + c[1] * d[1]) + c[2] * d[2];
+  } else {
+    return ((c[0] * d[0] + c[1] * d[1]) + c[2] * d[2]) +
+           ((c[3] * d[3] + c[4] * d[4]) + c[5] * d[5]);
+  }
 }
 
 // Bullet's btSolverBody::internalApplyImpulse on the free components (factors 1).
-template <typename Side, typename Body>
-void Apply(const Side& s, Body& b, double impulse) {
-  b.dv_x += s.l_x * impulse;
-  b.dv_z += s.l_z * impulse;
-  b.dw_y += s.w_y * impulse;
+template <int N>
+void Apply(const JointSolver::LeanSide<N>& s, std::array<double, N>& d, double impulse) {
+  for (int i = 0; i < N; ++i) d[i] += s.moves[i] * impulse;
 }
 
 // True if the last sweep left every body's corrections exactly (bit for bit) as it found them.
-template <typename Body>
-bool SweepLeftCorrections(const std::vector<Body>& bodies) {
-  for (const Body& p : bodies) {
-    const std::array<double, 3> now = {p.dv_x, p.dv_z, p.dw_y};
-    for (int i = 0; i < 3; ++i) {
-      if (std::bit_cast<std::uint64_t>(now[i]) != std::bit_cast<std::uint64_t>(p.sweep_start[i])) {
+template <int N>
+bool SweepLeftCorrections(const std::vector<JointSolver::LeanBody<N>>& bodies) {
+  for (const JointSolver::LeanBody<N>& p : bodies) {
+    for (int i = 0; i < N; ++i) {
+      if (std::bit_cast<std::uint64_t>(p.d[i]) != std::bit_cast<std::uint64_t>(p.sweep_start[i])) {
         return false;
       }
     }
@@ -56,53 +69,66 @@ bool SweepLeftCorrections(const std::vector<Body>& bodies) {
 
 }  // namespace
 
-PlanarJointSolver::PlanarJointSolver() {
+JointSolver::JointSolver() {
   planar_bodies_.reserve(8);
   planar_rows_.reserve(24);
+  free_bodies_.reserve(8);
+  free_rows_.reserve(24);
 }
 
-int PlanarJointSolver::PlanarIndex(int id) {
+template <int N>
+int JointSolver::LeanIndex(int id, std::vector<LeanBody<N>>* bodies) {
   btSolverBody& sb = m_tmpSolverBodyPool[id];
   if (!sb.m_originalBody) return kFixed;  // internalApplyImpulse leaves it at rest
-  for (size_t i = 0; i < planar_bodies_.size(); ++i) {
-    if (planar_bodies_[i].body == &sb) return static_cast<int>(i);
+  for (size_t i = 0; i < bodies->size(); ++i) {
+    if ((*bodies)[i].body == &sb) return static_cast<int>(i);
   }
-  // Only the unit factors of the x–z plane make the dropped components exactly zero and the
-  // kept ones unscaled.
-  if (sb.m_linearFactor != btVector3(1, 0, 1) || sb.m_angularFactor != btVector3(0, 1, 0)) {
-    return kNotPlanar;
-  }
-  const btVector3 dv = sb.internalGetDeltaLinearVelocity();
-  const btVector3 dw = sb.internalGetDeltaAngularVelocity();
-  planar_bodies_.push_back({&sb, dv.x(), dv.z(), dw.y(), {}});
-  return static_cast<int>(planar_bodies_.size()) - 1;
+  // Only unit factors leave the kept components unscaled, and only the x–z plane's make the
+  // dropped ones exactly zero.
+  const btVector3 linear = N == 3 ? btVector3(1, 0, 1) : btVector3(1, 1, 1);
+  const btVector3 angular = N == 3 ? btVector3(0, 1, 0) : btVector3(1, 1, 1);
+  if (sb.m_linearFactor != linear || sb.m_angularFactor != angular) return kNotCovered;
+  LeanBody<N> b;
+  b.body = &sb;
+  b.d = Kept<N>(sb.internalGetDeltaLinearVelocity(), sb.internalGetDeltaAngularVelocity());
+  bodies->push_back(b);
+  return static_cast<int>(bodies->size()) - 1;
 }
 
-bool PlanarJointSolver::Gather(btTypedConstraint** constraints, int num_constraints,
-                               const btContactSolverInfo& info) {
-  planar_bodies_.clear();
-  planar_rows_.clear();
+bool JointSolver::OnlyBulletCovers(btTypedConstraint** constraints, int num_constraints,
+                                   const btContactSolverInfo& info) {
+  // The lean loops do Bullet's arithmetic in double: with single-precision Bullet they would not
+  // be Bullet's bit for bit.
+  if (sizeof(btScalar) != sizeof(double)) return true;
   if (m_tmpSolverContactConstraintPool.size() != 0 ||
       m_tmpSolverContactFrictionConstraintPool.size() != 0 ||
       m_tmpSolverContactRollingFrictionConstraintPool.size() != 0 ||
       (info.m_solverMode & SOLVER_RANDMIZE_ORDER) ||
       m_resolveSingleConstraintRowGeneric != getScalarConstraintRowSolverGeneric()) {
-    return false;
+    return true;
   }
   // Sliders only: their solveConstraintObsolete is Bullet's no-op, which the loop leaves out.
   for (int j = 0; j < num_constraints; ++j) {
-    if (constraints[j]->getConstraintType() != SLIDER_CONSTRAINT_TYPE) return false;
+    if (constraints[j]->getConstraintType() != SLIDER_CONSTRAINT_TYPE) return true;
   }
+  return false;
+}
+
+template <int N>
+bool JointSolver::Gather(std::vector<LeanBody<N>>* bodies, std::vector<LeanRow<N>>* rows) {
+  bodies->clear();
+  rows->clear();
   for (int j = 0; j < m_tmpSolverNonContactConstraintPool.size(); ++j) {
     btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
-    const int a = PlanarIndex(c.m_solverBodyIdA), b = PlanarIndex(c.m_solverBodyIdB);
-    if (a == kNotPlanar || b == kNotPlanar) return false;
-    PlanarRow r;
+    const int a = LeanIndex<N>(c.m_solverBodyIdA, bodies);
+    const int b = LeanIndex<N>(c.m_solverBodyIdB, bodies);
+    if (a == kNotCovered || b == kNotCovered) return false;
+    LeanRow<N> r;
     r.row = &c;
-    r.a = MakeRowSide<RowSide>(a, c.m_contactNormal1, c.m_relpos1CrossNormal, c.m_angularComponentA,
-                               m_tmpSolverBodyPool[c.m_solverBodyIdA].internalGetInvMass());
-    r.b = MakeRowSide<RowSide>(b, c.m_contactNormal2, c.m_relpos2CrossNormal, c.m_angularComponentB,
-                               m_tmpSolverBodyPool[c.m_solverBodyIdB].internalGetInvMass());
+    r.a = MakeRowSide<N>(a, c.m_contactNormal1, c.m_relpos1CrossNormal, c.m_angularComponentA,
+                         m_tmpSolverBodyPool[c.m_solverBodyIdA].internalGetInvMass());
+    r.b = MakeRowSide<N>(b, c.m_contactNormal2, c.m_relpos2CrossNormal, c.m_angularComponentB,
+                         m_tmpSolverBodyPool[c.m_solverBodyIdB].internalGetInvMass());
     r.rhs = c.m_rhs;
     r.cfm = c.m_cfm;
     r.jac_inv = c.m_jacDiagABInv;
@@ -111,31 +137,16 @@ bool PlanarJointSolver::Gather(btTypedConstraint** constraints, int num_constrai
     r.upper = c.m_upperLimit;
     r.applied = c.m_appliedImpulse;
     r.iterations = c.m_overrideNumSolverIterations;
-    planar_rows_.push_back(r);
+    rows->push_back(r);
   }
   return true;
 }
 
-btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
-    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
-    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
-    btIDebugDraw* debug_drawer) {
-  // The planar loop does Bullet's arithmetic in double: with single-precision Bullet it would
-  // not be Bullet's bit for bit, so such builds always take Bullet's own loop.
-  planar_path_ = sizeof(btScalar) == sizeof(double) && Gather(constraints, num_constraints, info);
-  if (!planar_path_) {
-    return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations(
-        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
-        debug_drawer);
-  }
-  // Bullet's loop (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations): the
-  // split-impulse pass (contacts only, so nothing here), then Gauss–Seidel sweeps until the
-  // largest squared row residual is at most the threshold or the iterations are used up.
-  solveGroupCacheFriendlySplitImpulseIterations(bodies, num_bodies, manifolds, num_manifolds,
-                                                constraints, num_constraints, info, debug_drawer);
-  const int max_iterations = std::max(m_maxOverrideNumSolverIterations, info.m_numIterations);
-  PlanarBody* pb = planar_bodies_.data();
-  const PlanarBody at_rest;  // what a row sees of a fixed body
+template <int N>
+int JointSolver::Sweep(std::vector<LeanBody<N>>* bodies, std::vector<LeanRow<N>>* rows,
+                       const btContactSolverInfo& info, int max_iterations) {
+  LeanBody<N>* pb = bodies->data();
+  const std::array<double, N> at_rest{};  // what a row sees of a fixed body
   // A sweep that leaves every velocity correction bit for bit where it found it is repeated
   // exactly by every later sweep, as long as each row takes the same branch: a row's update
   // depends on the corrections, and on its own impulse only through cfm (0 here) and the
@@ -143,20 +154,20 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
   // delta to its impulse in every sweep. So the repeated sweeps reduce to those additions,
   // until a free row would reach a limit; then full sweeps resume.
   bool repeatable = true;
-  for (const PlanarRow& r : planar_rows_) {
+  for (const LeanRow<N>& r : *rows) {
     repeatable = repeatable && r.cfm == 0.0 && r.iterations >= max_iterations;
   }
   int iteration = 0;
   for (; iteration < max_iterations; ++iteration) {
-    for (PlanarBody& p : planar_bodies_) p.sweep_start = {p.dv_x, p.dv_z, p.dw_y};
+    for (LeanBody<N>& p : *bodies) p.sweep_start = p.d;
     bool same_branches = true;  // every row free, or held at a limit it was already at
     double residual_max = 0.0;
-    for (PlanarRow& r : planar_rows_) {
+    for (LeanRow<N>& r : *rows) {
       if (iteration >= r.iterations) continue;
-      // gResolveSingleConstraintRowGeneric_scalar_reference on the in-plane components.
+      // gResolveSingleConstraintRowGeneric_scalar_reference on the kept components.
       double delta = r.rhs - r.applied * r.cfm;
-      const double dot_a = Sees(r.a, r.a.body >= 0 ? pb[r.a.body] : at_rest);
-      const double dot_b = Sees(r.b, r.b.body >= 0 ? pb[r.b.body] : at_rest);
+      const double dot_a = Sees<N>(r.a, r.a.body >= 0 ? pb[r.a.body].d : at_rest);
+      const double dot_b = Sees<N>(r.b, r.b.body >= 0 ? pb[r.b.body].d : at_rest);
       delta -= dot_a * r.jac_inv;
       delta -= dot_b * r.jac_inv;
       const double sum = r.applied + delta;
@@ -173,8 +184,8 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
       }
       same_branches = same_branches && (!r.held || delta == 0.0);
       r.last_delta = delta;
-      if (r.a.body >= 0) Apply(r.a, pb[r.a.body], delta);
-      if (r.b.body >= 0) Apply(r.b, pb[r.b.body], delta);
+      if (r.a.body >= 0) Apply<N>(r.a, pb[r.a.body].d, delta);
+      if (r.b.body >= 0) Apply<N>(r.b, pb[r.b.body].d, delta);
       const double residual = delta * r.residual_scale;
       residual_max = btMax(residual_max, residual * residual);
     }
@@ -183,17 +194,17 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
         iteration >= max_iterations - 1) {
       break;
     }
-    if (!repeatable || !same_branches || !SweepLeftCorrections(planar_bodies_)) continue;
+    if (!repeatable || !same_branches || !SweepLeftCorrections<N>(*bodies)) continue;
     // The repeated sweeps: the same residual (above the threshold, or we would have stopped).
     int next = iteration + 1;
     for (; next < max_iterations; ++next) {
       bool reaches_limit = false;
-      for (const PlanarRow& r : planar_rows_) {
+      for (const LeanRow<N>& r : *rows) {
         const double sum = r.applied + r.last_delta;
         reaches_limit = reaches_limit || (!r.held && (sum < r.lower || sum > r.upper));
       }
       if (reaches_limit) break;
-      for (PlanarRow& r : planar_rows_) {
+      for (LeanRow<N>& r : *rows) {
         if (!r.held) r.applied = r.applied + r.last_delta;
       }
     }
@@ -202,12 +213,52 @@ btScalar PlanarJointSolver::solveGroupCacheFriendlyIterations(
     if (next >= max_iterations) break;
   }
   // Back into Bullet's solver bodies and rows, for solveGroupCacheFriendlyFinish.
-  for (const PlanarBody& p : planar_bodies_) {
-    p.body->internalGetDeltaLinearVelocity().setX(p.dv_x);
-    p.body->internalGetDeltaLinearVelocity().setZ(p.dv_z);
-    p.body->internalGetDeltaAngularVelocity().setY(p.dw_y);
+  for (const LeanBody<N>& p : *bodies) {
+    btVector3& dv = p.body->internalGetDeltaLinearVelocity();
+    btVector3& dw = p.body->internalGetDeltaAngularVelocity();
+    if constexpr (N == 3) {
+      dv.setX(p.d[0]);
+      dv.setZ(p.d[1]);
+      dw.setY(p.d[2]);
+    } else {
+      dv.setValue(p.d[0], p.d[1], p.d[2]);
+      dw.setValue(p.d[3], p.d[4], p.d[5]);
+    }
   }
-  for (const PlanarRow& r : planar_rows_) r.row->m_appliedImpulse = r.applied;
+  for (const LeanRow<N>& r : *rows) r.row->m_appliedImpulse = r.applied;
+  return iteration;
+}
+
+btScalar JointSolver::solveGroupCacheFriendlyIterations(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug_drawer) {
+  // The layout of the last solve first: a world keeps its bodies' factors.
+  const bool free_first = path_ == Path::kFree;
+  path_ = Path::kBullet;
+  if (!OnlyBulletCovers(constraints, num_constraints, info)) {
+    if (!free_first && Gather<3>(&planar_bodies_, &planar_rows_)) {
+      path_ = Path::kPlanar;
+    } else if (Gather<6>(&free_bodies_, &free_rows_)) {
+      path_ = Path::kFree;
+    } else if (free_first && Gather<3>(&planar_bodies_, &planar_rows_)) {
+      path_ = Path::kPlanar;
+    }
+  }
+  if (path_ == Path::kBullet) {
+    return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations(
+        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
+        debug_drawer);
+  }
+  // Bullet's loop (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations): the
+  // split-impulse pass (contacts only, so nothing here), then Gauss–Seidel sweeps until the
+  // largest squared row residual is at most the threshold or the iterations are used up.
+  solveGroupCacheFriendlySplitImpulseIterations(bodies, num_bodies, manifolds, num_manifolds,
+                                                constraints, num_constraints, info, debug_drawer);
+  const int max_iterations = std::max(m_maxOverrideNumSolverIterations, info.m_numIterations);
+  const int iteration = path_ == Path::kPlanar
+                            ? Sweep<3>(&planar_bodies_, &planar_rows_, info, max_iterations)
+                            : Sweep<6>(&free_bodies_, &free_rows_, info, max_iterations);
   // The same analytics Bullet records (none when there was no iteration).
   if (max_iterations <= 0) return 0.f;
   m_analyticsData.m_numSolverCalls++;

@@ -16,6 +16,14 @@
 namespace towsim {
 namespace {
 
+// 6-DOF: the slider's sweeps stop once no row's velocity error exceeds 1e-9 m/s (or rad/s), the
+// square of which is Bullet's least-squares residual threshold. Free bodies' sweeps seldom
+// repeat bit for bit (JointSolver's shortcut), and past this they only move round-off: 1e-9 m/s
+// for a step of 0.01 s is 1e-11 m of the weight's path, which the joint's error correction
+// removes at the next step. The planar model keeps Bullet's default 0 (all iterations): its
+// bytes are the reference run's.
+constexpr double kSliderResidualSquared = 1e-18;
+
 constexpr double kRadToDeg = 180.0 / hydro::kPi;
 
 // A body constrained to the x–z plane with pitch about y only.
@@ -81,7 +89,7 @@ struct Simulation::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  PlanarJointSolver solver;
+  JointSolver solver;
   ContactFreeWorld world{&dispatcher, &broadphase, &solver, &config};
   btSphereShape marker{0.05};
   std::unique_ptr<btRigidBody> ship, vehicle, weight;
@@ -128,6 +136,9 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   // Bullet world: no gravity (the adapters apply dry-mass gravity), no contacts.
   m.world.setGravity(btVector3(0, 0, 0));
   m.world.getSolverInfo().m_numIterations = scene.simulation.solver_iterations;
+  if (scene.simulation.motion == Motion::kSixDof) {
+    m.world.getSolverInfo().m_leastSquaresResidualThreshold = kSliderResidualSquared;
+  }
 
   const bool six_dof = scene.simulation.motion == Motion::kSixDof;
   const ShipDef& sd = scene.ship;

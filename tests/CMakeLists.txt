@@ -35,7 +35,7 @@ add_executable(towsim_engine_tests
   engine/bullet_test.cc
   engine/host_frame_test.cc
   engine/game_host_test.cc
-  engine/planar_solver_test.cc
+  engine/joint_solver_test.cc
   engine/six_dof_test.cc
   engine/beam_sea_rao_test.cc
   engine/track_autopilot_test.cc

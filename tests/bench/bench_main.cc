@@ -246,7 +246,7 @@ class VehicleFleet {
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_{&config_};
   btDbvtBroadphase broadphase_;
-  towsim::PlanarJointSolver solver_;
+  towsim::JointSolver solver_;
   btDiscreteDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
   btSphereShape marker_{0.05};
   std::vector<std::unique_ptr<btRigidBody>> bodies_;

@@ -1,5 +1,6 @@
-// PlanarJointSolver and ContactFreeWorld against Bullet's own solver and world: two copies of
-// a planar vehicle-and-shifting-weight world, stepped side by side, must stay equal.
+// JointSolver and ContactFreeWorld against Bullet's own solver and world: two copies of a
+// vehicle-and-shifting-weight world, planar or free in six degrees of freedom, stepped side by
+// side, must stay equal.
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
@@ -12,16 +13,24 @@
 namespace towsim {
 namespace {
 
+// The factors of the bodies' motions (btRigidBody::setLinearFactor, setAngularFactor).
+struct Factors {
+  btVector3 vehicle_linear, weight_linear, angular;
+};
+const Factors kPlanar{btVector3(1, 0, 1), btVector3(1, 0, 1), btVector3(0, 1, 0)};
+const Factors kFree{btVector3(1, 1, 1), btVector3(1, 1, 1), btVector3(1, 1, 1)};
+
 // A vehicle pitching and heaving under varying forces, and a weight driven along a slider whose
 // axis points aft, with hard stops and a motor: the constraint rows of towsim's reference world.
+// Free bodies also sway, roll and yaw under forces and moments out of the plane.
 template <typename Solver, typename World>
 class SliderWorld {
  public:
-  explicit SliderWorld(const btVector3& vehicle_linear_factor) {
+  explicit SliderWorld(const Factors& f) : out_of_plane_(f.angular.x() != 0.0) {
     world_.setGravity(btVector3(0, 0, 0));
     world_.getSolverInfo().m_numIterations = 50;
-    vehicle_ = MakeBody(180.0, 45.0, btVector3(0, 0, -16.0), vehicle_linear_factor);
-    weight_ = MakeBody(15.0, 0.15, btVector3(0, 0, -16.1), btVector3(1, 0, 1));
+    vehicle_ = MakeBody(180.0, 45.0, btVector3(0, 0, -16.0), f.vehicle_linear, f.angular);
+    weight_ = MakeBody(15.0, 0.15, btVector3(0, 0, -16.1), f.weight_linear, f.angular);
     // The axis aft: a half turn about z, as Simulation builds it (its rotation has components
     // of 1e-16 out of the plane, so no row is exactly planar).
     const btQuaternion aft(btVector3(0, 0, 1), hydro::kPi);
@@ -46,33 +55,43 @@ class SliderWorld {
 
   void Step(int i) {
     const double t = 0.01 * i;
-    // Forces of the size the adapters apply; the command reverses so the weight hits both stops.
+    // Forces of the size the adapters apply; the command reverses every 12.6 s, so the weight
+    // (0.1 m/s) runs into both stops at 0.4 m (the slider's own position, getLinearPos; a
+    // reversal every 6.3 s reached only 0.22 m, which the world x of the weight, mixed with the
+    // pitch, had hidden).
     vehicle_->applyCentralForce(btVector3(300.0 * std::sin(t), 0, 150.0 * std::cos(1.7 * t)));
     vehicle_->applyTorque(btVector3(0, 40.0 * std::sin(0.9 * t), 0));
+    if (out_of_plane_) {
+      vehicle_->applyCentralForce(btVector3(0, 80.0 * std::sin(1.3 * t), 0));
+      vehicle_->applyTorque(btVector3(25.0 * std::cos(1.1 * t), 0, 15.0 * std::sin(0.7 * t)));
+    }
     weight_->applyCentralForce(btVector3(0, 0, -15.0 * 9.80665));
-    slider_->setTargetLinMotorVelocity(std::sin(0.5 * t) > 0 ? 0.1 : -0.1);
+    slider_->setTargetLinMotorVelocity(std::sin(0.25 * t) > 0 ? 0.1 : -0.1);
     world_.stepSimulation(0.01, 0, 0.01);
   }
 
   const btRigidBody& vehicle() const { return *vehicle_; }
   const btRigidBody& weight() const { return *weight_; }
   const Solver& solver() const { return solver_; }
+  const btSliderConstraint& slider() const { return *slider_; }
   const World& world() const { return world_; }
 
  private:
   std::unique_ptr<btRigidBody> MakeBody(double mass, double inertia, const btVector3& p,
-                                        const btVector3& linear_factor) {
+                                        const btVector3& linear_factor,
+                                        const btVector3& angular_factor) {
     btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, &marker_,
                                                   btVector3(inertia, inertia, inertia));
     info.m_startWorldTransform.setOrigin(p);
     auto body = std::make_unique<btRigidBody>(info);
     body->setLinearFactor(linear_factor);
-    body->setAngularFactor(btVector3(0, 1, 0));
+    body->setAngularFactor(angular_factor);
     body->setActivationState(DISABLE_DEACTIVATION);
     body->setLinearVelocity(btVector3(2.5, 0, 0));
     return body;
   }
 
+  bool out_of_plane_;
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_{&config_};
   btDbvtBroadphase broadphase_;
@@ -101,44 +120,57 @@ void ExpectSameState(const btRigidBody& a, const btRigidBody& b, int step) {
 }
 
 using BulletWorld = SliderWorld<btSequentialImpulseConstraintSolver, btDiscreteDynamicsWorld>;
-using TowsimWorld = SliderWorld<PlanarJointSolver, ContactFreeWorld>;
+using TowsimWorld = SliderWorld<JointSolver, ContactFreeWorld>;
 
-TEST(PlanarJointSolver, StepsBitForBitLikeBulletsSolverAndWorld) {
+// Steps both worlds 3000 times on the lean loop `path`: equal states at every step; the run
+// exercised the motor and both stops (the limit rows), not only a resting slider, and the
+// shortcut for sweeps that repeat the previous one exactly.
+void ExpectBitForBitOnTheLeanLoop(const Factors& f, JointSolver::Path path) {
   if (sizeof(btScalar) != sizeof(double)) {
-    GTEST_SKIP() << "single-precision Bullet: the planar loop is off (engine/planar_joint_solver.cc)";
+    GTEST_SKIP() << "single-precision Bullet: the lean loops are off (engine/joint_solver.cc)";
   }
-  BulletWorld bullet(btVector3(1, 0, 1));
-  TowsimWorld planar(btVector3(1, 0, 1));
-  ASSERT_TRUE(planar.world().contact_free());
-  double travel_min = 0.0, travel_max = 0.0;
+  BulletWorld bullet(f);
+  TowsimWorld lean(f);
+  ASSERT_TRUE(lean.world().contact_free());
+  double travel_min = 0.0, travel_max = 0.0, roll_max = 0.0;
   for (int i = 0; i < 3000; ++i) {
     bullet.Step(i);
-    planar.Step(i);
-    ASSERT_TRUE(planar.solver().planar_path()) << "fell back to Bullet's loop at step " << i;
-    ExpectSameState(bullet.vehicle(), planar.vehicle(), i);
-    ExpectSameState(bullet.weight(), planar.weight(), i);
-    const double travel =
-        (planar.weight().getCenterOfMassPosition() - planar.vehicle().getCenterOfMassPosition())
-            .x();
+    lean.Step(i);
+    ASSERT_EQ(lean.solver().last_path(), path) << "another loop at step " << i;
+    ExpectSameState(bullet.vehicle(), lean.vehicle(), i);
+    ExpectSameState(bullet.weight(), lean.weight(), i);
+    const double travel = lean.slider().getLinearPos();  // along the slider's (aft) axis
     travel_min = std::min(travel_min, travel);
     travel_max = std::max(travel_max, travel);
+    roll_max = std::max(roll_max, std::abs(lean.vehicle().getAngularVelocity().x()));
   }
-  // The run exercised the motor and both stops (the limit rows), not only a resting slider,
-  // and the shortcut for sweeps that repeat the previous one exactly.
   EXPECT_LT(travel_min, -0.35);
   EXPECT_GT(travel_max, 0.35);
-  EXPECT_GT(planar.solver().repeated_sweeps(), 3000);
+  EXPECT_GT(lean.solver().repeated_sweeps(), 3000);
+  if (f.angular.x() != 0.0) {
+    EXPECT_GT(roll_max, 0.01) << "the free world did not roll";
+  }
 }
 
-TEST(PlanarJointSolver, UsesBulletsLoopWhenABodyIsNotHeldInThePlane) {
-  // Vehicle free in y: the locked components the planar loop drops would not be zero.
-  BulletWorld bullet(btVector3(1, 1, 1));
-  TowsimWorld planar(btVector3(1, 1, 1));
+TEST(JointSolver, StepsBitForBitLikeBulletsSolverAndWorldInThePlane) {
+  ExpectBitForBitOnTheLeanLoop(kPlanar, JointSolver::Path::kPlanar);
+}
+
+TEST(JointSolver, StepsBitForBitLikeBulletsSolverAndWorldInSixDegreesOfFreedom) {
+  ExpectBitForBitOnTheLeanLoop(kFree, JointSolver::Path::kFree);
+}
+
+TEST(JointSolver, UsesBulletsLoopWhenTheBodiesAreNeitherPlanarNorFree) {
+  // Vehicle free in y but turning only in pitch: the planar loop's dropped components would not
+  // be zero, and the free loop's unit factors do not hold.
+  const Factors mixed{btVector3(1, 1, 1), btVector3(1, 0, 1), btVector3(0, 1, 0)};
+  BulletWorld bullet(mixed);
+  TowsimWorld lean(mixed);
   for (int i = 0; i < 300; ++i) {
     bullet.Step(i);
-    planar.Step(i);
-    ASSERT_FALSE(planar.solver().planar_path());
-    ExpectSameState(bullet.vehicle(), planar.vehicle(), i);
+    lean.Step(i);
+    ASSERT_EQ(lean.solver().last_path(), JointSolver::Path::kBullet);
+    ExpectSameState(bullet.vehicle(), lean.vehicle(), i);
   }
 }
 
