@@ -321,36 +321,36 @@ void DirectionalSea::RampAt(double t, double* r, double* r_dot) const {
                : 0.0;
 }
 
-DirectionalSea::Point DirectionalSea::Ramped(Point p, double r, double r_dot) const {
-  if (r == 1.0 && r_dot == 0.0) return p;
+void DirectionalSea::Ramp(double r, double r_dot, Point* p) {
+  // In place: a Point is 19 doubles, and copying it in and out cost 2 % of a 6-DOF run (perf).
+  if (r == 1.0 && r_dot == 0.0) return;
   // The elevation is already ramped (Sum's wetness and stretching used it).
-  p.acceleration = r * p.acceleration + r_dot * p.velocity;
-  p.velocity *= r;
-  p.velocity_gradient *= r;
-  p.dynamic_pressure_Pa *= r;
-  p.dynamic_gradient *= r;
-  return p;
+  p->acceleration = r * p->acceleration + r_dot * p->velocity;
+  p->velocity *= r;
+  p->velocity_gradient *= r;
+  p->dynamic_pressure_Pa *= r;
+  p->dynamic_gradient *= r;
 }
 
 DirectionalSea::Point DirectionalSea::PointAt(const Column& column, double z) const {
-  return Ramped(Sum(z, column.eta_m,
-                    [&column](int i, double* c, double* s) {
-                      *c = column.cos_theta[i];
-                      *s = column.sin_theta[i];
-                    }),
-                column.ramp, column.ramp_rate);
+  Point p = Sum(z, column.eta_m, [&column](int i, double* c, double* s) {
+    *c = column.cos_theta[i];
+    *s = column.sin_theta[i];
+  });
+  Ramp(column.ramp, column.ramp_rate, &p);
+  return p;
 }
 
 DirectionalSea::Point DirectionalSea::PointAt(double x, double y, double z, double t) const {
   double r = 1.0, r_dot = 0.0;
   RampAt(t, &r, &r_dot);
-  return Ramped(Sum(z, Elevation(x, y, t),
-                    [&](int i, double* c, double* s) {
-                      const double th = Phase(i, x, y, t);
-                      *c = std::cos(th);
-                      *s = std::sin(th);
-                    }),
-                r, r_dot);
+  Point p = Sum(z, Elevation(x, y, t), [&](int i, double* c, double* s) {
+    const double th = Phase(i, x, y, t);
+    *c = std::cos(th);
+    *s = std::sin(th);
+  });
+  Ramp(r, r_dot, &p);
+  return p;
 }
 
 double DirectionalSea::Elevation(double x, double y, double t) const {

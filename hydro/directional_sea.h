@@ -233,7 +233,7 @@ class DirectionalSea {
   // r(t) and ṙ(t) of the ramp.
   void RampAt(double t, double* r, double* r_dot) const;
   // A point's wave quantities times the ramp.
-  Point Ramped(Point p, double r, double r_dot) const;
+  static void Ramp(double r, double r_dot, Point* p);
 };
 
 }  // namespace towsim::hydro

@@ -191,6 +191,27 @@ TiltedImmersion ImmerseBelowLine(const SectionPolygon& p, double n_y, double n_z
   return r;
 }
 
+bool ImmerseRectangleAcrossSides(double beam_m, double height_m, double h, double slope,
+                                 TiltedImmersion* out) {
+  const double hb = 0.5 * beam_m, hd = 0.5 * height_m;
+  const double z_starboard = h - slope * hb, z_port = h + slope * hb;
+  if (!(std::abs(z_starboard) < hd && std::abs(z_port) < hd)) return false;
+  const double d = h + hd;  // the wet depth on the centreline, > 0 as both sides are wet
+  TiltedImmersion& r = *out;
+  r = TiltedImmersion{};
+  r.area_m2 = beam_m * d;
+  const double b2 = beam_m * beam_m;
+  r.centroid_m = {slope * b2 / (12.0 * d), -hd + 0.5 * d + slope * slope * b2 / (24.0 * d)};
+  r.bottom_zeta_m = -hd;
+  r.top_zeta_m = std::max(z_starboard, z_port);
+  r.breadth_y_m = beam_m;
+  r.height_zeta_m = r.top_zeta_m - r.bottom_zeta_m;
+  r.waterline_start_m = {-hb, z_starboard};
+  r.waterline_end_m = {hb, z_port};
+  r.waterline_length_m = beam_m * std::sqrt(1.0 + slope * slope);
+  return true;
+}
+
 TiltedImmersion ImmerseTilted(const SectionPolygon& p, double h, double slope) {
   return ImmerseBelowLine(p, -slope, 1.0, h);
 }

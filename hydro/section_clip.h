@@ -86,6 +86,15 @@ TiltedImmersion ImmerseTilted(const SectionPolygon& p, double h, double slope);
 /// The same for a section, its polygon made on the stack (no heap allocation).
 TiltedImmersion ImmerseTilted(const Section& s, double h, double slope);
 
+/// A rectangle of beam B and height D below ζ = h + m y when the line crosses both sides strictly
+/// between the bottom and the top (the cut of a box hull at a heel and wave slope under
+/// atan(D/B)): the trapezoid in closed form, with d̄ = h + D/2 the wet depth on the centreline,
+/// area B d̄, centroid (m B²/(12 d̄), −D/2 + d̄/2 + m² B²/(24 d̄)), the waterline from
+/// (−B/2, h − m B/2) to (B/2, h + m B/2). What ImmerseTilted gives for the rectangle's polygon,
+/// to round-off, at a fifth of its cost. False, and `out` untouched, for any other cut.
+bool ImmerseRectangleAcrossSides(double beam_m, double height_m, double h, double slope,
+                                 TiltedImmersion* out);
+
 /// The part of `p` where n_y y + n_ζ ζ <= c: the general form, for any heel up to and past 90°
 /// (the line ζ = h + m y is n = (−m, 1), c = h). (n_y, n_ζ) need not be a unit vector but must
 /// not be zero (if it is, the result is that of c >= 0: fully submerged, or dry for c < 0).

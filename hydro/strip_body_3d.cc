@@ -116,7 +116,9 @@ StripInSea LocateStrip(const Strip& s, const SectionPolygon& polygon, const Vec3
     S.wet.bottom_zeta_m = -0.5 * s.section.height_m;
     S.wet.top_zeta_m = 0.5 * s.section.height_m;
     S.wet.fully_submerged = true;
-  } else {
+  } else if (s.section.shape != SectionShape::kRectangle ||
+             !ImmerseRectangleAcrossSides(s.section.beam_m, s.section.height_m, S.waterline.h,
+                                          S.waterline.slope, &S.wet)) {
     S.wet = ImmerseTilted(polygon, S.waterline.h, S.waterline.slope);
   }
   if (S.wet.area_m2 <= 0.0) return S;

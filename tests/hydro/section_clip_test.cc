@@ -83,10 +83,43 @@ TEST(SectionClip, RectangleCutAcrossBothSidesIsATrapezoid) {
   want.waterline_start_m = {-1.0, -0.25}, want.waterline_end_m = {1.0, 0.25};
   want.waterline_length_m = std::sqrt(4.25);
   ExpectCut(ImmerseTilted(s, 0.0, 0.25), want);
+  TiltedImmersion closed;
+  ASSERT_TRUE(ImmerseRectangleAcrossSides(2.0, 1.0, 0.0, 0.25, &closed));
+  ExpectCut(closed, want);
   // The mirrored slope cuts the mirror image, y → −y.
   want.centroid_m.x() = -1.0 / 6.0;
   want.waterline_start_m = {-1.0, 0.25}, want.waterline_end_m = {1.0, -0.25};
   ExpectCut(ImmerseTilted(s, 0.0, -0.25), want);
+  ASSERT_TRUE(ImmerseRectangleAcrossSides(2.0, 1.0, 0.0, -0.25, &closed));
+  ExpectCut(closed, want);
+}
+
+TEST(SectionClip, RectangleClosedFormIsThePolygonClipAcrossBothSides) {
+  // The trapezoid's closed form (the 3-D kernel's shortcut for box sections) against the
+  // polygon clip, which the hand-worked cuts above verify: the reference ship's 2 × 2.09 m
+  // section at 41 offsets × 41 slopes; wherever the line crosses both sides inside the section
+  // the two agree to round-off (kRoundOff), and everywhere else the closed form declines.
+  const double B = 2.0, D = 2.09;
+  const Section s{SectionShape::kRectangle, B, D};
+  int taken = 0, declined = 0;
+  for (int i = 0; i <= 40; ++i) {
+    const double h = -0.55 * D + 1.1 * D * i / 40.0;
+    for (int j = 0; j <= 40; ++j) {
+      const double slope = -1.5 + 3.0 * j / 40.0;
+      TiltedImmersion closed;
+      const bool across =
+          std::abs(h - 0.5 * slope * B) < 0.5 * D && std::abs(h + 0.5 * slope * B) < 0.5 * D;
+      ASSERT_EQ(ImmerseRectangleAcrossSides(B, D, h, slope, &closed), across) << h << " " << slope;
+      if (!across) {
+        ++declined;
+        continue;
+      }
+      ++taken;
+      ExpectCut(closed, ImmerseTilted(s, h, slope));
+    }
+  }
+  EXPECT_GT(taken, 400);
+  EXPECT_GT(declined, 400);
 }
 
 TEST(SectionClip, DrySubmergedAndVerticalLines) {
