@@ -469,6 +469,11 @@ std::span<const Eigen::Vector2d> Simulation::LumpedCableNodes_W() const {
   return xz;
 }
 
+std::span<const Eigen::Vector3d> Simulation::LumpedCableNodes3_W() const {
+  if (!impl_->lumped) return {};
+  return impl_->lumped->state().position_W;
+}
+
 const SystemModel& Simulation::model() const { return *impl_->model; }
 
 }  // namespace towsim

@@ -79,6 +79,9 @@ class Simulation {
   /// attachment points of CurrentSample's instant); empty with the catenary, which has no
   /// nodes. Valid until the next Step.
   std::span<const Eigen::Vector2d> LumpedCableNodes_W() const;
+  /// The same nodes in 3-D (world x, y, z; y is 0 in the planar model), as the cable has them.
+  /// Valid until the next Step.
+  std::span<const Eigen::Vector3d> LumpedCableNodes3_W() const;
   /// A body's pose and velocities now.
   BodyState StateOf(Body body) const;
   /// Adds a velocity change to a body before the next step, for disturbance and stability

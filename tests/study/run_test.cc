@@ -216,6 +216,13 @@ TEST(Run, LumpedCableWritesItsNodesRowForRowWithTheTimeseries) {
   }
   EXPECT_EQ(now.back().x(), 0.0);
   EXPECT_EQ(sim.LumpedCableNodes_W().size(), 21u);
+  ASSERT_EQ(sim.LumpedCableNodes3_W().size(), 21u);
+  for (std::size_t i = 0; i < 21; ++i) {
+    // The planar view is the 3-D nodes' x and z, and the planar model's y is exactly 0.
+    EXPECT_EQ(sim.LumpedCableNodes_W()[i].x(), sim.LumpedCableNodes3_W()[i].x());
+    EXPECT_EQ(sim.LumpedCableNodes_W()[i].y(), sim.LumpedCableNodes3_W()[i].z());
+    EXPECT_EQ(sim.LumpedCableNodes3_W()[i].y(), 0.0);
+  }
 }
 
 TEST(Run, StoppedLumpedRunKeepsAsManyWholeNodeRowsAsSampleRows) {
@@ -239,6 +246,7 @@ TEST(Run, CatenaryWritesNoCableNodesAndRemovesAStaleFile) {
   EXPECT_FALSE(fs::exists(dir / "cable_nodes.csv"));
   Simulation sim(Short(1.0));
   EXPECT_TRUE(sim.LumpedCableNodes_W().empty());
+  EXPECT_TRUE(sim.LumpedCableNodes3_W().empty());
 }
 
 TEST(Run, UnwritableOutputIsReported) {
