@@ -3,6 +3,7 @@
 # each action, the depth PID. Bullet and Eigen only: no scene files, no meshes.
 add_library(towsim_engine
   joint_solver.cc
+  strip_memory.cc
   contact_free_world.cc
   host_frame.cc
   impulse_buffer.cc

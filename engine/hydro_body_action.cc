@@ -21,33 +21,17 @@ HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* mode
 
 void HydroBodyAction::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
                                          const std::vector<int>& strip_kernel) {
-  const size_t n = model_->strips().size();
   if (!sea_) throw std::invalid_argument("radiation memory needs the Sea constructor");
-  if (strip_kernel.size() != n || kernels.empty()) {
-    throw std::invalid_argument("radiation memory: one kernel index per strip");
-  }
-  kernels_ = std::move(kernels);
-  strip_kernels_.clear();
-  for (int k : strip_kernel) {
-    if (k < 0 || static_cast<size_t>(k) >= kernels_.size() ||
-        kernels_[k].size() != kernels_[0].size()) {
-      throw std::invalid_argument("radiation memory: bad kernel index or length");
-    }
-    strip_kernels_.push_back(&kernels_[k]);
-  }
   memory_ =
-      std::make_unique<hydro::RadiationMemory>(n, kernels_[0].size(), kernels_[0].time_step_s());
-  memory_force_.assign(n, 0.0);
-  relative_velocity_.assign(n, 0.0);
+      std::make_unique<StripMemoryTerm>(model_->strips().size(), std::move(kernels), strip_kernel);
 }
 
 void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::PlanarState s = ReadPlanarState(*body_, buffer_->frame());
   if (memory_) {
-    memory_->Forces(strip_kernels_, memory_force_);
-    hydro::StripRadiationIO io{memory_force_, relative_velocity_};
+    hydro::StripRadiationIO io = memory_->Exchange();
     last_ = model_->Forces(s, *sea_, clock_->t_s, &io);
-    memory_->Push(relative_velocity_);
+    memory_->Push();
   } else {
     last_ = sea_ ? model_->Forces(s, *sea_, clock_->t_s) : model_->Forces(s, *waves_, clock_->t_s);
   }

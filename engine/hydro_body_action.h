@@ -12,6 +12,7 @@
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/engine/clock.h"
 #include "towsim/engine/impulse_buffer.h"
+#include "towsim/engine/strip_memory.h"
 #include "towsim/hydro/radiation_memory.h"
 #include "towsim/hydro/sea.h"
 #include "towsim/hydro/strip_body.h"
@@ -52,11 +53,7 @@ class HydroBodyAction : public btActionInterface {
   hydro::PlanarState prev_;
   bool has_prev_ = false;
   hydro::StripForces last_;
-  // Radiation memory (UseRadiationMemory): kernels, each strip's, history and buffers.
-  std::vector<hydro::RetardationKernel> kernels_;
-  std::vector<const hydro::RetardationKernel*> strip_kernels_;
-  std::unique_ptr<hydro::RadiationMemory> memory_;
-  std::vector<double> memory_force_, relative_velocity_;
+  std::unique_ptr<StripMemoryTerm> memory_;  // UseRadiationMemory
 };
 
 }  // namespace towsim

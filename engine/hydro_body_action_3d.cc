@@ -1,5 +1,7 @@
 #include "towsim/engine/hydro_body_action_3d.h"
 
+#include <utility>
+
 namespace towsim {
 
 HydroBodyAction3::HydroBodyAction3(btRigidBody* body, const hydro::StripBody* model,
@@ -9,9 +11,21 @@ HydroBodyAction3::HydroBodyAction3(btRigidBody* body, const hydro::StripBody* mo
   buffer_->DeclareGravity(sea->gravity_mps2(), "HydroBodyAction3's sea");
 }
 
+void HydroBodyAction3::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
+                                          const std::vector<int>& strip_kernel) {
+  memory_ =
+      std::make_unique<StripMemoryTerm>(model_->strips().size(), std::move(kernels), strip_kernel);
+}
+
 void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState s = ReadRigidState(*body_, buffer_->frame());
-  last_ = model_->Forces(s, *sea_, clock_->t_s, &column_);
+  if (memory_) {
+    hydro::StripRadiationIO io = memory_->Exchange();
+    last_ = model_->Forces(s, *sea_, clock_->t_s, &column_, &io);
+    memory_->Push();
+  } else {
+    last_ = model_->Forces(s, *sea_, clock_->t_s, &column_);
+  }
   hydro::Wrench w = last_.total;
   // The explicit added-mass remainder −R a from this step's acceleration, predicted from the
   // last two: a ≈ 2 a_{n−1} − a_{n−2}. The last step's alone lags by a step, which for a

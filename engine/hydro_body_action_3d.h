@@ -6,10 +6,14 @@
 #include <BulletDynamics/Dynamics/btActionInterface.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <memory>
+#include <vector>
+
 #include "towsim/engine/added_mass_split.h"
 #include "towsim/engine/bullet_precision.h"  // fails to build with the other precision than towsim's
 #include "towsim/engine/clock.h"
 #include "towsim/engine/impulse_buffer.h"
+#include "towsim/engine/strip_memory.h"
 #include "towsim/hydro/directional_sea.h"
 #include "towsim/hydro/rigid_state.h"
 #include "towsim/hydro/strip_body.h"
@@ -19,8 +23,8 @@ namespace towsim {
 /// The 3-D strip forces on a free body, plus the explicit added-mass remainder −R a (a the
 /// body-axis acceleration of this step, predicted from the last two). The body's Bullet mass and
 /// principal inertia must be the split's (bullet_mass_kg, bullet_inertia_B) and its centre of mass
-/// the strip model's body origin. The radiation of the piercing strips is the model's constant
-/// coefficients (no memory term yet in six degrees of freedom).
+/// the strip model's body origin. The piercing strips radiate by the model's constant
+/// coefficients, or in heave by the memory term (UseRadiationMemory).
 class HydroBodyAction3 : public btActionInterface {
  public:
   /// `model`, `sea` and `clock` must outlive the action.
@@ -32,6 +36,13 @@ class HydroBodyAction3 : public btActionInterface {
 
   /// Forces of the last update (for outputs).
   const hydro::StripForces3& last_forces() const { return last_; }
+
+  /// Radiates the surface-piercing strips in heave by the Cummins memory term, as
+  /// HydroBodyAction::UseRadiationMemory does (give the model radiation_frequency_radps = 0; its
+  /// sway and roll radiate at sway_roll_frequency_radps). Throws std::invalid_argument on a size
+  /// mismatch.
+  void UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
+                          const std::vector<int>& strip_kernel);
 
  private:
   btRigidBody* body_;
@@ -46,6 +57,7 @@ class HydroBodyAction3 : public btActionInterface {
   Eigen::Matrix<double, 6, 1> prev_accel_ = Eigen::Matrix<double, 6, 1>::Zero();  // body axes
   bool has_prev_accel_ = false;
   hydro::StripForces3 last_;
+  std::unique_ptr<StripMemoryTerm> memory_;  // UseRadiationMemory
 };
 
 }  // namespace towsim

@@ -260,6 +260,8 @@ StripBody StripBody::Create(const StripBodyDef& def) {
           "axial_reference_area must be >= 0");
   Require(Finite(d.radiation_frequency_radps) && d.radiation_frequency_radps >= 0.0,
           "radiation frequency must be >= 0");
+  Require(Finite(d.sway_roll_frequency_radps) && d.sway_roll_frequency_radps >= 0.0,
+          "sway-roll radiation frequency must be >= 0");
   Require(Finite(d.surface_added_mass_factor) && d.surface_added_mass_factor >= 0.0,
           "surface added_mass_factor must be >= 0");
   Require(Finite(d.roll_damping_linear_Nms) && d.roll_damping_linear_Nms >= 0.0,
@@ -472,10 +474,20 @@ StripBody StripBody::WithSectionRadiation(double heave_z, double rho, double g) 
   const CalmPiercingSections sections = PiercingSectionsAt(heave_z);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double w = def_.radiation_frequency_radps > 0.0 ? def_.radiation_frequency_radps : kInf;
+  // Heave by memory (w infinite) with sway and roll at their own frequency: a33 = a∞ and no b33,
+  // the sway-roll block solved at that frequency.
+  const double w_sr =
+      w == kInf && def_.sway_roll_frequency_radps > 0.0 ? def_.sway_roll_frequency_radps : w;
   std::vector<SectionRadiation> at_w, at_inf;
   for (const SectionContour& c : sections.contours) {
     at_inf.push_back(ExtrapolatedSectionRadiation(c, kInf, rho, g));
     at_w.push_back(w == kInf ? at_inf.back() : ExtrapolatedSectionRadiation(c, w, rho, g));
+    if (w_sr != w) {
+      const SectionRadiation sr = ExtrapolatedSectionRadiation(c, w_sr, rho, g);
+      SectionRadiation& r = at_w.back();
+      r.a22 = sr.a22, r.a24 = sr.a24, r.a44 = sr.a44;
+      r.b22 = sr.b22, r.b24 = sr.b24, r.b44 = sr.b44;
+    }
   }
   StripBody b = *this;
   b.strip_radiation_.assign(strips_.size(), SectionRadiation{});

@@ -71,6 +71,11 @@ struct StripBodyDef {
   /// ω at which the piercing strips' a33(ω) and b33(ω) are taken (> 0); 0: the damping is left
   /// to a memory model (StripRadiationIO) and the added mass is a∞.
   double radiation_frequency_radps = 0.0;
+  /// 3-D kernel: with radiation_frequency_radps 0 (heave by memory), the ω > 0 at which the
+  /// piercing strips' sway and roll coefficients (a22, a24, a44, b22, b24, b44) are taken; 0:
+  /// at radiation_frequency_radps like heave (a∞ and no damping when that is 0 too). The sway
+  /// and roll memory kernels are not built: they radiate at this one frequency.
+  double sway_roll_frequency_radps = 0.0;
   bool diffraction_inertia = true;  ///< a33 · the water's acceleration (see StripBody)
   /// The forward-speed terms of Salvesen–Tuck–Faltinsen on surface-piercing strips with the 2-D
   /// sections (see StripBody): U a33 q along z_B and the moment −U a33 w_r per length. Off by

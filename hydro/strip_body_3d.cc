@@ -206,6 +206,9 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
   const double roll_rate = st.angular_velocity_W.dot(axes.Bx_W);    // p, right-handed
   const double pitch_rate = -st.angular_velocity_W.dot(axes.By_W);  // nose up
   const bool radiating = def_.radiation_damping && def_.radiation_frequency_radps > 0.0;
+  // Sway and roll radiate at their own frequency while heave radiates by memory.
+  const bool sway_roll_radiating =
+      radiating || (def_.radiation_damping && def_.sway_roll_frequency_radps > 0.0);
   const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
                                           def_.radiation_frequency_radps, rho, g);
   const bool memory = ResetRadiationExchange(radiation, strips_.size());
@@ -266,7 +269,7 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
                                   : b33_at_beam.PerLengthAt(S.wet.breadth_y_m, S.wet.height_zeta_m);
         f3 -= b33 * w;
       }
-      if (solved && radiating) {
+      if (solved && sway_roll_radiating) {
         const double v_O = (PointVelocity(st, p_BoO_W) - u_f).dot(axes.By_W);
         const Eigen::Vector2d sr = SwayRollDamping(strip_radiation_[i], v_O, roll_rate);
         f2_O += sr.x();

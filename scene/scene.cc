@@ -87,14 +87,7 @@ std::vector<SceneProblem> MotionProblems(const SceneDef& scene) {
                    "must be >= " + std::to_string(static_cast<int>(kMinHeadingTimeConstant)) +
                        " s, so that its wave filter (6/tau rad/s) stays below wave frequencies"});
   }
-  if (scene.simulation.motion == Motion::kSixDof) {
-    if (scene.ship.radiation_frequency == RadiationFrequency::kMemory) {
-      out.push_back({"ship.radiation_frequency",
-                     "memory is not yet available with simulation.motion: 6dof (encounter or "
-                     "fixed are)"});
-    }
-    return out;
-  }
+  if (scene.simulation.motion == Motion::kSixDof) return out;
   const std::string needs = " needs simulation.motion: 6dof (the planar model has no y)";
   if (scene.waves.directions > 1) {
     out.push_back({"waves.directions", "a short-crested sea (directions > 1)" + needs});

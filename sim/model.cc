@@ -42,9 +42,6 @@ SceneDef SceneWithoutComponents(SceneDef scene) {
 // Whether the ship's piercing strips radiate by the memory term: asked for, or in irregular
 // seas, where there is no one encounter frequency.
 bool ShipUsesMemory(const SceneDef& scene) {
-  // Six degrees of freedom have no memory term yet: the constant coefficients at the
-  // (peak's) encounter frequency instead.
-  if (scene.simulation.motion == Motion::kSixDof) return false;
   return scene.ship.hull.radiation_damping &&
          (scene.ship.radiation_frequency == RadiationFrequency::kMemory ||
           (scene.ship.radiation_frequency == RadiationFrequency::kEncounter && IsIrregular(scene)));
@@ -333,16 +330,23 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   hydro::PlanarState ship0;
   ship0.position_W = {0.0, m->ship_equilibrium_z_m};
   const bool memory = ShipUsesMemory(scene);
-  if (memory) {
-    ship_def.radiation_frequency_radps = 0.0;  // no constant b33: the memory term radiates
-  } else if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
-    ship_def.radiation_frequency_radps = scene.ship.radiation_frequency_radps;
+  double constant_frequency = 0.0;  // of the constant coefficients
+  if (scene.ship.radiation_frequency == RadiationFrequency::kFixed) {
+    constant_frequency = scene.ship.radiation_frequency_radps;
   } else if (m->encounter_frequency_radps > 0.0) {
-    ship_def.radiation_frequency_radps = m->encounter_frequency_radps;
+    constant_frequency = m->encounter_frequency_radps;
   } else {
     const double a33 = bare_ship.AddedMassAt(ship0, rho).a33_kg;
     const double wp_area = ship_def.beam_m * ship_def.length_m;
-    ship_def.radiation_frequency_radps = std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + a33));
+    constant_frequency = std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + a33));
+  }
+  if (memory) {
+    ship_def.radiation_frequency_radps = 0.0;  // no constant b33: the memory term radiates
+    // 6-DOF: sway and roll have no memory kernels; they radiate at the (peak's) encounter
+    // frequency, as without memory.
+    if (six_dof) ship_def.sway_roll_frequency_radps = constant_frequency;
+  } else {
+    ship_def.radiation_frequency_radps = constant_frequency;
   }
   // The piercing strips' sections solved once at the calm draft (hydro/section_radiation.h):
   // a33 and b33 at that frequency, or a∞ for the memory term; the Bullet mass takes that a33.

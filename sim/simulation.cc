@@ -207,6 +207,9 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
   if (six_dof) {
     m.ship_hydro3 = std::make_unique<HydroBodyAction3>(m.ship.get(), sm.ship_hull.get(), &sm.sea3,
                                                        &m.clock, sm.ship_split6, &m.impulses);
+    if (sm.ship_memory) {
+      m.ship_hydro3->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+    }
     m.vehicle_hydro3 = std::make_unique<HydroBodyAction3>(
         m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea3, &m.clock, sm.vehicle_split6, &m.impulses);
     ship_hydro = m.ship_hydro3.get();

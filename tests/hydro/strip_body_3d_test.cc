@@ -330,6 +330,56 @@ TEST(StripBody3d, ViscousRollDampingIsLinearPlusQuadratic) {
   }
 }
 
+TEST(StripBody3d, HeaveByMemoryKeepsSwayAndRollAtTheirOwnFrequency) {
+  // radiation_frequency 0 (heave radiates by the memory term) with sway_roll_frequency ω: each
+  // piercing strip has a∞ and no b33 in heave, and in sway and roll the 2-D solver's
+  // coefficients at ω, those of the same hull radiating at ω throughout. So a hull swaying and
+  // rolling at constant rates in calm water (no heave velocity: the memory term adds nothing)
+  // meets the sway and roll damping of the constant-coefficient hull, to round-off; with
+  // sway_roll_frequency 0 as well it meets none.
+  const double omega = 1.7;
+  double heave_z = 0.0;
+  const StripBody constant = ReferenceShip(omega, &heave_z);
+  const auto memory_hull = [&](double sway_roll) {
+    StripBodyDef d = constant.def();
+    d.radiation_frequency_radps = 0.0;
+    d.sway_roll_frequency_radps = sway_roll;
+    return StripBody::Create(d).WithSectionRadiation(heave_z, kRho, kG);
+  };
+  const StripBody memory = memory_hull(omega), neither = memory_hull(0.0);
+  int piercing = 0;
+  for (size_t i = 0; i < constant.strips().size(); ++i) {
+    const SectionRadiation& c = constant.strip_section_radiation()[i];
+    const SectionRadiation& m = memory.strip_section_radiation()[i];
+    EXPECT_EQ(m.a22, c.a22);
+    EXPECT_EQ(m.a24, c.a24);
+    EXPECT_EQ(m.a44, c.a44);
+    EXPECT_EQ(m.b22, c.b22);
+    EXPECT_EQ(m.b24, c.b24);
+    EXPECT_EQ(m.b44, c.b44);
+    EXPECT_EQ(m.a33, constant.strip_section_radiation_infinite()[i].a33);
+    EXPECT_EQ(m.b33, 0.0);
+    if (c.b22 > 0.0) ++piercing;
+  }
+  EXPECT_EQ(piercing, 36);
+  RigidState st;
+  st.position_W = {0.0, 0.0, heave_z};
+  st.velocity_W = {0.0, 0.3, 0.0};
+  st.angular_velocity_W = {0.05, 0.0, 0.0};
+  const DirectionalSea calm = DirectionalSea::Calm(kRho, kG);
+  DirectionalSea::Column column;
+  std::vector<double> mu(36, 0.0), w(36, 0.0);
+  StripRadiationIO io{mu, w};
+  const StripForces3 fc = constant.Forces(st, calm, 0.0, &column);
+  const StripForces3 fm = memory.Forces(st, calm, 0.0, &column, &io);
+  const StripForces3 fn = neither.Forces(st, calm, 0.0, &column, &io);
+  EXPECT_NEAR(fm.total.force_W.y(), fc.total.force_W.y(), 1e-9 * std::abs(fc.total.force_W.y()));
+  EXPECT_NEAR(fm.total.moment_W.x(), fc.total.moment_W.x(), 1e-9 * std::abs(fc.total.moment_W.x()));
+  EXPECT_LT(fc.total.force_W.y(), -100.0);  // the damping resists the sway
+  EXPECT_GT(std::abs(fn.total.force_W.y() - fc.total.force_W.y()),
+            0.5 * std::abs(fc.total.force_W.y()));
+}
+
 TEST(StripBody3d, AddedMass6HasThePlanarTermsAndTheSymmetriesOfTheHull) {
   // The planar entries are the planar AddedMassAt's (with q right-handed: A35 = −a35), the
   // matrix is symmetric, and a submerged body of revolution about x_B (beam = height, no

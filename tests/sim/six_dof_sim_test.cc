@@ -11,6 +11,7 @@
 #include <complex>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "towsim/hydro/catenary.h"
@@ -33,7 +34,8 @@ SceneDef Reference() {
 
 // The reference run's samples every 0.1 s (its output interval).
 struct History {
-  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral, ship_y, ship_yaw;
+  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral, ship_y, ship_yaw,
+      ship_heave;
 };
 History RunOf(const SceneDef& scene) {
   Simulation sim(scene);
@@ -51,6 +53,7 @@ History RunOf(const SceneDef& scene) {
       h.tension.push_back(s.tension_towpoint_N);
       h.ship_y.push_back(s.ship_y_m);
       h.ship_yaw.push_back(s.ship_yaw_deg);
+      h.ship_heave.push_back(s.ship_heave_m);
       double lateral = 0.0;
       for (double v : {s.ship_y_m, s.ship_roll_deg, s.ship_yaw_deg, s.vehicle_y_m,
                        s.vehicle_roll_deg, s.vehicle_yaw_deg}) {
@@ -76,7 +79,9 @@ constexpr double kWindows[][2] = {{50, 100}, {150, 200}, {250, 300}, {350, 400}}
 // seas: the stage means of depth, pitch and tension within 0.5 % (the bound), the
 // weight's position within 0.5 % of its travel (0.4 m; its free-stage mean is 1e-11 m), and
 // sway, roll and yaw of both bodies at round-off (kZeroBySymmetry).
-void ExpectHeadSeaStageMeansOfThePlanarModel(const SceneDef& planar, const char* label) {
+// Returns the two runs' histories (planar, 6-DOF).
+std::pair<History, History> ExpectHeadSeaStageMeansOfThePlanarModel(const SceneDef& planar,
+                                                                    const char* label) {
   SceneDef six = planar;
   six.simulation.motion = Motion::kSixDof;
   six.ship.surge = SurgeModel::kImposed;
@@ -101,6 +106,7 @@ void ExpectHeadSeaStageMeansOfThePlanarModel(const SceneDef& planar, const char*
   for (double v : b.lateral) lateral = std::max(lateral, v);
   std::printf("[measured] %s: lateral motions at most %.2e\n", label, lateral);
   EXPECT_LT(lateral, kZeroBySymmetry) << label;
+  return {a, b};
 }
 
 TEST(SixDofWorld, HeadSeaReferenceRunHasThePlanarStageMeans) {
@@ -123,6 +129,45 @@ TEST(SixDofWorld, HeadSeaLumpedCableRunHasThePlanarStageMeans) {
   SceneDef planar = Reference();
   planar.cable.model = CableModel::kLumped;
   ExpectHeadSeaStageMeansOfThePlanarModel(planar, "lumped");
+}
+
+TEST(SixDofWorld, HeadSeaMemoryRunHasThePlanarStageMeans) {
+  // ship.radiation_frequency: memory in the 6-DOF world: the ship's piercing strips radiate in
+  // heave by the Cummins convolution (the same kernels as the planar model, through the 3-D
+  // kernel's radiation exchange) and in sway and roll at the encounter frequency (nothing sways
+  // or rolls in head seas). Against the planar memory run: the same bounds, for the same reasons,
+  // as the constant-coefficient run above.
+  SceneDef planar = Reference();
+  planar.ship.radiation_frequency = RadiationFrequency::kMemory;
+  const auto [a, b] = ExpectHeadSeaStageMeansOfThePlanarModel(planar, "memory");
+  // The memory radiates: over the last 50 s the ship's heave follows the planar memory run's
+  // sample by sample, and not that of the same 6-DOF ship without heave radiation (which moves
+  // its amplitude by 1.4 % and its phase; measured: the difference's RMS 0.34 % of the heave's
+  // RMS with the memory, 5.9 % without). 2 % between the two.
+  SceneDef undamped = planar;
+  undamped.simulation.motion = Motion::kSixDof;
+  undamped.ship.surge = SurgeModel::kImposed;
+  undamped.ship.hull.radiation_damping = false;  // a33 at the encounter frequency, no b33
+  const History c = RunOf(undamped);
+  const auto rms_difference = [&a = a](const History& h) {
+    double sum = 0.0, ref = 0.0;
+    const double mean = study::ComputeWindowStats(a.t, a.ship_heave, 350.0, 400.0).mean;
+    int n = 0;
+    for (size_t i = 0; i < a.t.size(); ++i) {
+      if (a.t[i] < 350.0) continue;
+      sum += std::pow(h.ship_heave[i] - a.ship_heave[i], 2);
+      ref += std::pow(a.ship_heave[i] - mean, 2);
+      ++n;
+    }
+    return n > 0 ? std::sqrt(sum / ref) : 1.0;
+  };
+  const double with_memory = rms_difference(b), without = rms_difference(c);
+  std::printf(
+      "[measured] ship heave against the planar memory run, RMS of the difference over "
+      "the heave's: 6-DOF memory %.4f, 6-DOF without radiation %.4f\n",
+      with_memory, without);
+  EXPECT_LT(with_memory, 0.02);
+  EXPECT_GT(without, 0.02);
 }
 
 TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
