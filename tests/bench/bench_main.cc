@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "towsim/engine/adapters.h"
+#include "towsim/hydro/attitude.h"
 #include "towsim/hydro/catenary.h"
 #include "towsim/hydro/section_radiation.h"
 #include "towsim/hydro/strip_body.h"
 #include "towsim/scene/scene_io.h"
+#include "towsim/sim/model.h"
 #include "towsim/sim/simulation.h"
 #include "towsim/study/runner.h"
 
@@ -359,6 +361,59 @@ void BM_ReferenceScenarioMemoryStepsOnly(benchmark::State& state) {
   RunSteps(state, scene);
 }
 BENCHMARK(BM_ReferenceScenarioMemoryStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The 3-D kernel (six degrees of freedom): the ship heeled 3 deg and yawed 5 deg in the
+// reference wave from 135 deg, so every section is cut by a sloping waterline, against the
+// number of strips; and in a short-crested JONSWAP sea of N components (N/8 frequencies x 8
+// directions) at 36 strips. Issue 16 asks the cost linear in both.
+struct Ship3d {
+  towsim::SceneDef scene = ReferenceScene();
+  hydro::RigidState state;
+  Ship3d() {
+    scene.simulation.motion = towsim::Motion::kSixDof;
+    scene.waves.heading_rad = 0.75 * hydro::kPi;
+    state.position_W = {0.0, 0.0, 0.59};
+    state.orientation = hydro::OrientationFromEuler({0.05, 0.01, 0.09});
+    state.velocity_W = {scene.ship.speed_mps, 0.02, 0.05};
+    state.angular_velocity_W = {0.02, 0.01, 0.005};
+  }
+  hydro::StripBody Ship(int strips) const {
+    hydro::StripBodyDef d = scene.ship.hull;
+    d.strips = strips;
+    d.radiation_frequency_radps = towsim::EncounterFrequencyOf(scene);
+    const hydro::StripBody b = hydro::StripBody::Create(d);
+    const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+    return b.WithSectionRadiation(b.FloatingHeave(scene.ship.mass_kg, rho), rho, g);
+  }
+};
+
+void RunForces3(benchmark::State& state, const hydro::StripBody& body, const hydro::RigidState& s,
+                const hydro::DirectionalSea& sea, int64_t n) {
+  hydro::DirectionalSea::Column column;
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(body.Forces(s, sea, t, &column));
+    t += 0.01;
+  }
+  state.SetComplexityN(n);
+}
+
+void BM_Ship3dStripForcesVsStrips(benchmark::State& state) {
+  const Ship3d h;
+  const int strips = static_cast<int>(state.range(0));
+  RunForces3(state, h.Ship(strips), h.state, towsim::Sea3Of(h.scene), strips);
+}
+BENCHMARK(BM_Ship3dStripForcesVsStrips)->RangeMultiplier(2)->Range(10, 640)->Complexity();
+
+void BM_Ship3dStripForcesVsComponents(benchmark::State& state) {
+  Ship3d h;
+  h.scene.waves.type = towsim::WaveType::kJonswap;
+  h.scene.waves.directions = 8;
+  h.scene.waves.spectrum_components = static_cast<int>(state.range(0)) / 8;
+  const hydro::DirectionalSea sea = towsim::Sea3Of(h.scene);
+  RunForces3(state, h.Ship(36), h.state, sea, sea.size());
+}
+BENCHMARK(BM_Ship3dStripForcesVsComponents)->RangeMultiplier(2)->Range(16, 512)->Complexity();
 
 // Six degrees of freedom (docs/six-dof.md): the reference run's 40 000 steps with free bodies,
 // the 3-D kernel and the autopilot; issue 16 asks for 1000x real time (0.4 s).
