@@ -65,9 +65,9 @@ std::shared_ptr<VisualMesh> Ellipsoid(const std::string& name, const Eigen::Vect
   return m;
 }
 
-// Appends `part` to `into`, rotated by pitch θ about y (nose up positive) about `pivot`.
-void Append(VisualMesh* into, const VisualMesh& part, const Eigen::Vector3d& pivot, double theta) {
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
+// Appends `part` to `into`, rotated by r about `pivot`.
+void Append(VisualMesh* into, const VisualMesh& part, const Eigen::Vector3d& pivot,
+            const Eigen::Matrix3d& r) {
   const auto base = static_cast<std::uint32_t>(into->positions.size());
   for (std::size_t i = 0; i < part.positions.size(); ++i) {
     const Eigen::Vector3d p = part.positions[i].cast<double>();
@@ -100,15 +100,24 @@ SystemModels MakeSystemModels(const SceneDef& scene) {
                             ? Box("vehicle_hull", veh_c, 2.0 * semi)
                             : Ellipsoid("vehicle_hull", veh_c, semi, 24, 32);
 
-  // Wings and fins: plates with their aerodynamic centre at quarter chord.
+  // Wings and fins: plates with their aerodynamic centre (x_B, y_B, z_B) at quarter chord. A
+  // wing or horizontal tail lies in the x–y plane of the body (normal z_B, span along y_B) and
+  // its incidence turns the leading edge up, about y_B; a vertical fin lies in the x–z plane
+  // (normal y_B, span along z_B) and its incidence turns the leading edge toward its normal +y_B,
+  // about z_B (hydro/lifting_surface.h: α = atan2(−v·n, v·x_B) + incidence for either).
   auto wings = std::make_shared<VisualMesh>();
   wings->name = "vehicle_wings";
   for (const hydro::LiftingSurfaceDef& s : vh.surfaces) {
-    const double chord = s.area_m2 / s.span_m;
-    const Eigen::Vector3d ac(s.center_B.x(), 0.0, s.center_B.y());
-    const auto plate =
-        Box("plate", ac + Eigen::Vector3d(-chord / 4.0, 0.0, 0.0), {chord, s.span_m, 0.03});
-    Append(wings.get(), *plate, ac, s.incidence_rad);
+    const double chord = s.area_m2 / s.span_m, thickness = 0.03;
+    const bool fin = s.orientation == hydro::SurfaceOrientation::kVertical;
+    const Eigen::Vector3d ac(s.center_B.x(), s.center_y_B_m, s.center_B.y());
+    const Eigen::Vector3d size = fin ? Eigen::Vector3d(chord, thickness, s.span_m)
+                                     : Eigen::Vector3d(chord, s.span_m, thickness);
+    const auto plate = Box("plate", ac + Eigen::Vector3d(-chord / 4.0, 0.0, 0.0), size);
+    const Eigen::Matrix3d turn =
+        fin ? Eigen::AngleAxisd(s.incidence_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix()
+            : Eigen::AngleAxisd(-s.incidence_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    Append(wings.get(), *plate, ac, turn);
   }
   models.vehicle_wings = wings;
 

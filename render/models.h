@@ -28,8 +28,9 @@ inline constexpr const char* kModelFiles[] = {
 /// Meshes from the scene's geometry: the ship's box hull (length, beam, height, centre); the
 /// vehicle's ellipsoid with beam and height scaled as the simulation scales them to the
 /// displacement; each lifting surface as a 3 cm plate of chord area/span and its span, its
-/// aerodynamic centre at quarter chord, turned by its incidence; the weight as a steel block
-/// (7850 kg/m³) of 0.12 × 0.08 m section. Throws std::invalid_argument if the scene cannot be
+/// aerodynamic centre (x_B, y_B, z_B) at quarter chord, turned by its incidence: in the body's
+/// x–y plane for a horizontal surface, in its x–z plane for a vertical fin; the weight as a steel
+/// block (7850 kg/m³) of 0.12 × 0.08 m section. Throws std::invalid_argument if the scene cannot be
 /// built.
 SystemModels MakeSystemModels(const SceneDef& scene);
 

@@ -35,8 +35,10 @@ Eigen::Isometry3d Pose3(const Eigen::Vector3d& p_W, double roll_deg, double pitc
   return pose;
 }
 
-// A body point given as (x_B, z_B) on the centre plane.
-Eigen::Vector3d CentrePlanePoint(const Eigen::Vector2d& p_B) { return {p_B.x(), 0.0, p_B.y()}; }
+// A body point given as (x_B, z_B) and its y_B (as engine/host_frame.h's BodyPoint).
+Eigen::Vector3d BodyPoint3(const Eigen::Vector2d& xz_B, double y_B) {
+  return {xz_B.x(), y_B, xz_B.y()};
+}
 
 // Distance from which a box of half sizes (hw, hh) fills the view.
 double FitDistance(double half_width, double half_height, double aspect) {
@@ -77,11 +79,11 @@ SystemPose SystemView::PoseOf(const Sample& s, std::span<const Eigen::Vector2d> 
   if (six_dof()) {
     p.ship_W =
         Pose3({s.ship_x_m, s.ship_y_m, ship_z}, s.ship_roll_deg, s.ship_pitch_deg, s.ship_yaw_deg);
-    p.towpoint_W = p.ship_W * CentrePlanePoint(scene.ship.towpoint_B);
+    p.towpoint_W = p.ship_W * BodyPoint3(scene.ship.towpoint_B, scene.ship.towpoint_y_B_m);
     p.vehicle_W = Pose3(p.towpoint_W + Eigen::Vector3d(s.vehicle_x_m, s.vehicle_y_m, 0.0),
                         s.vehicle_roll_deg, s.vehicle_pitch_deg, s.vehicle_yaw_deg);
     p.vehicle_W.translation().z() = s.vehicle_z_m;
-    p.attach_W = p.vehicle_W * CentrePlanePoint(scene.vehicle.attach_B);
+    p.attach_W = p.vehicle_W * BodyPoint3(scene.vehicle.attach_B, scene.vehicle.attach_y_B_m);
     p.weight_W = p.vehicle_W;
     p.weight_W.translation() =
         p.vehicle_W * Eigen::Vector3d(-s.weight_pos_m, 0.0, scene.vehicle.weight.z_B_m);

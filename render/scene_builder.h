@@ -61,9 +61,10 @@ class SystemView {
   /// Absolute poses for a sample. Planar scenes: the ship's CG at x = speed · t (it starts at
   /// x = 0 and surges at the constant scene speed), z = equilibrium + heave, pitched; 6-DOF
   /// scenes: the CG at (ship_x_m, ship_y_m, equilibrium + heave) in the sample's roll, pitch and
-  /// yaw. The towing point and the attachment are the body points towpoint_B and attach_B
-  /// (x_B, z_B, on the centre plane y_B = 0); the vehicle at the towing point plus (vehicle_x_m,
-  /// vehicle_y_m) and at z = vehicle_z_m; the weight at body point (−L, 0, weight.z).
+  /// yaw. The towing point and the attachment are the body points (ship.towpoint,
+  /// vehicle.attach: x_B and z_B, and in 6-DOF their y_B, towpoint_y_B_m and attach_y_B_m); the
+  /// vehicle at the towing point plus (vehicle_x_m, vehicle_y_m) and at z = vehicle_z_m; the
+  /// weight at body point (−L, 0, weight.z).
   /// `cable_nodes` are the lumped cable's nodes as cable_nodes.csv holds them (x relative to the
   /// towing point, z absolute, node 0 at the vehicle; study::CableNodesRelativeToTowpoint),
   /// placed at this pose's towing point x. They carry no y: a 6-DOF node is placed on the

@@ -1,7 +1,8 @@
 // The renderer in six degrees of freedom: the bodies at their full 3-D pose (against the
-// simulation and against the attitude conventions written out by hand), the cable in the
-// vertical plane through its ends, the 3-D sea's surface across the beam, and the top and cable
-// cameras in rendered pictures (the hull's orientation and the wave crests read from the pixels).
+// simulation and against the attitude conventions written out by hand), body points and lifting
+// surfaces off the centre plane, vertical fins, the cable in the vertical plane through its
+// ends, the 3-D sea's surface across the beam, and the top and cable cameras in rendered
+// pictures (the hull's orientation and the wave crests read from the pixels).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,6 +179,100 @@ TEST(SixDofCable, LumpedNodesFromTheSimulationAreDrawnAtTheirXAndZ) {
   }
   EXPECT_LT((line.front() - p.towpoint_W).norm(), tol);
   EXPECT_LT((line.back() - p.attach_W).norm(), tol);
+}
+
+TEST(SixDofPose, BodyPointsOffTheCentrePlane) {
+  // ship.towpoint: [-4.5, 0.5, -0.69] and vehicle.attach: [0.2, -0.1, 0.4].
+  SceneDef scene = SixDof(135.0);
+  scene.ship.towpoint_y_B_m = 0.5;
+  scene.vehicle.attach_y_B_m = -0.1;
+  const SystemView view(scene);
+  const Eigen::Vector2d tp = scene.ship.towpoint_B, at = scene.vehicle.attach_B;
+  // By hand: the ship yawed 30° to port, level: P_s = CG + R_z(30°) (x_B, 0.5, z_B).
+  Sample s = HandSample();
+  s.ship_yaw_deg = 30.0;
+  const SystemPose h = view.PoseOf(s);
+  const double c = std::cos(30 * kDeg), sn = std::sin(30 * kDeg);
+  const Eigen::Vector3d cg = h.ship_W.translation();
+  EXPECT_LT(
+      (h.towpoint_W - (cg + Eigen::Vector3d(tp.x() * c - 0.5 * sn, tp.x() * sn + 0.5 * c, tp.y())))
+          .norm(),
+      1e-12);
+  // Against the simulation, 15 s into bow-quartering seas: the body points turned by the
+  // bodies' simulated orientations, and the drawn catenary ends there (the pose's round-off as
+  // in AgreesWithTheSimulation, and the catenary's solver tolerance, 1e-10 of 26.5 m).
+  Simulation sim(scene);
+  for (int i = 0; i < 1500; ++i) ASSERT_TRUE(sim.Step().ok());
+  const SystemPose p = view.PoseOf(sim.CurrentSample());
+  const BodyState ship = sim.StateOf(Body::kShip), vehicle = sim.StateOf(Body::kVehicle);
+  const Eigen::Vector3d ps =
+      ship.position_m + ship.orientation.normalized() * Eigen::Vector3d(tp.x(), 0.5, tp.y());
+  const Eigen::Vector3d pt =
+      vehicle.position_m + vehicle.orientation.normalized() * Eigen::Vector3d(at.x(), -0.1, at.y());
+  const double tol = TOWSIM_BULLET_DOUBLE ? 1e-8 : 1e-4;
+  EXPECT_LT((p.towpoint_W - ps).norm(), tol);
+  EXPECT_LT((p.attach_W - pt).norm(), tol);
+  const std::vector<Eigen::Vector3d> line = view.CableShape(p, 48);
+  EXPECT_LT((line.front() - ps).norm(), tol);
+  EXPECT_LT((line.back() - pt).norm(), tol);
+  // The towing point is half a metre to port of the centre line, turned by the roll and yaw.
+  const Eigen::Vector3d on_plane =
+      ship.position_m + ship.orientation.normalized() * Eigen::Vector3d(tp.x(), 0.0, tp.y());
+  EXPECT_NEAR((p.towpoint_W - on_plane).norm(), 0.5, tol);
+}
+
+TEST(SixDofModels, SurfacesOffTheCentrePlaneAndVerticalFins) {
+  // A pair of canards at y_B = ±0.4 and a vertical fin on top at 5° incidence.
+  SceneDef scene = SixDof();
+  std::vector<hydro::LiftingSurfaceDef>& surfaces = scene.vehicle.hull.surfaces;
+  hydro::LiftingSurfaceDef canard = surfaces.back();
+  canard.area_m2 = 0.02;
+  canard.span_m = 0.2;
+  canard.center_B = {0.6, 0.0};
+  for (double y : {0.4, -0.4}) {
+    canard.center_y_B_m = y;
+    surfaces.push_back(canard);
+  }
+  hydro::LiftingSurfaceDef fin = canard;
+  fin.orientation = hydro::SurfaceOrientation::kVertical;
+  fin.area_m2 = 0.06;
+  fin.span_m = 0.3;
+  fin.center_B = {-0.8, 0.35};
+  fin.center_y_B_m = 0.0;
+  fin.incidence_rad = 5.0 * kDeg;
+  surfaces.push_back(fin);
+  const SystemModels models = MakeSystemModels(scene);
+  const VisualMesh& wings = *models.vehicle_wings;
+  ASSERT_EQ(wings.positions.size(), 24 * surfaces.size());  // a box of 6 faces × 4 per plate
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const hydro::LiftingSurfaceDef& d = surfaces[k];
+    const bool vertical = d.orientation == hydro::SurfaceOrientation::kVertical;
+    const Eigen::Vector3d ac(d.center_B.x(), d.center_y_B_m, d.center_B.y());
+    // The plate's own axes: chord along x_B turned by the incidence (about y_B for a horizontal
+    // surface, leading edge up; about z_B for a fin, leading edge toward its normal +y_B).
+    const Eigen::Matrix3d r =
+        vertical ? Eigen::AngleAxisd(d.incidence_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix()
+                 : Eigen::AngleAxisd(-d.incidence_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    Eigen::AlignedBox3d box;  // in the plate's axes, from the aerodynamic centre
+    for (std::size_t i = 24 * k; i < 24 * (k + 1); ++i) {
+      box.extend(r.transpose() * (wings.positions[i].cast<double>() - ac));
+    }
+    const double chord = d.area_m2 / d.span_m;
+    const Eigen::Vector3d size =
+        vertical ? Eigen::Vector3d(chord, 0.03, d.span_m) : Eigen::Vector3d(chord, d.span_m, 0.03);
+    // The vertices are floats: 6e-8 of coordinates under 1 m.
+    EXPECT_LT((box.sizes() - size).norm(), 1e-6) << "surface " << k;
+    EXPECT_LT((box.center() - Eigen::Vector3d(-chord / 4.0, 0.0, 0.0)).norm(), 1e-6)
+        << "surface " << k;
+  }
+  // The fin stands up: its span is its height, and it is narrower than 5 cm across (its 3 cm
+  // thickness and 0.2 m chord turned 5°: 0.047 m), where a horizontal plate would be 0.3 m.
+  Eigen::AlignedBox3d fin_box;
+  for (std::size_t i = 24 * (surfaces.size() - 1); i < wings.positions.size(); ++i) {
+    fin_box.extend(wings.positions[i].cast<double>());
+  }
+  EXPECT_NEAR(fin_box.sizes().z(), 0.3, 1e-6);
+  EXPECT_LT(fin_box.sizes().y(), 0.05);
 }
 
 TEST(SixDofSea, SurfaceIsTheThreeDimensionalSeaAcrossTheBeam) {
