@@ -95,6 +95,7 @@ struct Plan {
   std::vector<double> times;
   std::vector<Sample> run_rows;                  // --from-run: the run's rows
   std::vector<render::CableNodesRow> run_cable;  // --from-run: its cable_nodes.csv, if any
+  bool run_cable_has_y = true;                   // whether that file has the nodes' y
   std::vector<std::string> names;                // output file per time (PNG), empty for a video
   std::vector<std::string> titles;               // first overlay line per time
   std::string models_dir;
@@ -154,7 +155,7 @@ Plan MakePlan(const RenderOptions& o) {
     try {
       p.run_rows = render::ReadRunSamples(o.from_run + "/timeseries.csv");
       if (lumped && std::filesystem::exists(nodes_csv)) {
-        p.run_cable = render::ReadCableNodes(nodes_csv);
+        p.run_cable = render::ReadCableNodes(nodes_csv, &p.run_cable_has_y);
       }
     } catch (const std::runtime_error& e) {
       throw BadInput(e.what());
@@ -165,6 +166,12 @@ Plan MakePlan(const RenderOptions& o) {
           nodes_csv + ":1: " + std::to_string(p.run_cable.front().nodes.size()) +
           " nodes, but scene.yaml's cable.segments = " + std::to_string(p.scene.cable.segments) +
           " has " + std::to_string(p.scene.cable.segments + 1));
+    }
+    if (!p.run_cable.empty() && !p.run_cable_has_y &&
+        p.scene.simulation.motion == Motion::kSixDof) {
+      std::cerr << "towsim render: warning: " << nodes_csv
+                << " has no y columns (a 6-DOF run by an older towsim?): the nodes are drawn on "
+                   "the vertical plane through the cable's two ends\n";
     }
     if (lumped && p.run_cable.empty()) {
       std::cerr << "towsim render: warning: " << nodes_csv
@@ -362,6 +369,7 @@ int Run(const RenderOptions& o) {
       render::FrameState& f = states.emplace_back();
       f.sample = render::InterpolateSample(plan.run_rows, t);
       if (!plan.run_cable.empty()) f.cable_nodes = render::InterpolateCableNodes(plan.run_cable, t);
+      f.cable_nodes_have_y = plan.run_cable_has_y;
     }
   } else {
     try {
@@ -390,7 +398,8 @@ int Run(const RenderOptions& o) {
     render::Image image;
     for (std::size_t i = 0; i < n && !g_interrupted.load(); ++i) {
       const Sample& sample = states[i].sample;
-      const render::SystemPose pose = view->PoseOf(sample, states[i].cable_nodes);
+      const render::SystemPose pose =
+          view->PoseOf(sample, states[i].cable_nodes, states[i].cable_nodes_have_y);
       std::vector<std::string> overlay = render::StateOverlay(sample, view->six_dof());
       overlay.insert(overlay.begin(), plan.titles[i]);
       const render::VisualScene vs = render::BuildVisualScene(

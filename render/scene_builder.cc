@@ -72,6 +72,14 @@ SystemView::SystemView(const SceneDef& scene) : SystemView(BuildSystemModel(scen
 SystemView::SystemView(std::shared_ptr<const SystemModel> model) : model_(std::move(model)) {}
 
 SystemPose SystemView::PoseOf(const Sample& s, std::span<const Eigen::Vector2d> cable_nodes) const {
+  std::vector<Eigen::Vector3d> nodes;
+  nodes.reserve(cable_nodes.size());
+  for (const Eigen::Vector2d& q : cable_nodes) nodes.emplace_back(q.x(), 0.0, q.y());
+  return PoseOf(s, nodes, false);
+}
+
+SystemPose SystemView::PoseOf(const Sample& s, std::span<const Eigen::Vector3d> cable_nodes,
+                              bool nodes_have_y) const {
   const SceneDef& scene = model_->scene;
   SystemPose p;
   p.sample = s;
@@ -103,19 +111,22 @@ SystemPose SystemView::PoseOf(const Sample& s, std::span<const Eigen::Vector2d> 
         vehicle + hydro::BodyToWorld(vehicle_pitch, {-s.weight_pos_m, scene.vehicle.weight.z_B_m}),
         vehicle_pitch);
   }
-  // The nodes at the towing point's x; their y on the vertical plane through P_s and P_t.
+  // The nodes at the towing point's x and y (a node without y on the vertical plane through
+  // P_s and P_t); in the planar model at y = 0.
   const Eigen::Vector3d chord = p.attach_W - p.towpoint_W;
   p.cable_nodes_W.reserve(cable_nodes.size());
   for (std::size_t i = 0; i < cable_nodes.size(); ++i) {
-    const Eigen::Vector2d& q = cable_nodes[i];
+    const Eigen::Vector3d& q = cable_nodes[i];
     double y = 0.0;
-    if (six_dof()) {
+    if (six_dof() && nodes_have_y) {
+      y = p.towpoint_W.y() + q.y();
+    } else if (six_dof()) {
       const double f = std::abs(chord.x()) > 1e-6
                            ? q.x() / chord.x()
                            : 1.0 - static_cast<double>(i) / (cable_nodes.size() - 1);
       y = p.towpoint_W.y() + f * chord.y();
     }
-    p.cable_nodes_W.emplace_back(p.towpoint_W.x() + q.x(), y, q.y());
+    p.cable_nodes_W.emplace_back(p.towpoint_W.x() + q.x(), y, q.z());
   }
   return p;
 }

@@ -65,11 +65,16 @@ class SystemView {
   /// vehicle.attach: x_B and z_B, and in 6-DOF their y_B, towpoint_y_B_m and attach_y_B_m); the
   /// vehicle at the towing point plus (vehicle_x_m, vehicle_y_m) and at z = vehicle_z_m; the
   /// weight at body point (−L, 0, weight.z).
-  /// `cable_nodes` are the lumped cable's nodes as cable_nodes.csv holds them (x relative to the
-  /// towing point, z absolute, node 0 at the vehicle; study::CableNodesRelativeToTowpoint),
-  /// placed at this pose's towing point x. They carry no y: a 6-DOF node is placed on the
-  /// vertical plane through P_s and P_t (at its x along their chord), the plane the catenary
-  /// hangs in; the simulation does not yet give the nodes' y (docs/rendering.md, Limits).
+  /// `cable_nodes` are the lumped cable's nodes as cable_nodes.csv holds them (x and y relative
+  /// to the towing point, z absolute, node 0 at the vehicle; study::CableNodesRelativeToTowpoint),
+  /// placed at this pose's towing point. Nodes without their own y (`nodes_have_y` false: a
+  /// 6-DOF cable_nodes.csv of an older towsim, which had x and z only) are placed on the vertical
+  /// plane through P_s and P_t, at their x along the chord, the plane the catenary hangs in. In
+  /// a planar scene every node is at y = 0.
+  SystemPose PoseOf(const Sample& s, std::span<const Eigen::Vector3d> cable_nodes,
+                    bool nodes_have_y = true) const;
+  /// The same with nodes of x and z only (x relative to the towing point, z absolute; no y, so
+  /// a 6-DOF pose puts them on the plane through the cable's ends).
   SystemPose PoseOf(const Sample& s, std::span<const Eigen::Vector2d> cable_nodes = {}) const;
 
   /// The cable from P_s down to P_t: the pose's lumped-cable nodes as they are (N + 1 points,

@@ -60,7 +60,7 @@ Sample InterpolateSample(const std::vector<Sample>& rows, double t_s) {
   return s;
 }
 
-std::vector<CableNodesRow> ReadCableNodes(const std::string& path) {
+std::vector<CableNodesRow> ReadCableNodes(const std::string& path, bool* with_y) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read");
   const auto fail = [&path](long line_no, const std::string& what) {
@@ -80,10 +80,16 @@ std::vector<CableNodesRow> ReadCableNodes(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw fail(1, "no header (empty file)");
   const std::vector<std::string> header = split(line);
-  const int nodes = static_cast<int>(header.size() - 1) / 2;
-  if (header.size() < 5 || header.size() % 2 == 0 || header != study::CableNodeColumnNames(nodes)) {
-    throw fail(1, "the header is not t_s,x0_m,z0_m,x1_m,z1_m,...: '" + line + "'");
+  // The layout: three columns per node (x, y, z; a 6-DOF run) or two (x, z), at least two nodes.
+  const int axes = header.size() >= 7 && header[2] == "y0_m" ? 3 : 2;
+  const int nodes = static_cast<int>(header.size() - 1) / axes;
+  if (nodes < 2 || header != study::CableNodeColumnNames(nodes, axes == 3)) {
+    throw fail(1,
+               "the header is neither t_s,x0_m,z0_m,x1_m,z1_m,... nor "
+               "t_s,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,...: '" +
+                   line + "'");
   }
+  if (with_y != nullptr) *with_y = axes == 3;
   std::vector<CableNodesRow> rows;
   long line_no = 1;
   while (std::getline(in, line)) {
@@ -110,16 +116,17 @@ std::vector<CableNodesRow> ReadCableNodes(const std::string& path) {
     CableNodesRow& row = rows.emplace_back();
     row.t_s = v[0];
     row.nodes.resize(static_cast<std::size_t>(nodes));
-    for (int i = 0; i < nodes; ++i) {
-      row.nodes[static_cast<std::size_t>(i)] = {v[1 + 2 * static_cast<std::size_t>(i)],
-                                                v[2 + 2 * static_cast<std::size_t>(i)]};
+    for (std::size_t i = 0; i < row.nodes.size(); ++i) {
+      const double* q = &v[1 + axes * i];
+      row.nodes[i] =
+          axes == 3 ? Eigen::Vector3d(q[0], q[1], q[2]) : Eigen::Vector3d(q[0], 0.0, q[1]);
     }
   }
   if (rows.empty()) throw fail(line_no + 1, "no rows");
   return rows;
 }
 
-std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
+std::vector<Eigen::Vector3d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
                                                    double t_s) {
   if (t_s <= rows.front().t_s) return rows.front().nodes;
   if (t_s >= rows.back().t_s) return rows.back().nodes;
@@ -127,7 +134,7 @@ std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesR
   const CableNodesRow& a = rows[k.lo];
   const CableNodesRow& b = rows[k.lo + 1];
   const double f = k.fraction;
-  std::vector<Eigen::Vector2d> out(a.nodes.size());
+  std::vector<Eigen::Vector3d> out(a.nodes.size());
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = a.nodes[i] + f * (b.nodes[i] - a.nodes[i]);
   return out;
 }
@@ -144,14 +151,14 @@ std::vector<FrameState> SimulateStatesAt(const SceneDef& scene, const std::vecto
   out.reserve(times_s.size());
   // One state per time, also where two times round to the same step.
   std::size_t next = 0;
-  std::vector<Eigen::Vector2d> nodes;
+  std::vector<Eigen::Vector3d> nodes;
   const StepLoopResult r = RunSteps(sim, loop, [&](const Sample& s) {
     const long step = std::lround(s.t_s / scene.simulation.dt_s);
     if (next < loop.sample_steps.size() && loop.sample_steps[next] <= step) {
       study::CableNodesRelativeToTowpoint(sim, &nodes);
     }
     for (; next < loop.sample_steps.size() && loop.sample_steps[next] <= step; ++next) {
-      out.push_back({s, nodes});
+      out.push_back({s, nodes, true});
     }
   });
   if (!r.completed) throw std::runtime_error("the run stopped: " + r.message);

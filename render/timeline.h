@@ -26,29 +26,35 @@ std::vector<Sample> ReadRunSamples(const std::string& path);
 Sample InterpolateSample(const std::vector<Sample>& rows, double t_s);
 
 /// One row of cable_nodes.csv: the lumped cable's nodes at t_s, node 0 at the vehicle's
-/// attachment to node N at the towing point, x relative to the towing point and z absolute
-/// (study::CableNodesRelativeToTowpoint).
+/// attachment to node N at the towing point, x and y relative to the towing point and z absolute
+/// (study::CableNodesRelativeToTowpoint). y is 0 where the file has no y columns.
 struct CableNodesRow {
   double t_s = 0.0;
-  std::vector<Eigen::Vector2d> nodes;
+  std::vector<Eigen::Vector3d> nodes;
 };
 
-/// Reads a cable_nodes.csv written by `towsim run` (study/runner.h). Throws std::runtime_error
-/// "PATH:LINE: ..." if the file cannot be read, the header is not t_s,x0_m,z0_m,…,xN_m,zN_m
-/// (N >= 1), a row has another number of fields or a value that is not a finite number, the
-/// times do not increase, or there are no rows.
-std::vector<CableNodesRow> ReadCableNodes(const std::string& path);
+/// Reads a cable_nodes.csv written by `towsim run` (study/runner.h) in either layout: the
+/// planar t_s,x0_m,z0_m,…,xN_m,zN_m or the 6-DOF t_s,x0_m,y0_m,z0_m,…,xN_m,yN_m,zN_m (N >= 1).
+/// `with_y`, if given, tells which (true: the file has y). Throws std::runtime_error
+/// "PATH:LINE: ..." if the file cannot be read, the header is neither, a row has another
+/// number of fields or a value that is not a finite number, the times do not increase, or there
+/// are no rows.
+std::vector<CableNodesRow> ReadCableNodes(const std::string& path, bool* with_y = nullptr);
 
 /// The nodes at time t, linear between the two rows around it (rows ascending in t; t clamped
 /// to their range), as InterpolateSample does for the samples.
-std::vector<Eigen::Vector2d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
+std::vector<Eigen::Vector3d> InterpolateCableNodes(const std::vector<CableNodesRow>& rows,
                                                    double t_s);
 
 /// What one picture shows: the sample and, with the lumped cable, its nodes (as in
 /// CableNodesRow; empty with the catenary).
 struct FrameState {
   Sample sample;
-  std::vector<Eigen::Vector2d> cable_nodes;
+  std::vector<Eigen::Vector3d> cable_nodes;
+  /// Whether the nodes have their own y (false: a 6-DOF run's cable_nodes.csv without y
+  /// columns, written by an older towsim; SystemView::PoseOf then puts them on the vertical
+  /// plane through the cable's ends).
+  bool cable_nodes_have_y = true;
 };
 
 /// Runs the scene and returns its state at each time (ascending, within the duration), taken at

@@ -81,11 +81,12 @@ std::string StatsJson(const WindowStats& w, bool with_period) {
 
 }  // namespace
 
-std::vector<std::string> CableNodeColumnNames(int nodes) {
+std::vector<std::string> CableNodeColumnNames(int nodes, bool with_y) {
   std::vector<std::string> names = {"t_s"};
   for (int i = 0; i < nodes; ++i) {
-    for (const char* axis : {"x", "z"}) {  // appended: GCC 12 warns on "x" + to_string (-Wrestrict)
-      std::string& name = names.emplace_back(axis);
+    for (const char* axis = with_y ? "xyz" : "xz"; *axis != '\0'; ++axis) {
+      // appended: GCC 12 warns on "x" + to_string (-Wrestrict)
+      std::string& name = names.emplace_back(1, *axis);
       name += std::to_string(i);
       name += "_m";
     }
@@ -93,16 +94,31 @@ std::vector<std::string> CableNodeColumnNames(int nodes) {
   return names;
 }
 
-void CableNodesRelativeToTowpoint(const Simulation& sim, std::vector<Eigen::Vector2d>* out) {
-  const std::span<const Eigen::Vector2d> nodes = sim.LumpedCableNodes_W();
+namespace {
+
+// The nodes with the top one's horizontal position taken off: x (and in 3-D y) relative to it,
+// z as it is. The top node is the towing point itself (the lumped cable's ends are prescribed to
+// the attachment points, engine/lumped_cable_action.h), exactly where CurrentSample takes it.
+template <typename Point>
+void RelativeToTopNode(std::span<const Point> nodes, std::vector<Point>* out) {
   out->resize(nodes.size());
   if (nodes.empty()) return;
-  // The top node is the towing point itself (the lumped cable's ends are prescribed to the
-  // attachment points, engine/lumped_cable_action.h), exactly where CurrentSample takes it.
-  const double x_towpoint = nodes.back().x();
+  const Point top = nodes.back();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    (*out)[i] = {nodes[i].x() - x_towpoint, nodes[i].y()};
+    Point& q = (*out)[i] = nodes[i];
+    q.x() -= top.x();
+    if constexpr (Point::RowsAtCompileTime == 3) q.y() -= top.y();
   }
+}
+
+}  // namespace
+
+void CableNodesRelativeToTowpoint(const Simulation& sim, std::vector<Eigen::Vector2d>* out) {
+  RelativeToTopNode(sim.LumpedCableNodes_W(), out);
+}
+
+void CableNodesRelativeToTowpoint(const Simulation& sim, std::vector<Eigen::Vector3d>* out) {
+  RelativeToTopNode(sim.LumpedCableNodes3_W(), out);
 }
 
 std::string SummaryJson(const SystemModel& model, const std::vector<Sample>& samples, bool complete,
@@ -205,7 +221,10 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
   // (and none left over from an earlier lumped run into the same folder).
   const fs::path nodes_path = dir / "cable_nodes.csv";
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> nodes_csv(nullptr, &std::fclose);
-  std::vector<Eigen::Vector2d> nodes;
+  // In 6-DOF each node's y as well (relative to the towing point, as vehicle_y_m); the planar
+  // file keeps x and z only (its y is 0), the same bytes as before the 3-D nodes.
+  const bool with_y = scene.simulation.motion == Motion::kSixDof;
+  std::vector<Eigen::Vector3d> nodes;
   std::string nodes_row;
   CableNodesRelativeToTowpoint(sim, &nodes);
   if (nodes.empty()) {
@@ -215,22 +234,24 @@ RunResult RunScene(const SceneDef& scene, const RunOptions& opt) {
     nodes_csv.reset(std::fopen(nodes_path.c_str(), "wb"));
     if (!nodes_csv) throw std::runtime_error(nodes_path.string() + ": cannot write");
     std::string nodes_header;
-    for (const std::string& name : CableNodeColumnNames(static_cast<int>(nodes.size()))) {
+    for (const std::string& name : CableNodeColumnNames(static_cast<int>(nodes.size()), with_y)) {
       if (!nodes_header.empty()) nodes_header += ',';
       nodes_header += name;
     }
     std::fprintf(nodes_csv.get(), "%s\n", nodes_header.c_str());
-    nodes_row.resize((2 * nodes.size() + 1) * (kNumChars + 1) + 1);  // once: no allocation per row
+    // once: no allocation per row
+    nodes_row.resize(((with_y ? 3 : 2) * nodes.size() + 1) * (kNumChars + 1) + 1);
   }
   const auto write_nodes_row = [&](double t_s) {
     CableNodesRelativeToTowpoint(sim, &nodes);
     char* const row = nodes_row.data();
     char* end = AppendNum(row, t_s);
-    for (const Eigen::Vector2d& p : nodes) {
-      *end++ = ',';
-      end = AppendNum(end, p.x());
-      *end++ = ',';
-      end = AppendNum(end, p.y());
+    for (const Eigen::Vector3d& p : nodes) {
+      for (int axis = 0; axis < 3; ++axis) {
+        if (axis == 1 && !with_y) continue;
+        *end++ = ',';
+        end = AppendNum(end, p[axis]);
+      }
     }
     *end++ = '\n';
     std::fwrite(row, 1, static_cast<size_t>(end - row), nodes_csv.get());

@@ -105,6 +105,34 @@ endforeach()
 expect_run(0 ${TOWSIM} render ${SCENE} ${SIXDOF} --set cable.model=lumped --out ${WORK}/six_live
            --frames --fps 10 --from 1 --to 1 --size 160x90 --camera top --quiet)
 expect_files(${WORK}/six_live/frame_00000.png)
+# A 6-DOF lumped run: cable_nodes.csv has each node's x, y and z, drawn without a warning; the
+# same run's file without the y columns (an older towsim's) is drawn with one; a malformed line
+# of the 6-DOF layout is bad input naming it.
+expect_run(0 ${TOWSIM} run ${SCENE} ${SIXDOF} --set cable.model=lumped --out ${WORK}/six_lumped
+           --quiet)
+file(STRINGS ${WORK}/six_lumped/cable_nodes.csv six_header LIMIT_COUNT 1)
+if(NOT six_header MATCHES "^t_s,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,")
+  message(FATAL_ERROR "6-DOF cable_nodes.csv header: ${six_header}")
+endif()
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/six_lumped --out ${WORK}/six_lumped_top --frames
+           --fps 10 --from 1.5 --to 1.5 --size 160x90 --camera top --quiet)
+expect_files(${WORK}/six_lumped_top/frame_00000.png)
+if(LAST_ERR MATCHES "warning")
+  message(FATAL_ERROR "unexpected warning: ${LAST_ERR}")
+endif()
+file(COPY ${WORK}/six_lumped/ DESTINATION ${WORK}/six_lumped_old)
+file(COPY ${WORK}/lumped/cable_nodes.csv DESTINATION ${WORK}/six_lumped_old)  # x and z only
+expect_run(0 ${TOWSIM} render --from-run ${WORK}/six_lumped_old --out ${WORK}/six_lumped_old_top
+           --frames --fps 10 --from 0.5 --to 0.5 --size 160x90 --camera top --quiet)
+if(NOT LAST_ERR MATCHES "cable_nodes.csv has no y columns .*vertical plane")
+  message(FATAL_ERROR "no warning for a 6-DOF run's cable_nodes.csv without y: ${LAST_ERR}")
+endif()
+file(WRITE ${WORK}/six_lumped_old/cable_nodes.csv
+     "t_s,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m\n0,1,2,3,4,5,6\n0.1,1,2,3,4,5\n")
+expect_run(2 ${TOWSIM} render --from-run ${WORK}/six_lumped_old --out ${WORK}/bad --frames)
+if(NOT LAST_ERR MATCHES "six_lumped_old/cable_nodes.csv:3: 6 fields, the header has 7")
+  message(FATAL_ERROR "unexpected message: ${LAST_ERR}")
+endif()
 
 # Bad options: exit 2 with one line naming the problem, nothing written.
 expect_run(2 ${TOWSIM} render ${SCENE} --out ${WORK}/bad --snapshots figure13 --size 10x10)

@@ -200,11 +200,14 @@ TEST(ReadCableNodes, ReadsBackALumpedRunAndInterpolates) {
   opt.out_dir = dir;
   ASSERT_TRUE(study::RunScene(scene, opt).completed);
   const std::vector<Sample> samples = ReadRunSamples(dir + "/timeseries.csv");
-  const std::vector<CableNodesRow> rows = ReadCableNodes(dir + "/cable_nodes.csv");
+  bool with_y = true;
+  const std::vector<CableNodesRow> rows = ReadCableNodes(dir + "/cable_nodes.csv", &with_y);
+  EXPECT_FALSE(with_y);  // the planar file: x and z, and y 0
   ASSERT_EQ(rows.size(), samples.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     EXPECT_EQ(rows[r].t_s, samples[r].t_s);
     ASSERT_EQ(rows[r].nodes.size(), 21u);
+    for (const Eigen::Vector3d& q : rows[r].nodes) EXPECT_EQ(q.y(), 0.0);
   }
   // The rows are the simulated nodes (9 significant digits), as the render of the scene itself
   // takes them.
@@ -215,7 +218,7 @@ TEST(ReadCableNodes, ReadsBackALumpedRunAndInterpolates) {
     EXPECT_NEAR((rows[20].nodes[i] - direct[1].cable_nodes[i]).norm(), 0.0, 1e-8 * 30);
   }
   // Halfway between two rows: their mean; outside the rows: the end rows.
-  const std::vector<Eigen::Vector2d> mid = InterpolateCableNodes(rows, 1.05);
+  const std::vector<Eigen::Vector3d> mid = InterpolateCableNodes(rows, 1.05);
   for (std::size_t i = 0; i < 21; ++i) {
     EXPECT_NEAR((mid[i] - 0.5 * (rows[10].nodes[i] + rows[11].nodes[i])).norm(), 0.0, 1e-12);
   }
@@ -244,9 +247,33 @@ TEST(ReadCableNodes, MalformedFilesNameTheirLine) {
   EXPECT_EQ(message(h + "0,-20,-15,0,-1\n0,-20,-15,0,-1\n"),
             ":3: t_s = 0 does not come after the previous row's");
   EXPECT_EQ(message(h + "0,nan,-15,0,-1\n"), ":2: x0_m: not a finite number: 'nan'");
-  EXPECT_EQ(message("t_s,x0_m,z0_m,x1_m\n0,1,2,3\n"),
-            ":1: the header is not t_s,x0_m,z0_m,x1_m,z1_m,...: 't_s,x0_m,z0_m,x1_m'");
+  const std::string neither =
+      ":1: the header is neither t_s,x0_m,z0_m,x1_m,z1_m,... nor "
+      "t_s,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,...: ";
+  EXPECT_EQ(message("t_s,x0_m,z0_m,x1_m\n0,1,2,3\n"), neither + "'t_s,x0_m,z0_m,x1_m'");
   EXPECT_EQ(message(h), ":2: no rows");
+  // The 6-DOF layout: three columns a node, and the same checks.
+  const std::string h3 = "t_s,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m\n";
+  EXPECT_EQ(message(h3 + "0,-20,1,-15,0,0,-1\n0.1,-20,q,-15,0,0,-1\n"),
+            ":3: y0_m: not a finite number: 'q'");
+  EXPECT_EQ(message(h3 + "0,-20,1,-15,0,0\n"), ":2: 6 fields, the header has 7");
+  EXPECT_EQ(message("t_s,x0_m,y0_m,z0_m,x1_m,z1_m,y1_m\n0,1,2,3,4,5,6\n"),
+            neither + "'t_s,x0_m,y0_m,z0_m,x1_m,z1_m,y1_m'");
+  EXPECT_EQ(message("t_s,x0_m,y0_m,z0_m\n0,1,2,3\n"), neither + "'t_s,x0_m,y0_m,z0_m'");
+  {  // a well-formed one reads back its y
+    std::ofstream(dir / "cable_nodes.csv", std::ios::binary)
+        << h3 << "0,-20,1.5,-15,0,0,-1\n0.1,-19,2.5,-14,0,0,-2\n";
+    bool with_y = false;
+    const std::vector<CableNodesRow> rows =
+        ReadCableNodes((dir / "cable_nodes.csv").string(), &with_y);
+    EXPECT_TRUE(with_y);
+    ASSERT_EQ(rows.size(), 2u);
+    ASSERT_EQ(rows[1].nodes.size(), 2u);
+    EXPECT_EQ(rows[1].nodes[0], Eigen::Vector3d(-19.0, 2.5, -14.0));
+    EXPECT_EQ(rows[1].nodes[1], Eigen::Vector3d(0.0, 0.0, -2.0));
+    // halfway: the mean, y too (all the numbers are exact in binary: 0.5 of whole and half metres)
+    EXPECT_EQ(InterpolateCableNodes(rows, 0.05)[0], Eigen::Vector3d(-19.5, 2.0, -14.5));
+  }
   EXPECT_EQ(message(""), ":1: no header (empty file)");
   EXPECT_THROW(ReadCableNodes((dir / "missing.csv").string()), std::runtime_error);
   std::filesystem::remove_all(dir);

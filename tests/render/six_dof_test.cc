@@ -1,12 +1,16 @@
 // The renderer in six degrees of freedom: the bodies at their full 3-D pose (against the
 // simulation and against the attitude conventions written out by hand), body points and lifting
-// surfaces off the centre plane, vertical fins, the cable in the vertical plane through its
-// ends, the 3-D sea's surface across the beam, and the top and cable cameras in rendered
-// pictures (the hull's orientation and the wave crests read from the pixels).
+// surfaces off the centre plane, vertical fins, the catenary in the vertical plane through its
+// ends, the lumped cable at its 3-D nodes (from a live scene and from a run's files), the 3-D
+// sea's surface across the beam, and the top and cable cameras in rendered pictures (the hull's
+// orientation and the wave crests read from the pixels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <span>
 #include <vector>
 
 #include "towsim/hydro/frames.h"
@@ -148,7 +152,8 @@ TEST(SixDofCable, HangsInTheVerticalPlaneThroughItsEnds) {
     const double f = d.head<2>().norm() / chord.head<2>().norm();
     EXPECT_LT(c[i].z(), p.towpoint_W.z() + f * chord.z()) << "point " << i;
   }
-  // The lumped cable's nodes (x relative to the towing point, z absolute) go on that plane too.
+  // Lumped-cable nodes without their y (x relative to the towing point, z absolute: a 6-DOF
+  // cable_nodes.csv of an older towsim) go on that plane too.
   const std::vector<Eigen::Vector2d> rel = {
       {chord.x(), p.attach_W.z()}, {0.5 * chord.x(), -9.0}, {0.0, p.towpoint_W.z()}};
   const SystemPose q = view.PoseOf(HandSample(), rel);
@@ -158,27 +163,92 @@ TEST(SixDofCable, HangsInTheVerticalPlaneThroughItsEnds) {
   EXPECT_NEAR(q.cable_nodes_W[1].y(), p.towpoint_W.y() + 0.5 * chord.y(), 1e-12);
 }
 
-TEST(SixDofCable, LumpedNodesFromTheSimulationAreDrawnAtTheirXAndZ) {
+// The reference scene in 6-DOF in bow-quartering seas and a 0.3 m/s current from starboard,
+// with the lumped cable, its towing point 0.5 m to port of the ship's centre plane: a cable
+// whose nodes leave the vertical plane through its ends.
+SceneDef LumpedInCrossCurrent() {
   SceneDef scene = SixDof(135.0);
   scene.cable.model = CableModel::kLumped;
+  scene.current.velocity_mps = {0.0, 0.3, 0.0};
+  scene.ship.towpoint_y_B_m = 0.5;
+  return scene;
+}
+
+// How far the drawn cable gets from the vertical plane through its two ends [m].
+double FarthestFromTheEndsPlane(const std::vector<Eigen::Vector3d>& line) {
+  const Eigen::Vector3d chord = line.back() - line.front();
+  const Eigen::Vector2d across = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& q : line) {
+    farthest = std::max(farthest, std::abs(across.dot((q - line.front()).head<2>())));
+  }
+  return farthest;
+}
+
+TEST(SixDofCable, LumpedNodesOfALiveSceneAreDrawnAtTheirThreeDimensionalPlaces) {
+  // As `towsim render SCENE` takes them: SimulateStatesAt's nodes at the frame's step.
+  const SceneDef scene = LumpedInCrossCurrent();
   const SystemView view(scene);
+  const std::vector<FrameState> states = SimulateStatesAt(scene, {15.0});
+  ASSERT_EQ(states.size(), 1u);
+  const SystemPose p = view.PoseOf(states[0].sample, states[0].cable_nodes);
+  const std::vector<Eigen::Vector3d> line = view.CableShape(p, 48);
   Simulation sim(scene);
   for (int i = 0; i < 1500; ++i) ASSERT_TRUE(sim.Step().ok());
-  std::vector<Eigen::Vector2d> rel;
-  study::CableNodesRelativeToTowpoint(sim, &rel);
-  const SystemPose p = view.PoseOf(sim.CurrentSample(), rel);
-  const std::vector<Eigen::Vector3d> line = view.CableShape(p, 48);
-  const std::span<const Eigen::Vector2d> w = sim.LumpedCableNodes_W();
+  const std::span<const Eigen::Vector3d> w = sim.LumpedCableNodes3_W();
   ASSERT_EQ(line.size(), w.size());
-  // x and z are the simulation's nodes (x through the towing point: the round-off of the pose,
-  // as in AgreesWithTheSimulation); the ends are the drawn bodies' attachment points.
+  // x and y go through the pose's towing point, which is the simulation's to the round-off of
+  // the pose (as in AgreesWithTheSimulation: 1e-12 m in double, ~1e-5 m for single-precision
+  // Bullet's ~100 m state); z is the node's own.
   const double tol = TOWSIM_BULLET_DOUBLE ? 1e-9 : 1e-4;
   for (std::size_t i = 0; i < line.size(); ++i) {
-    EXPECT_NEAR(line[i].x(), w[w.size() - 1 - i].x(), tol) << "node " << i;
-    EXPECT_EQ(line[i].z(), w[w.size() - 1 - i].y()) << "node " << i;
+    EXPECT_LT((line[i] - w[w.size() - 1 - i]).norm(), tol) << "node " << i;
+    EXPECT_EQ(line[i].z(), w[w.size() - 1 - i].z()) << "node " << i;
   }
+  // The ends are the drawn bodies' attachment points (the towing point off the centre plane).
   EXPECT_LT((line.front() - p.towpoint_W).norm(), tol);
   EXPECT_LT((line.back() - p.attach_W).norm(), tol);
+  // And the cable is really off the plane the drawing without y put it on (there to 1e-12 m):
+  // the current bows it sideways by 0.019 m at 15 s (measured, double Bullet); 0.01 m is 100
+  // times the single-precision tolerance above.
+  const double off = FarthestFromTheEndsPlane(line);
+  std::printf("lumped cable up to %.3f m off the vertical plane through its ends\n", off);
+  EXPECT_GT(off, 0.01);
+}
+
+TEST(SixDofCable, LumpedNodesFromARunAreDrawnAtTheirY) {
+  // As `towsim render --from-run` takes them: the run's timeseries.csv and cable_nodes.csv (with
+  // y, a 6-DOF run), at a row's time.
+  const SceneDef scene = LumpedInCrossCurrent();
+  SceneDef run = scene;
+  run.simulation.duration_s = 15.0;
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "towsim_render_six_dof_nodes").string();
+  ASSERT_TRUE(study::RunScene(run, {dir, {}, {}}).completed);
+  bool with_y = false;
+  const std::vector<CableNodesRow> rows = ReadCableNodes(dir + "/cable_nodes.csv", &with_y);
+  EXPECT_TRUE(with_y);
+  const SystemView view(scene);
+  const SystemPose p = view.PoseOf(InterpolateSample(ReadRunSamples(dir + "/timeseries.csv"), 15.0),
+                                   InterpolateCableNodes(rows, 15.0), with_y);
+  Simulation sim(scene);
+  for (int i = 0; i < 1500; ++i) ASSERT_TRUE(sim.Step().ok());
+  const std::span<const Eigen::Vector3d> w = sim.LumpedCableNodes3_W();
+  ASSERT_EQ(p.cable_nodes_W.size(), w.size());
+  // The files' 9 significant digits: ≤ 5e-8 m on each node's relative x, y, z (|x| < 30 m) and
+  // on the ship's x and y that place the towing point (~30 m), 2e-10 rad on its angles (at
+  // 4.5 m): 1e-6 m covers their sum. Single-precision Bullet: the pose's round-off, as above.
+  const double tol = TOWSIM_BULLET_DOUBLE ? 1e-6 : 1e-4;
+  double widest_y = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_LT((p.cable_nodes_W[i] - w[i]).norm(), tol) << "node " << i;
+    widest_y = std::max(widest_y, std::abs(w[i].y() - w.back().y()));
+  }
+  // The nodes' y is their own, not the towing point's (which a file without y would give):
+  // the current has carried the vehicle's end 2.4 m to the side of it at 15 s (measured).
+  std::printf("nodes up to %.3f m to the side of the towing point\n", widest_y);
+  EXPECT_GT(widest_y, 1.0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SixDofPose, BodyPointsOffTheCentrePlane) {

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -171,13 +173,24 @@ std::vector<std::vector<std::string>> CsvRows(const std::string& text) {
   return rows;
 }
 
+// A lumped-cable run of `s` into a fresh folder: its timeseries.csv as rows of fields, and its
+// cable_nodes.csv as text.
+struct LumpedRun {
+  std::vector<std::vector<std::string>> ts;
+  std::string nodes_text;
+};
+LumpedRun RunLumped(const SceneDef& s, const std::string& name) {
+  const fs::path dir = TempDir(name);
+  EXPECT_TRUE(study::RunScene(s, {dir.string(), {}, {}}).completed);
+  return {CsvRows(Read(dir / "timeseries.csv")), Read(dir / "cable_nodes.csv")};
+}
+
 TEST(Run, LumpedCableWritesItsNodesRowForRowWithTheTimeseries) {
   SceneDef s = Short(2.0);
   s.cable.model = CableModel::kLumped;
-  const fs::path dir = TempDir("lumped_nodes");
-  ASSERT_TRUE(study::RunScene(s, {dir.string(), {}, {}}).completed);
-  const auto ts = CsvRows(Read(dir / "timeseries.csv"));
-  const std::string text = Read(dir / "cable_nodes.csv");
+  const LumpedRun run = RunLumped(s, "lumped_nodes");
+  const auto& ts = run.ts;
+  const std::string& text = run.nodes_text;
   const auto nodes = CsvRows(text);
   // Header: t_s, then x and z of the 21 nodes of 20 segments, node 0 at the vehicle.
   std::string header = "t_s";
@@ -223,6 +236,69 @@ TEST(Run, LumpedCableWritesItsNodesRowForRowWithTheTimeseries) {
     EXPECT_EQ(sim.LumpedCableNodes_W()[i].y(), sim.LumpedCableNodes3_W()[i].z());
     EXPECT_EQ(sim.LumpedCableNodes3_W()[i].y(), 0.0);
   }
+}
+
+TEST(Run, SixDofLumpedCableWritesEachNodesYRelativeToTheTowingPoint) {
+  // A 6-DOF run in bow-quartering waves and a 0.3 m/s cross current, the towing point 0.5 m
+  // off the centre plane: the nodes have a y of their own (the current's drag carries the
+  // cable sideways).
+  SceneDef s = Short(3.0);
+  s.current.velocity_mps = {0.0, 0.3, 0.0};
+  s.simulation.motion = Motion::kSixDof;
+  s.cable.model = CableModel::kLumped;
+  s.waves.heading_rad = 135.0 * hydro::kPi / 180.0;
+  s.waves.ramp_time_s = 1.0;
+  s.ship.towpoint_y_B_m = 0.5;
+  const LumpedRun run = RunLumped(s, "lumped_nodes_6dof");
+  const auto& ts = run.ts;
+  const std::string& text = run.nodes_text;
+  const auto nodes = CsvRows(text);
+  // Header: t_s, then x, y and z of the 21 nodes, node 0 at the vehicle.
+  std::string header = "t_s";
+  for (int i = 0; i <= 20; ++i) {
+    const std::string n = std::to_string(i);
+    header += ",x" + n + "_m,y" + n + "_m,z" + n + "_m";
+  }
+  EXPECT_EQ(text.substr(0, text.find('\n')), header);
+  ASSERT_EQ(nodes.size(), ts.size());  // header and 31 rows, 0 to 3 s every 0.1 s
+  ASSERT_EQ(nodes.size(), 32u);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(ts[0].begin(), ts[0].end(), name) - ts[0].begin());
+  };
+  for (std::size_t r = 1; r < nodes.size(); ++r) {
+    ASSERT_EQ(nodes[r].size(), 64u) << "row " << r;
+    EXPECT_EQ(nodes[r][0], ts[r][col("t_s")]);
+    // Node 20 is the towing point: x and y 0 (relative to it), z the towpoint_z_m column.
+    EXPECT_EQ(nodes[r][61], "0");
+    EXPECT_EQ(nodes[r][62], "0");
+    EXPECT_EQ(nodes[r][63], ts[r][col("towpoint_z_m")]);
+  }
+  // The last row is the world's 3-D nodes at 3 s, less the towing point's x and y, to the 9
+  // significant digits written (|x| < 30 m, so 30 × 1e-8 m).
+  Simulation sim(s);
+  for (int i = 0; i < 300; ++i) ASSERT_TRUE(sim.Step().ok());
+  const std::span<const Eigen::Vector3d> w = sim.LumpedCableNodes3_W();
+  ASSERT_EQ(w.size(), 21u);
+  double widest_y = 0.0;  // how far the nodes are from the towing point's y
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const Eigen::Vector3d rel(w[i].x() - w.back().x(), w[i].y() - w.back().y(), w[i].z());
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(std::stod(nodes.back()[1 + 3 * i + static_cast<std::size_t>(axis)]), rel[axis],
+                  1e-8 * 30)
+          << "node " << i << " axis " << axis;
+    }
+    widest_y = std::max(widest_y, std::abs(rel.y()));
+  }
+  std::printf("nodes up to %.3f m to the side of the towing point\n", widest_y);
+  // The y is really there (a file without it would read 0): the current carries the cable's
+  // lower part sideways, 0.84 m at the vehicle's end at 3 s (measured; 0.3 m/s × 3 s is 0.9 m).
+  EXPECT_GT(widest_y, 0.3);
+  // The 3-D accessor's relative nodes are what the file holds.
+  std::vector<Eigen::Vector3d> now;
+  study::CableNodesRelativeToTowpoint(sim, &now);
+  ASSERT_EQ(now.size(), 21u);
+  EXPECT_EQ(now.back(), Eigen::Vector3d(0.0, 0.0, w.back().z()));
+  EXPECT_EQ(now[0].y(), w[0].y() - w.back().y());
 }
 
 TEST(Run, StoppedLumpedRunKeepsAsManyWholeNodeRowsAsSampleRows) {
