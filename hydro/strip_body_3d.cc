@@ -233,6 +233,12 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
     const Vec3 u_f = sea.FlowVelocity(S.at_C);
     const Vec3 v_rel = v_WS - u_f;
     const double v2 = v_rel.dot(axes.By_W), w = v_rel.dot(axes.Bz_W);
+    // Radiation acts on the velocity relative to the waves' orbital motion, not to the current:
+    // a steady relative velocity radiates nothing (b(ω) → 0 as ω → 0), and on the current's the
+    // constant b22(ω_e) of the sections made a 0.3 m/s cross current push the reference ship,
+    // held on its track, with 960 N where its drag is 87 N. (Viscous drag sees the current.)
+    const Vec3 u_wave = u_f - sea.current_mps();
+    const double w_rad = (v_WS - u_wave).dot(axes.Bz_W);
     const Eigen::Vector2d drag =
         CrossFlowDragForce(rho, def_.crossflow_drag_coefficient, S.wet, v2, w);
     double f2_S = drag.x(), f3 = drag.y();  // at S [N/m]
@@ -258,19 +264,19 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
       const double u = v_WS.dot(axes.Bx_W);
       f3 += u * strip_radiation_[i].a33 * pitch_rate;
       // The nose-up moment −U a33 w_r per length is a moment about −y_B.
-      out.total.moment_W += (u * strip_radiation_[i].a33 * w * s.length_m) * axes.By_W;
+      out.total.moment_W += (u * strip_radiation_[i].a33 * w_rad * s.length_m) * axes.By_W;
     }
     if (!submerged) {
       if (radiation) {
-        radiation->relative_velocity[i] = w;
+        radiation->relative_velocity[i] = w_rad;
         if (memory) f3 -= radiation->force_per_length[i];
       } else if (radiating) {
         const double b33 = solved ? strip_radiation_[i].b33
                                   : b33_at_beam.PerLengthAt(S.wet.breadth_y_m, S.wet.height_zeta_m);
-        f3 -= b33 * w;
+        f3 -= b33 * w_rad;
       }
       if (solved && sway_roll_radiating) {
-        const double v_O = (PointVelocity(st, p_BoO_W) - u_f).dot(axes.By_W);
+        const double v_O = (PointVelocity(st, p_BoO_W) - u_wave).dot(axes.By_W);
         const Eigen::Vector2d sr = SwayRollDamping(strip_radiation_[i], v_O, roll_rate);
         f2_O += sr.x();
         m4_O += sr.y();

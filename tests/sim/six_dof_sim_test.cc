@@ -572,6 +572,38 @@ TEST(SixDofWorld, TheVehicleReturnsFromYawAndRollAtTheLinearisedRates) {
   }
 }
 
+TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
+  // The autopilot's feed-forward of the calm-water load on the nominal track
+  // (SystemModel::ship_calm_load, ShipTrackLoads in sim/model.cc) in a 0.3 m/s cross current:
+  // the box held on its track meets the current only through its cross-flow drag, the closed
+  // form ½ ρ C_D L T v² on its immersed side (C_D = 1, L = 9 m, T = m/(ρ L B) the draft), toward
+  // +y, with no surge force (no axial drag in the scene) and no yaw moment (the hull is
+  // symmetric fore and aft). A steady relative velocity radiates nothing, so the sections'
+  // radiation damping b22(ω) must not add to it: it did, 873 N of 960 N, before the kernel's
+  // radiation took the velocity relative to the waves' orbital motion only.
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.enabled = false;
+  const double v = 0.3;
+  scene.current.velocity_mps = Eigen::Vector3d(0.0, v, 0.0);
+  const auto model = BuildSystemModel(scene);
+  const ShipDef& sd = scene.ship;
+  const double rho = scene.water.density_kgpm3;
+  const double T = sd.mass_kg / (rho * sd.hull.length_m * sd.hull.beam_m);
+  const double drag = 0.5 * rho * sd.hull.crossflow_drag_coefficient * sd.hull.length_m * T * v * v;
+  std::printf(
+      "[measured] calm load in a 0.3 m/s cross current: %.4f N (closed form %.4f N), "
+      "surge %.2e N, yaw %.2e N m\n",
+      model->ship_calm_load.y(), drag, model->ship_calm_load.x(), model->ship_calm_load.z());
+  EXPECT_NEAR(model->ship_calm_load.y(), drag, 1e-9 * drag);
+  EXPECT_NEAR(model->ship_calm_load.x(), 0.0, 1e-9 * drag);
+  EXPECT_NEAR(model->ship_calm_load.z(), 0.0, 1e-9 * drag * sd.hull.length_m);
+  // In head seas the waves' mean yaw moment on the track vanishes by symmetry.
+  SceneDef head = Reference();
+  head.simulation.motion = Motion::kSixDof;
+  EXPECT_NEAR(BuildSystemModel(head)->ship_wave_mean_load.z(), 0.0, 1e-9);
+}
+
 TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
   // A short-crested sea, a current and a vertical fin have no meaning in the x-z plane: the
   // scene reader names the key and what to set.
