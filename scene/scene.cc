@@ -42,12 +42,12 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
   }
   if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
       s.waves.type != WaveType::kNone && std::abs(std::sin(s.waves.heading_rad)) > 1e-6 &&
-      !(s.waves.ramp_time_s > 0.0)) {
+      s.waves.ramp_time_s == 0.0) {
     out.emplace_back(
         "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180) "
-        "without waves.ramp_time: the ship, started at rest in full waves, turns up to 80 deg "
-        "before its autopilot brings it back (at 135 deg); set waves.ramp_time (30 s ramps "
-        "them in within 2 deg, docs/six-dof.md)");
+        "with waves.ramp_time: 0: the ship, started at rest in full waves, turns up to 80 deg "
+        "before its autopilot brings it back (at 135 deg); leave waves.ramp_time at auto or set "
+        "it (30 s ramps them in within 2 deg, docs/six-dof.md)");
   }
   if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
     out.emplace_back(

@@ -38,6 +38,9 @@ struct WaterDef {
 enum class WaveType { kRegular, kJonswap, kPiersonMoskowitz, kNone };
 
 /// One extra regular component, superposed on the sea of `waves.type`.
+/// A number key's "auto" (waves.ramp_time): resolved by the model from the rest of the scene.
+inline constexpr double kAuto = std::numeric_limits<double>::quiet_NaN();
+
 struct WaveComponentDef {
   double height_m = 0.0;            ///< crest to trough
   double period_s = 0.0;            ///< wave period (> 0)
@@ -61,9 +64,10 @@ struct WavesDef {
   int seed = 1;                              ///< spectra: seed of the random frequencies and phases
   int spectrum_components = 64;              ///< spectra: number of components
   std::vector<WaveComponentDef> components;  ///< extra regular components (any type)
-  int directions = 1;        ///< spectra: directions per frequency bin (1: long-crested)
-  double ramp_time_s = 0.0;  ///< 6-DOF: the waves ramp in over this long (0: none)
-  double spreading = 1.0;    ///< spectra: s of the spreading D(θ) ∝ cos^(2s)(θ − θ_mean)
+  int directions = 1;  ///< spectra: directions per frequency bin (1: long-crested)
+  /// 6-DOF: the waves ramp in over this long (0: none); kAuto: WaveRampTimeOf decides.
+  double ramp_time_s = kAuto;
+  double spreading = 1.0;  ///< spectra: s of the spreading D(θ) ∝ cos^(2s)(θ − θ_mean)
 };
 
 /// A uniform, steady current (hydro/directional_sea.h): seen by drag on the hulls, surfaces and

@@ -9,8 +9,9 @@
 
 namespace towsim::scene_keys {
 
-/// Range checks a numeric key can ask for. All numbers must be finite unless kPositiveOrInf.
-enum class Check { kAny, kPositive, kNonNegative, kPositiveOrInf };
+/// Range checks a numeric key can ask for. All numbers must be finite unless kPositiveOrInf;
+/// kNonNegativeOrAuto also takes the word auto, held as kAuto (NaN) until the model resolves it.
+enum class Check { kAny, kPositive, kNonNegative, kPositiveOrInf, kNonNegativeOrAuto };
 
 template <class V>
 void Describe(V& v, hydro::LiftingSurfaceDef& d) {
@@ -138,8 +139,9 @@ void Describe(V& v, WavesDef& d) {
             1, 512);
   v.Number("ramp_time", d.ramp_time_s, "s",
            "6dof: the waves ramp in over this long from t = 0 (a body started at rest then takes "
-           "no drift from the start); 0: none",
-           Check::kNonNegative);
+           "no drift from the start); 0: none; auto: 6 periods of the (peak) wave in 6dof seas "
+           "off the course or short-crested, else 0",
+           Check::kNonNegativeOrAuto);
   v.Number("spreading", d.spreading, "-",
            "jonswap/pm: s of the spreading D(theta) ~ cos^(2s)(theta - heading), |theta - "
            "heading| <= 90 deg",

@@ -44,6 +44,7 @@ bool IsDegrees(const char* unit) { return std::string(unit) == "deg"; }
 // Shortest text that reads back to the same double.
 std::string FormatNumber(double v) {
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (std::isnan(v)) return "auto";  // kAuto: only keys with Check::kNonNegativeOrAuto hold it
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
@@ -124,6 +125,17 @@ class Reader {
       return;
     }
     const std::string p = Path(key);
+    if (check == Check::kNonNegativeOrAuto && n.IsScalar() && n.Scalar() == "auto") {
+      x = kAuto;
+      return;
+    }
+    if (check == Check::kNonNegativeOrAuto && n.IsScalar()) {
+      try {
+        (void)n.as<double>();
+      } catch (const YAML::Exception&) {
+        Fail(n, p, "must be a number >= 0 or auto, got '" + n.Scalar() + "'");
+      }
+    }
     const double v = ReadDouble(n, p);
     if (std::isnan(v)) Fail(n, p, "must be a number, got NaN");
     if (std::isinf(v) && !(check == Check::kPositiveOrInf && v > 0)) {
@@ -132,7 +144,9 @@ class Reader {
     if ((check == Check::kPositive || check == Check::kPositiveOrInf) && !(v > 0)) {
       Fail(n, p, "must be > 0, got " + n.Scalar());
     }
-    if (check == Check::kNonNegative && v < 0) Fail(n, p, "must be >= 0, got " + n.Scalar());
+    if ((check == Check::kNonNegative || check == Check::kNonNegativeOrAuto) && v < 0) {
+      Fail(n, p, "must be >= 0, got " + n.Scalar());
+    }
     x = IsDegrees(unit) ? v * kDegToRad : v;
   }
 

@@ -232,19 +232,23 @@ hydro::DirectionalSea Sea3Of(const SceneDef& scene) {
                             : hydro::DirectionalSea::FromRegular(sea.regular(), current);
 }
 
-double EncounterFrequencyOf(const SceneDef& scene) {
+namespace {
+
+// The sea's one wave (frequency, wave number, heading): the spectral peak, the largest component
+// (the regular wave's if it is the largest), or the regular wave; frequency 0 in calm water.
+struct DominantWave {
+  double omega_radps = 0.0, k_radpm = 0.0, heading_rad = 0.0;
+};
+DominantWave DominantWaveOf(const SceneDef& scene) {
   const WavesDef& w = scene.waves;
-  if (WavesOff(w)) return 0.0;
-  const double U = scene.ship.speed_mps;
+  if (WavesOff(w)) return {};
   if (IsSpectrum(w)) {
-    // The spectral peak's encounter frequency.
     const double wp = 2.0 * hydro::kPi / w.tp_s;
-    const double k =
-        hydro::WaveNumberFromFrequency(wp, scene.water.depth_m, scene.simulation.gravity_mps2);
-    return std::abs(wp - k * U * std::cos(w.heading_rad));
+    return {wp,
+            hydro::WaveNumberFromFrequency(wp, scene.water.depth_m, scene.simulation.gravity_mps2),
+            w.heading_rad};
   }
   if (!w.components.empty()) {
-    // The largest component's (the regular wave's if it is the largest).
     const hydro::Sea sea = SeaOf(scene);
     const hydro::IrregularWave& iw = sea.irregular();
     int best = 0;
@@ -252,10 +256,35 @@ double EncounterFrequencyOf(const SceneDef& scene) {
       if (iw.components()[i].amplitude_m > iw.components()[best].amplitude_m) best = i;
     }
     const hydro::WaveComponent& c = iw.components()[best];
-    return std::abs(c.omega_radps - iw.wave_number_radpm(best) * U * std::cos(c.heading_rad));
+    return {c.omega_radps, iw.wave_number_radpm(best), c.heading_rad};
   }
   const hydro::RegularWave r = WavesOf(scene);
-  return r.amplitude_m() == 0.0 ? 0.0 : r.encounter_frequency_radps(U);
+  if (r.amplitude_m() == 0.0) return {};
+  return {r.frequency_radps(), r.wave_number_radpm(), r.heading_rad()};
+}
+
+}  // namespace
+
+double EncounterFrequencyOf(const SceneDef& scene) {
+  const DominantWave d = DominantWaveOf(scene);
+  if (d.omega_radps == 0.0) return 0.0;
+  return std::abs(d.omega_radps - d.k_radpm * scene.ship.speed_mps * std::cos(d.heading_rad));
+}
+
+double WaveRampTimeOf(const SceneDef& scene) {
+  const WavesDef& w = scene.waves;
+  if (!std::isnan(w.ramp_time_s)) return w.ramp_time_s;
+  if (scene.simulation.motion != Motion::kSixDof) return 0.0;
+  const DominantWave d = DominantWaveOf(scene);
+  if (d.omega_radps == 0.0) return 0.0;
+  // Head or following long-crested seas are symmetric about the course: nothing starts a drift
+  // across it, and the run keeps the planar model's start (and its stage means).
+  bool symmetric = w.directions <= 1 && std::abs(std::sin(w.heading_rad)) <= 1e-6;
+  for (const WaveComponentDef& c : w.components) {
+    symmetric = symmetric && std::abs(std::sin(c.heading_rad)) <= 1e-6;
+  }
+  if (symmetric) return 0.0;
+  return kAutoRampPeriods * 2.0 * hydro::kPi / d.omega_radps;
 }
 
 hydro::StripBodyDef WithMeshStrips(hydro::StripBodyDef def, const std::string& key) {
@@ -313,7 +342,8 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
 
   // Sea.
   m->sea = SeaOf(scene);
-  m->sea3 = Sea3Of(scene).WithRamp(scene.waves.ramp_time_s);
+  m->wave_ramp_s = WaveRampTimeOf(scene);
+  m->sea3 = Sea3Of(scene).WithRamp(m->wave_ramp_s);
   m->encounter_frequency_radps = EncounterFrequencyOf(scene);
   const bool six_dof = scene.simulation.motion == Motion::kSixDof;
 

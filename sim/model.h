@@ -43,6 +43,7 @@ struct SystemModel {
   /// The sea in three dimensions (Sea3Of): the planar sea's components at any (x, y), or the
   /// short-crested sea, with the current. What simulation.motion: 6dof runs in.
   hydro::DirectionalSea sea3 = hydro::DirectionalSea::Calm();
+  double wave_ramp_s = 0.0;  ///< the waves' ramp-in time (WaveRampTimeOf), in sea3
   /// |ω − k U cos μ| of the scene's wave (the regular wave's, the spectral peak's or the
   /// largest component's) [rad/s]; 0 in calm water.
   double encounter_frequency_radps = 0.0;
@@ -112,6 +113,15 @@ hydro::DirectionalSea Sea3Of(const SceneDef& scene);
 /// Encounter frequency of the scene's wave at the ship's speed and heading (SystemModel's
 /// encounter_frequency_radps), without building the rest of the model.
 double EncounterFrequencyOf(const SceneDef& scene);
+
+/// waves.ramp_time: auto's multiple of the (peak) wave period.
+inline constexpr double kAutoRampPeriods = 6.0;
+/// The ramp-in time the scene's waves get [s] (SystemModel::wave_ramp_s): waves.ramp_time when
+/// given; auto: kAutoRampPeriods periods of the (peak or largest) wave in a 6-DOF sea off the
+/// course or short-crested, where a body started at rest would otherwise drift and turn from
+/// the start (docs/six-dof.md), and 0 in calm water, head or following long-crested seas and
+/// the planar model.
+double WaveRampTimeOf(const SceneDef& scene);
 
 /// `def` with its mesh strips loaded when it is a mesh hull (`hull.shape: mesh`): the hull's
 /// file read (meshio::LoadHullMesh) and sliced into def.strips strips; other hulls unchanged.

@@ -249,7 +249,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     ap.initial_disturbance = InitialShipDisturbance(sm, *m.ship);
     ap.calm_load = sm.ship_calm_load;
     ap.wave_mean_load = sm.ship_wave_mean_load;
-    ap.wave_ramp_s = scene.waves.ramp_time_s;
+    ap.wave_ramp_s = sm.wave_ramp_s;
     const btRigidBody* ship = m.ship.get();
     const CatenaryCableAction* cable = m.cable.get();
     const LumpedCableAction* lumped = m.lumped.get();

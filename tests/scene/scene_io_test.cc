@@ -141,6 +141,25 @@ TEST(SceneIo, BodyPointsTakeAnOptionalY) {
             std::string::npos);
 }
 
+TEST(SceneIo, RampTimeIsANumberOrAuto) {
+  // waves.ramp_time defaults to auto (NaN inside, resolved by the model: WaveRampTimeOf) and is
+  // written back as auto; a number >= 0 is taken as it is.
+  EXPECT_TRUE(std::isnan(LoadSceneFromString("", "t.yaml").waves.ramp_time_s));
+  EXPECT_TRUE(std::isnan(LoadSceneFromString("waves: {ramp_time: 5}\n", "t.yaml",
+                                             {ParseOverride("waves.ramp_time=auto")})
+                             .waves.ramp_time_s));
+  EXPECT_EQ(LoadSceneFromString("simulation: {motion: 6dof}\nwaves: {ramp_time: 12.5}\n", "t.yaml")
+                .waves.ramp_time_s,
+            12.5);
+  const std::string yaml = SceneToYaml(DefaultScene());
+  EXPECT_NE(yaml.find("ramp_time: auto"), std::string::npos);
+  EXPECT_TRUE(std::isnan(LoadSceneFromString(yaml, "as_run.yaml").waves.ramp_time_s));
+  EXPECT_EQ(ErrorOf("waves:\n  ramp_time: soon\n"),
+            "t.yaml:2:14: waves.ramp_time: must be a number >= 0 or auto, got 'soon'");
+  EXPECT_EQ(ErrorOf("simulation: {motion: 6dof}\nwaves:\n  ramp_time: -1\n"),
+            "t.yaml:3:14: waves.ramp_time: must be >= 0, got -1");
+}
+
 TEST(SceneIo, SceneAsRunRoundTrips) {
   SceneDef s = DefaultScene();
   s.waves.height_m = 0.123456789012345;

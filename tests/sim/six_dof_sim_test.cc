@@ -604,6 +604,44 @@ TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
   EXPECT_NEAR(BuildSystemModel(head)->ship_wave_mean_load.z(), 0.0, 1e-9);
 }
 
+TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveInSeasOffTheCourse) {
+  // waves.ramp_time: auto (the default). In a 6-DOF sea off the course or short-crested, six
+  // periods of the (peak) wave: the reference wave is 36 m long in deep water, so its period is
+  // √(2π λ / g) = 4.8027 s and the ramp 28.816 s; the JONSWAP peak period is the scene's tp.
+  // Head and following long-crested seas, calm water and the planar model get none, and only
+  // an explicit 0 off the course is warned about.
+  const auto has_ramp_warning = [](const SceneDef& s) {
+    for (const std::string& w : SceneWarnings(s)) {
+      if (w.find("waves.ramp_time") != std::string::npos) return true;
+    }
+    return false;
+  };
+  SceneDef scene = Reference();
+  EXPECT_EQ(WaveRampTimeOf(scene), 0.0);  // planar
+  scene.simulation.motion = Motion::kSixDof;
+  EXPECT_EQ(WaveRampTimeOf(scene), 0.0);  // head seas
+  scene.waves.heading_rad = 0.75 * hydro::kPi;
+  const double period = std::sqrt(2.0 * hydro::kPi * 36.0 / scene.simulation.gravity_mps2);
+  EXPECT_NEAR(WaveRampTimeOf(scene), 6.0 * period, 1e-9);
+  EXPECT_NEAR(BuildSystemModel(scene)->wave_ramp_s, 6.0 * period, 1e-9);
+  EXPECT_FALSE(has_ramp_warning(scene));
+  scene.waves.ramp_time_s = 0.0;
+  EXPECT_EQ(WaveRampTimeOf(scene), 0.0);
+  EXPECT_TRUE(has_ramp_warning(scene));
+  scene.waves.ramp_time_s = 12.0;
+  EXPECT_EQ(WaveRampTimeOf(scene), 12.0);
+  SceneDef jonswap = Reference();
+  jonswap.simulation.motion = Motion::kSixDof;
+  jonswap.waves.type = WaveType::kJonswap;
+  jonswap.waves.directions = 8;  // short-crested about head seas
+  EXPECT_NEAR(WaveRampTimeOf(jonswap), 6.0 * jonswap.waves.tp_s, 1e-9);
+  SceneDef calm = Reference();
+  calm.simulation.motion = Motion::kSixDof;
+  calm.waves.enabled = false;
+  calm.waves.heading_rad = 0.5 * hydro::kPi;
+  EXPECT_EQ(WaveRampTimeOf(calm), 0.0);
+}
+
 TEST(SixDofWorld, WhatOnlyTheSixDofModelHasNeedsIt) {
   // A short-crested sea, a current and a vertical fin have no meaning in the x-z plane: the
   // scene reader names the key and what to set.
