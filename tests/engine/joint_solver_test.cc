@@ -142,7 +142,8 @@ void ExpectBitForBitOnTheLeanLoop(const Factors& f, JointSolver::Path path) {
     const double travel = lean.slider().getLinearPos();  // along the slider's (aft) axis
     travel_min = std::min(travel_min, travel);
     travel_max = std::max(travel_max, travel);
-    roll_max = std::max(roll_max, std::abs(lean.vehicle().getAngularVelocity().x()));
+    roll_max =
+        std::max(roll_max, std::abs(static_cast<double>(lean.vehicle().getAngularVelocity().x())));
   }
   EXPECT_LT(travel_min, -0.35);
   EXPECT_GT(travel_max, 0.35);
