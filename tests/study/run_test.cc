@@ -291,7 +291,7 @@ TEST(Run, SixDofLumpedCableWritesEachNodesYRelativeToTheTowingPoint) {
   }
   std::printf("nodes up to %.3f m to the side of the towing point\n", widest_y);
   // The y is really there (a file without it would read 0): the current carries the cable's
-  // lower part sideways, 0.84 m at the vehicle's end at 3 s (measured; 0.3 m/s × 3 s is 0.9 m).
+  // lower part sideways, 0.83 m at the vehicle's end at 3 s (measured; 0.3 m/s × 3 s is 0.9 m).
   EXPECT_GT(widest_y, 0.3);
   // The 3-D accessor's relative nodes are what the file holds.
   std::vector<Eigen::Vector3d> now;
