@@ -83,6 +83,17 @@ BENCHMARK(BM_WavePointSharedColumn);
 
 // The reference hulls as the simulation builds them (radiation at the encounter frequency), and
 // typical states: the ship at its draft, the vehicle in free towing 16 m down.
+// The scene's ship hull with `strips` strips, as the simulation builds it: radiating at the
+// encounter frequency, its sections from the 2-D radiation solver at the floating draft.
+hydro::StripBody ShipWithSections(const towsim::SceneDef& scene, int strips) {
+  hydro::StripBodyDef d = scene.ship.hull;
+  d.strips = strips;
+  d.radiation_frequency_radps = towsim::EncounterFrequencyOf(scene);
+  const hydro::StripBody b = hydro::StripBody::Create(d);
+  const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
+  return b.WithSectionRadiation(b.FloatingHeave(scene.ship.mass_kg, rho), rho, g);
+}
+
 struct Hulls {
   towsim::SceneDef scene = ReferenceScene();
   hydro::RegularWave waves = towsim::WavesOf(scene);
@@ -97,15 +108,7 @@ struct Hulls {
     vehicle_state.pitch_rad = 0.02;
     vehicle_state.velocity_W = {scene.ship.speed_mps, 0.01};
   }
-  hydro::StripBody Ship(int strips) const {
-    hydro::StripBodyDef d = scene.ship.hull;
-    d.strips = strips;
-    d.radiation_frequency_radps = towsim::EncounterFrequencyOf(scene);
-    // As the simulation builds it: the sections from the 2-D radiation solver.
-    const hydro::StripBody b = hydro::StripBody::Create(d);
-    const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
-    return b.WithSectionRadiation(b.FloatingHeave(scene.ship.mass_kg, rho), rho, g);
-  }
+  hydro::StripBody Ship(int strips) const { return ShipWithSections(scene, strips); }
   hydro::StripBody Vehicle(int strips) const {
     hydro::StripBodyDef d = scene.vehicle.hull;
     d.strips = strips;
@@ -377,14 +380,7 @@ struct Ship3d {
     state.velocity_W = {scene.ship.speed_mps, 0.02, 0.05};
     state.angular_velocity_W = {0.02, 0.01, 0.005};
   }
-  hydro::StripBody Ship(int strips) const {
-    hydro::StripBodyDef d = scene.ship.hull;
-    d.strips = strips;
-    d.radiation_frequency_radps = towsim::EncounterFrequencyOf(scene);
-    const hydro::StripBody b = hydro::StripBody::Create(d);
-    const double rho = scene.water.density_kgpm3, g = scene.simulation.gravity_mps2;
-    return b.WithSectionRadiation(b.FloatingHeave(scene.ship.mass_kg, rho), rho, g);
-  }
+  hydro::StripBody Ship(int strips) const { return ShipWithSections(scene, strips); }
 };
 
 void RunForces3(benchmark::State& state, const hydro::StripBody& body, const hydro::RigidState& s,
