@@ -83,7 +83,8 @@ void CosineSums(std::span<const double> w, const double (&theta)[kLanes], double
 }  // namespace
 
 RetardationKernel RetardationKernel::FromDamping(const DampingFunction& damping,
-                                                 const RetardationKernelSettings& settings) {
+                                                 const RetardationKernelSettings& settings,
+                                                 Sign sign) {
   CheckSettings(settings);
   if (!damping) throw std::invalid_argument("RetardationKernel::FromDamping: no damping function");
   RetardationKernel kernel;
@@ -98,26 +99,27 @@ RetardationKernel RetardationKernel::FromDamping(const DampingFunction& damping,
   const double dw = settings.max_cutoff_radps / static_cast<double>(n_cap);
   kernel.dw_ = dw;
 
-  // Sweep b over [0, cap]; reject negative or non-finite values.
+  // Sweep b over [0, cap]; reject non-finite values (and negative ones where b is diagonal).
   std::vector<double> b(n_cap + 1);
   for (std::size_t k = 0; k <= n_cap; ++k) {
     const double omega = dw * static_cast<double>(k);
     b[k] = damping(omega);
-    if (!(std::isfinite(b[k]) && b[k] >= 0.0)) {
+    if (!std::isfinite(b[k]) || (sign == Sign::kNonNegative && b[k] < 0.0)) {
       std::ostringstream os;
       os.precision(17);
-      os << "RetardationKernel: damping b(ω) must be finite and >= 0, got " << b[k]
+      os << "RetardationKernel: damping b(ω) must be finite"
+         << (sign == Sign::kNonNegative ? " and >= 0" : "") << ", got " << b[k]
          << " at ω = " << omega << " rad/s";
       throw std::invalid_argument(os.str());
     }
-    kernel.max_b_ = std::max(kernel.max_b_, b[k]);
+    kernel.max_b_ = std::max(kernel.max_b_, std::abs(b[k]));
   }
 
-  // Cut-off: the grid frequency after the last significant b (or the cap).
+  // Cut-off: the grid frequency after the last significant |b| (or the cap).
   const double floor_b = settings.cutoff_relative_threshold * kernel.max_b_;
   std::size_t last = 0;
   for (std::size_t k = 0; k <= n_cap; ++k) {
-    if (b[k] >= floor_b && b[k] > 0.0) last = k;
+    if (std::abs(b[k]) >= floor_b && b[k] != 0.0) last = k;
   }
   const std::size_t n_w = std::min(last + 1, n_cap);
   kernel.capped_ = last == n_cap;

@@ -51,13 +51,20 @@ struct RetardationKernelSettings {
 class RetardationKernel {
  public:
   /// Damping per unit length [N s/m per m] at ω [rad/s]; called for ω in [0, max_cutoff_radps]
-  /// (ω = 0 included) while the kernel is built, never afterwards. Must return finite values >= 0.
+  /// (ω = 0 included) while the kernel is built, never afterwards. Must return finite values,
+  /// >= 0 for a diagonal damping.
   using DampingFunction = std::function<double(double omega_radps)>;
 
-  /// Builds the kernel of `damping`. Throws std::invalid_argument naming the bad setting, or the
-  /// frequency at which damping returned a negative or non-finite value.
+  /// What sign the damping may take: a diagonal term (b22, b33, b44) is >= 0 at every frequency
+  /// (the energy a mode radiates); a coupling term (b24) may take either sign.
+  enum class Sign { kNonNegative, kAny };
+
+  /// Builds the kernel of `damping`. The cut-off and max_damping() are on |b|. Throws
+  /// std::invalid_argument naming the bad setting, or the frequency at which damping returned a
+  /// non-finite value (or, for Sign::kNonNegative, a negative one).
   static RetardationKernel FromDamping(const DampingFunction& damping,
-                                       const RetardationKernelSettings& settings = {});
+                                       const RetardationKernelSettings& settings = {},
+                                       Sign sign = Sign::kNonNegative);
 
   /// The heave kernel of a surface-piercing strip section of waterline beam B > 0 and draft
   /// T > 0 [m] in fluid of density ρ > 0 [kg/m³] under gravity g > 0 [m/s²], from
@@ -79,7 +86,7 @@ class RetardationKernel {
   bool cutoff_capped() const { return capped_; }
   /// dω actually used [rad/s].
   double frequency_step_radps() const { return dw_; }
-  /// Largest b seen by the sweep [N s/m per m].
+  /// Largest |b| seen by the sweep [N s/m per m].
   double max_damping() const { return max_b_; }
 
   /// Damping recovered from the samples, ∫₀^{t_max} K(t) cos ωt dt by the trapezoid rule

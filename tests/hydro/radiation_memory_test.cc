@@ -179,6 +179,35 @@ TEST(RetardationKernel, QuadraticGaussianDampingMatchesItsTransform) {
   }
 }
 
+TEST(RetardationKernel, CouplingDampingOfEitherSignMatchesItsTransform) {
+  // A coupling term such as b24 changes sign with ω. b(ω) = (1 − 2ω²) e^{−ω²}, negative above
+  // ω = 1/√2, is the Gaussian's damping less twice the quadratic one (the two tests above), so
+  // K(t) = e^{−t²/4}/√π − 2 (1/2 − t²/4) e^{−t²/4}/√π = t² e^{−t²/4}/(2√π): the
+  // difference of their closed forms. Tolerance: the quadrature bound on this b plus the
+  // dropped tail above Ω (|b| < 1e-9 there, as above).
+  const auto b = [](double w) { return (1.0 - 2.0 * w * w) * std::exp(-w * w); };
+  RetardationKernelSettings s;
+  s.duration_s = 12.0;
+  const RetardationKernel k =
+      RetardationKernel::FromDamping(b, s, RetardationKernel::Sign::kAny);
+  EXPECT_FALSE(k.cutoff_capped());
+  EXPECT_DOUBLE_EQ(k.max_damping(), 1.0);  // |b| largest at ω = 0
+  const double tol = QuadratureBound(b, k) + 1e-9 * (2.0 / kPi);
+  for (std::size_t j = 0; j < k.size(); j += 5) {
+    const double t = s.time_step_s * static_cast<double>(j);
+    EXPECT_NEAR(k.samples()[j], t * t * std::exp(-0.25 * t * t) / (2.0 * std::sqrt(kPi)), tol)
+        << "t = " << t;
+  }
+  // The back-transform gives the negative damping back (the tolerance as in
+  // GaussianDampingGivesGaussianKernel's).
+  EXPECT_LT(k.DampingAt(1.5), 0.0);
+  for (double w = 0.25; w <= 3.0; w += 0.25) {
+    EXPECT_NEAR(k.DampingAt(w), b(w), tol * k.duration_s() + 1e-12) << "ω = " << w;
+  }
+  // A diagonal damping may not be negative: the default refuses the same b.
+  ExpectInvalidArgument([&] { RetardationKernel::FromDamping(b, s); }, "must be finite and >= 0");
+}
+
 TEST(RetardationKernel, PiecewiseLinearDampingIsIntegratedExactly) {
   // b(ω) = 2 + ω never decays, so the quadrature stops at the cap Ω = 5 rad/s. A linear b is its
   // own interpolant, so the only error is rounding. Closed form:
