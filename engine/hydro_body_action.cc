@@ -19,19 +19,26 @@ HydroBodyAction::HydroBodyAction(btRigidBody* body, const hydro::StripBody* mode
   buffer_->DeclareGravity(sea->gravity_mps2(), "HydroBodyAction's sea");
 }
 
-void HydroBodyAction::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
-                                         const std::vector<int>& strip_kernel) {
+void HydroBodyAction::UseRadiationMemory(RadiationKernels kernels) {
   if (!sea_) throw std::invalid_argument("radiation memory needs the Sea constructor");
-  memory_ =
-      std::make_unique<StripMemoryTerm>(model_->strips().size(), std::move(kernels), strip_kernel);
+  if (kernels.has_sway_roll()) {
+    throw std::invalid_argument("radiation memory: the planar action has no sway or roll");
+  }
+  memory_ = std::make_unique<BodyMemoryTerm>(*model_, std::move(kernels));
 }
 
 void HydroBodyAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::PlanarState s = ReadPlanarState(*body_, buffer_->frame());
   if (memory_) {
-    hydro::StripRadiationIO io = memory_->Exchange();
-    last_ = model_->Forces(s, *sea_, clock_->t_s, &io);
+    last_ = model_->Forces(s, *sea_, clock_->t_s, memory_->Exchange());
     memory_->Push();
+    // The memory wrench (heave along z_B and its moment; y_B right-handed is nose down) joins
+    // the kernel's forces.
+    const Eigen::Matrix<double, 6, 1>& m = memory_->wrench_B();
+    const Eigen::Vector2d f_W = hydro::BodyToWorld(s.pitch_rad, Eigen::Vector2d(m(0), m(2)));
+    last_.dynamic_force_W += f_W;
+    last_.total.force_W += f_W;
+    last_.total.moment_Nm -= m(4);
   } else {
     last_ = sea_ ? model_->Forces(s, *sea_, clock_->t_s) : model_->Forces(s, *waves_, clock_->t_s);
   }

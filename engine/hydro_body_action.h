@@ -35,12 +35,13 @@ class HydroBodyAction : public btActionInterface {
   const hydro::StripForces& last_forces() const { return last_; }
 
   /// Radiates the surface-piercing strips by the Cummins memory term instead of the model's
-  /// constant b33 (give the model radiation_frequency_radps = 0): `kernels[strip_kernel[i]]` is
-  /// strip i's retardation kernel, sampled at the world's fixed step. Each update convolves the
-  /// strips' relative velocities up to the previous step (an explicit, one-step lag) and adds
-  /// this step's. Needs the Sea constructor. Throws std::invalid_argument on a size mismatch.
-  void UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
-                          const std::vector<int>& strip_kernel);
+  /// constant b33 (give the model radiation_frequency_radps = 0): `kernels` as
+  /// BuildRadiationKernels makes them (heave only), sampled at the world's fixed step. Each
+  /// update convolves the strips' relative velocities up to the previous step (an explicit,
+  /// one-step lag; summed over the strips that share a section, BodyMemoryTerm) and records
+  /// this step's; the memory force joins last_forces(). Needs the Sea constructor. Throws
+  /// std::invalid_argument on a size mismatch or with sway and roll kernels.
+  void UseRadiationMemory(RadiationKernels kernels);
 
  private:
   btRigidBody* body_;
@@ -53,7 +54,7 @@ class HydroBodyAction : public btActionInterface {
   hydro::PlanarState prev_;
   bool has_prev_ = false;
   hydro::StripForces last_;
-  std::unique_ptr<StripMemoryTerm> memory_;  // UseRadiationMemory
+  std::unique_ptr<BodyMemoryTerm> memory_;  // UseRadiationMemory
 };
 
 }  // namespace towsim

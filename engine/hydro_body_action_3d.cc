@@ -11,18 +11,21 @@ HydroBodyAction3::HydroBodyAction3(btRigidBody* body, const hydro::StripBody* mo
   buffer_->DeclareGravity(sea->gravity_mps2(), "HydroBodyAction3's sea");
 }
 
-void HydroBodyAction3::UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
-                                          const std::vector<int>& strip_kernel) {
-  memory_ =
-      std::make_unique<StripMemoryTerm>(model_->strips().size(), std::move(kernels), strip_kernel);
+void HydroBodyAction3::UseRadiationMemory(RadiationKernels kernels) {
+  memory_ = std::make_unique<BodyMemoryTerm>(*model_, std::move(kernels));
 }
 
 void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState s = ReadRigidState(*body_, buffer_->frame());
   if (memory_) {
-    hydro::StripRadiationIO io = memory_->Exchange();
-    last_ = model_->Forces(s, *sea_, clock_->t_s, &column_, &io);
+    last_ = model_->Forces(s, *sea_, clock_->t_s, &column_, memory_->Exchange());
     memory_->Push();
+    // The memory wrench, in body axes at this step's attitude, joins the kernel's forces.
+    const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
+    const Eigen::Vector3d f_W = R * memory_->wrench_B().head<3>();
+    last_.dynamic_force_W += f_W;
+    last_.total.force_W += f_W;
+    last_.total.moment_W += R * memory_->wrench_B().tail<3>();
   } else {
     last_ = model_->Forces(s, *sea_, clock_->t_s, &column_);
   }

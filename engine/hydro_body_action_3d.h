@@ -37,12 +37,13 @@ class HydroBodyAction3 : public btActionInterface {
   /// Forces of the last update (for outputs).
   const hydro::StripForces3& last_forces() const { return last_; }
 
-  /// Radiates the surface-piercing strips in heave by the Cummins memory term, as
-  /// HydroBodyAction::UseRadiationMemory does (give the model radiation_frequency_radps = 0; its
-  /// sway and roll radiate at sway_roll_frequency_radps). Throws std::invalid_argument on a size
-  /// mismatch.
-  void UseRadiationMemory(std::vector<hydro::RetardationKernel> kernels,
-                          const std::vector<int>& strip_kernel);
+  /// Radiates the surface-piercing strips by the Cummins memory term, as
+  /// HydroBodyAction::UseRadiationMemory does (give the model radiation_frequency_radps = 0): in
+  /// heave, and in sway and roll too when `kernels` has their kernels (BuildRadiationKernels
+  /// with sway_roll; the model then needs sway_roll_frequency_radps = 0, else it throws on the
+  /// first update). Summed over the strips that share a section (BodyMemoryTerm), it joins
+  /// last_forces(). Throws std::invalid_argument on a size mismatch.
+  void UseRadiationMemory(RadiationKernels kernels);
 
  private:
   btRigidBody* body_;
@@ -57,7 +58,7 @@ class HydroBodyAction3 : public btActionInterface {
   Eigen::Matrix<double, 6, 1> prev_accel_ = Eigen::Matrix<double, 6, 1>::Zero();  // body axes
   bool has_prev_accel_ = false;
   hydro::StripForces3 last_;
-  std::unique_ptr<StripMemoryTerm> memory_;  // UseRadiationMemory
+  std::unique_ptr<BodyMemoryTerm> memory_;  // UseRadiationMemory
 };
 
 }  // namespace towsim

@@ -222,6 +222,26 @@ bool StripBody::ResetRadiationExchange(StripRadiationIO* radiation, size_t strip
   return memory;
 }
 
+bool StripBody::ResetSwayRollExchange(StripRadiationIO* radiation) const {
+  if (!radiation || radiation->sway_relative_velocity.empty()) return false;
+  const size_t n = strips_.size();
+  const bool forces = !radiation->sway_force_per_length.empty();
+  if (radiation->sway_relative_velocity.size() != n ||
+      (forces && (radiation->sway_force_per_length.size() != n ||
+                  radiation->roll_moment_per_length.size() != n))) {
+    throw std::invalid_argument("StripRadiationIO: one sway and roll entry per strip (" +
+                                std::to_string(n) + ")");
+  }
+  if (def_.radiation_frequency_radps > 0.0 || def_.sway_roll_frequency_radps > 0.0) {
+    throw std::invalid_argument(
+        "StripRadiationIO: sway and roll by memory need the sections' a∞ "
+        "(radiation_frequency_radps and sway_roll_frequency_radps 0)");
+  }
+  for (double& v : radiation->sway_relative_velocity) v = 0.0;
+  radiation->roll_rate_radps = 0.0;
+  return true;
+}
+
 StripBody StripBody::Create(const StripBodyDef& def) {
   StripBodyDef d = def;
   if (d.shape == HullShape::kMesh) {
@@ -338,6 +358,9 @@ StripForces StripBody::ForcesIn(const PlanarState& st, const Wave& wave, double 
   const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
                                           def_.radiation_frequency_radps, rho, g);
   const bool memory = ResetRadiationExchange(radiation, strips_.size());
+  if (radiation && !radiation->sway_relative_velocity.empty()) {
+    throw std::invalid_argument("StripRadiationIO: the planar kernel has no sway or roll memory");
+  }
 
   StripForces out;
   double volume = 0.0;

@@ -73,8 +73,8 @@ struct StripBodyDef {
   double radiation_frequency_radps = 0.0;
   /// 3-D kernel: with radiation_frequency_radps 0 (heave by memory), the ω > 0 at which the
   /// piercing strips' sway and roll coefficients (a22, a24, a44, b22, b24, b44) are taken; 0:
-  /// at radiation_frequency_radps like heave (a∞ and no damping when that is 0 too). The sway
-  /// and roll memory kernels are not built: they radiate at this one frequency.
+  /// at radiation_frequency_radps like heave (a∞ and no damping when that is 0 too), so that a
+  /// memory model may radiate them (StripRadiationIO's sway spans).
   double sway_roll_frequency_radps = 0.0;
   bool diffraction_inertia = true;  ///< a33 · the water's acceleration (see StripBody)
   /// The forward-speed terms of Salvesen–Tuck–Faltinsen on surface-piercing strips with the 2-D
@@ -133,10 +133,24 @@ struct StripForces3 {
 /// instead of a constant b33: the caller supplies each strip's radiation force per length μ_i
 /// from the history of its velocities (the force on the strip is −μ_i along z_B), and receives
 /// each strip's normal velocity relative to the water, w_rel,i (0 for strips that are dry or
-/// fully submerged), to add to that history. Both spans have one entry per strip.
+/// fully submerged), to add to that history. The spans have one entry per strip.
+///
+/// The 3-D kernel also radiates sway and roll by memory when sway_relative_velocity is given
+/// (the planar kernel refuses it): it hands out, per strip, the sway velocity of the strip's calm
+/// waterline point O relative to the waves' orbital motion, v_O,i (0 where the strip has no
+/// solved section), and the roll rate p; and, if given, applies each strip's sway force μ2,i
+/// [N/m] (−μ2,i along y_B at O) and roll moment μ4,i [N m/m] (−μ4,i about x_B). The body's
+/// sections must then hold a∞ in sway and roll (StripBodyDef::sway_roll_frequency_radps and
+/// radiation_frequency_radps 0), or the kernel throws. With the force spans empty the kernel
+/// only hands out the velocities: the caller applies the memory itself (BodyMemoryTerm,
+/// engine/strip_memory.h, as one wrench on the body).
 struct StripRadiationIO {
   std::span<const double> force_per_length;  ///< μ_i [N/m]; empty: no memory force
   std::span<double> relative_velocity;       ///< out: w_rel,i [m/s]
+  std::span<const double> sway_force_per_length;   ///< μ2,i [N/m]; empty: none applied
+  std::span<const double> roll_moment_per_length;  ///< μ4,i [N m/m]; with the sway forces
+  std::span<double> sway_relative_velocity;        ///< out: v_O,i [m/s]; empty: no sway memory
+  double roll_rate_radps = 0.0;                    ///< out: p [rad/s], right-handed about x_B
 };
 
 /// The distinct sections of a body's strips that pierce the calm surface at a level pose, as
@@ -239,6 +253,9 @@ class StripBody {
   // unless it fails: Forces must not allocate) and clears the relative velocities. True when
   // the caller supplies the memory force.
   static bool ResetRadiationExchange(StripRadiationIO* radiation, size_t strips);
+  // The same for the 3-D kernel's sway and roll: true when the caller supplies their memory
+  // forces (and the body's sections hold a∞ in sway and roll, else it throws).
+  bool ResetSwayRollExchange(StripRadiationIO* radiation) const;
   // The kernel, for either wave field type (both instantiated in strip_body.cc).
   template <class Wave>
   StripForces ForcesIn(const PlanarState& s, const Wave& wave, double t_s,

@@ -212,6 +212,8 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
   const HeaveRadiationDamping b33_at_beam(radiating ? def_.beam_m : 0.0,
                                           def_.radiation_frequency_radps, rho, g);
   const bool memory = ResetRadiationExchange(radiation, strips_.size());
+  const bool sway_roll_memory = ResetSwayRollExchange(radiation);
+  if (sway_roll_memory) radiation->roll_rate_radps = roll_rate;
 
   StripForces3 out;
   double volume = 0.0;
@@ -275,11 +277,19 @@ StripForces3 StripBody::Forces(const RigidState& st, const DirectionalSea& sea, 
                                   : b33_at_beam.PerLengthAt(S.wet.breadth_y_m, S.wet.height_zeta_m);
         f3 -= b33 * w_rad;
       }
-      if (solved && sway_roll_radiating) {
+      if (solved && (sway_roll_radiating || sway_roll_memory)) {
         const double v_O = (PointVelocity(st, p_BoO_W) - u_wave).dot(axes.By_W);
-        const Eigen::Vector2d sr = SwayRollDamping(strip_radiation_[i], v_O, roll_rate);
-        f2_O += sr.x();
-        m4_O += sr.y();
+        if (sway_roll_memory) {
+          radiation->sway_relative_velocity[i] = v_O;
+          if (!radiation->sway_force_per_length.empty()) {
+            f2_O -= radiation->sway_force_per_length[i];
+            m4_O -= radiation->roll_moment_per_length[i];
+          }
+        } else {
+          const Eigen::Vector2d sr = SwayRollDamping(strip_radiation_[i], v_O, roll_rate);
+          f2_O += sr.x();
+          m4_O += sr.y();
+        }
       }
     }
     const Vec3 F_S_W = s.length_m * (f2_S * axes.By_W + f3 * axes.Bz_W);

@@ -47,30 +47,6 @@ bool ShipUsesMemory(const SceneDef& scene) {
           (scene.ship.radiation_frequency == RadiationFrequency::kEncounter && IsIrregular(scene)));
 }
 
-// One retardation kernel per distinct calm-water section of the level ship at its equilibrium
-// (a box has one), from the 2-D solver's b33(ω) (hydro/section_radiation.h), at the tables'
-// reduced panels and frequencies (0.5 % in b33, a fifth of the cost: a mesh hull has a table per
-// distinct section; docs/performance.md).
-RadiationKernels ShipKernels(const hydro::StripBody& hull, double heave_z, double rho, double g,
-                             double dt) {
-  hydro::RetardationKernelSettings ks;
-  ks.time_step_s = dt;
-  const hydro::CalmPiercingSections sections = hull.PiercingSectionsAt(heave_z, kMemoryTablePanels);
-  RadiationKernels out;
-  for (const hydro::SectionContour& contour : sections.contours) {
-    const hydro::SectionRadiationTable table =
-        hydro::SectionRadiationTable::Create(contour, rho, g, {kMemoryTableFrequencies, 0.0});
-    out.kernels.push_back(
-        hydro::RetardationKernel::FromDamping([&table](double w) { return table.At(w).b33; }, ks));
-  }
-  // A strip dry or fully submerged at rest (a gap in a mesh hull, a bulb) radiates nothing in
-  // the linearised memory: the zero kernel.
-  const int zero_kernel = static_cast<int>(out.kernels.size());
-  out.kernels.push_back(hydro::RetardationKernel::FromDamping([](double) { return 0.0; }, ks));
-  for (int k : sections.strip_section) out.strip_kernel.push_back(k < 0 ? zero_kernel : k);
-  return out;
-}
-
 // What a numerical blow-up most likely means: the stiffest oscillator is the cable's axial
 // spring k on the vehicle's Bullet mass (with added mass); it needs ~50 steps a period.
 std::string BlowupAdvice(const SceneDef& scene, double vehicle_bullet_mass_kg) {
@@ -371,10 +347,8 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
     constant_frequency = std::sqrt(rho * g * wp_area / (scene.ship.mass_kg + a33));
   }
   if (memory) {
-    ship_def.radiation_frequency_radps = 0.0;  // no constant b33: the memory term radiates
-    // 6-DOF: sway and roll have no memory kernels; they radiate at the (peak's) encounter
-    // frequency, as without memory.
-    if (six_dof) ship_def.sway_roll_frequency_radps = constant_frequency;
+    // No constant b33 (nor b22, b24, b44 in 6-DOF): the memory term radiates.
+    ship_def.radiation_frequency_radps = 0.0;
   } else {
     ship_def.radiation_frequency_radps = constant_frequency;
   }
@@ -386,8 +360,13 @@ std::shared_ptr<const SystemModel> BuildSystemModel(const SceneDef& scene) {
   m->ship_split = SplitAddedMass(scene.ship.mass_kg, m->ship_pitch_inertia_kgm2,
                                  m->ship_hull->AddedMassAt(ship0, rho), false);
   if (memory) {
+    // One kernel per distinct calm-water section of the level ship at its equilibrium (a box
+    // has one), in heave and, in 6-DOF, in sway and roll.
+    RadiationKernelBuild build;
+    build.time_step_s = scene.simulation.dt_s;
+    build.sway_roll = six_dof;
     m->ship_memory = std::make_unique<const RadiationKernels>(
-        ShipKernels(*m->ship_hull, m->ship_equilibrium_z_m, rho, g, scene.simulation.dt_s));
+        BuildRadiationKernels(*m->ship_hull, m->ship_equilibrium_z_m, rho, g, build));
   }
   if (six_dof) {
     const ShipDef& sd = scene.ship;

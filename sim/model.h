@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "towsim/engine/added_mass_split.h"
+#include "towsim/engine/strip_memory.h"
 #include "towsim/engine/weight_drive_action.h"
 #include "towsim/hydro/catenary.h"
 #include "towsim/hydro/directional_sea.h"
@@ -23,18 +24,6 @@
 #include "towsim/scene/scene.h"
 
 namespace towsim {
-
-/// The memory term's section tables (SectionRadiationTable) are built from contours of this
-/// many panels (and twice as many) at this many frequencies.
-inline constexpr int kMemoryTablePanels = 12;
-inline constexpr int kMemoryTableFrequencies = 24;
-
-/// The ship's radiation memory: one retardation kernel per distinct calm-water section (and a
-/// zero kernel for strips dry or submerged at rest), and each strip's kernel.
-struct RadiationKernels {
-  std::vector<hydro::RetardationKernel> kernels;
-  std::vector<int> strip_kernel;  ///< per strip: an index into kernels
-};
 
 /// What one scene implies, derived once. Built by BuildSystemModel; never modified after.
 struct SystemModel {

@@ -208,7 +208,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     m.ship_hydro3 = std::make_unique<HydroBodyAction3>(m.ship.get(), sm.ship_hull.get(), &sm.sea3,
                                                        &m.clock, sm.ship_split6, &m.impulses);
     if (sm.ship_memory) {
-      m.ship_hydro3->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+      m.ship_hydro3->UseRadiationMemory(*sm.ship_memory);
     }
     m.vehicle_hydro3 = std::make_unique<HydroBodyAction3>(
         m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea3, &m.clock, sm.vehicle_split6, &m.impulses);
@@ -218,7 +218,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     m.ship_hydro = std::make_unique<HydroBodyAction>(m.ship.get(), sm.ship_hull.get(), &sm.sea,
                                                      &m.clock, sm.ship_split, &m.impulses);
     if (sm.ship_memory) {
-      m.ship_hydro->UseRadiationMemory(sm.ship_memory->kernels, sm.ship_memory->strip_kernel);
+      m.ship_hydro->UseRadiationMemory(*sm.ship_memory);
     }
     m.vehicle_hydro = std::make_unique<HydroBodyAction>(
         m.vehicle.get(), sm.vehicle_hull.get(), &sm.sea, &m.clock, sm.vehicle_split, &m.impulses);

@@ -40,6 +40,7 @@ add_executable(towsim_engine_tests
   engine/beam_sea_rao_test.cc
   engine/track_autopilot_test.cc
   engine/lumped_cable_action_test.cc
+  engine/strip_memory_test.cc
   scene/scene_io_test.cc
   meshio/hull_mesh_io_test.cc
   study/stats_test.cc

@@ -420,6 +420,18 @@ void BM_ReferenceScenarioSixDofStepsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceScenarioSixDofStepsOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same with the radiation memory (`ship.radiation_frequency: memory`, the default in
+// irregular seas): in 6-DOF the ship's strips convolve heave, sway and roll histories.
+void BM_ReferenceScenarioSixDofMemoryStepsOnly(benchmark::State& state) {
+  towsim::SceneDef scene = ReferenceScene();
+  scene.simulation.motion = towsim::Motion::kSixDof;
+  scene.ship.radiation_frequency = towsim::RadiationFrequency::kMemory;
+  RunSteps(state, scene);
+}
+BENCHMARK(BM_ReferenceScenarioSixDofMemoryStepsOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -71,7 +71,7 @@ struct Rao {
 // inherit a drift from the start and the roll's free oscillation, which the deeper barge's b44
 // damps by 0.1 % a cycle, is hardly excited), 5 more periods left to settle, and the RAOs fitted
 // over the next 12 whole periods.
-Rao MeasureBeamSea(const BoxHull& hull, double period_s) {
+Rao MeasureBeamSea(const BoxHull& hull, double period_s, bool memory = false) {
   constexpr double kRampPeriods = 6.0, kSettlePeriods = 5.0, kMeasurePeriods = 12.0;
   hydro::RegularWaveSettings ws;
   ws.height_m = 2.0 * kAmplitude;
@@ -81,6 +81,7 @@ Rao MeasureBeamSea(const BoxHull& hull, double period_s) {
   const double omega = wave.frequency_radps(), k = wave.wave_number_radpm();
   FreeHullOptions options;
   options.wave_ramp_s = kRampPeriods * period_s;
+  if (memory) options.memory_time_step_s = kDt;
   FreeHull h(hull, omega, wave, options);
   const int start = static_cast<int>(std::lround((kRampPeriods + kSettlePeriods) * period_s / kDt));
   const int n = start + static_cast<int>(std::lround(kMeasurePeriods * period_s / kDt));
@@ -196,14 +197,15 @@ struct Case {
   Modes modes;
 };
 
-// Measures each case and compares it with `expected_at(barge, ω)` (ExpectRao).
+// Measures each case (radiating at the wave frequency, or by `memory`) and compares it with
+// `expected_at(barge, ω)` (ExpectRao).
 template <class ExpectedAt>
 void ExpectCases(const char* what, std::initializer_list<Case> cases, ExpectedAt expected_at,
-                 double magnitude_tol, double phase_tol_rad) {
+                 double magnitude_tol, double phase_tol_rad, bool memory = false) {
   for (const Case& c : cases) {
     const study::BeamSeaRao expected = expected_at(BargeOf(*c.hull), 2.0 * hydro::kPi / c.period_s);
-    ExpectRao(what, *c.hull, c.period_s, MeasureBeamSea(*c.hull, c.period_s), expected, c.modes,
-              magnitude_tol, phase_tol_rad);
+    ExpectRao(what, *c.hull, c.period_s, MeasureBeamSea(*c.hull, c.period_s, memory), expected,
+              c.modes, magnitude_tol, phase_tol_rad);
   }
 }
 
@@ -228,6 +230,22 @@ TEST(BeamSeaRao, BoxSwayHeaveAndRollAreTheClosedFormWhereTheKernelsForceIsExact)
                {&kDeeperBarge, 8.0, {true, true, false}},
                {&kDeeperBarge, 20.0, {}}},
               ClosedForm, kIssueTolerance, kIssuePhaseTolerance);
+}
+
+TEST(BeamSeaRao, TheMemoryTermInSwayHeaveAndRollIsTheClosedForm) {
+  // The same cases radiating by the Cummins memory term in all three modes (heave from b33,
+  // sway, roll and their coupling from b22, b44 and b24 of the same sections; the barge knows
+  // no wave frequency), against the same BoxBeamSeaRao, whose section is solved at each wave
+  // frequency: within the issue's 5 % and 3°. The kernels come from the memory term's tables
+  // (12 panels, 24 frequencies: 0.5 % in b33) and are cut at 20 s, and the sway-roll pair
+  // is near its coupled roll resonance in no case.
+  ExpectCases("closed form",
+              {{&kReferenceBox, 3.0, {}},
+               {&kReferenceBox, 4.8, {}},
+               {&kReferenceBox, 8.0, {}},
+               {&kDeeperBarge, 8.0, {true, true, false}},
+               {&kDeeperBarge, 20.0, {}}},
+              ClosedForm, kIssueTolerance, kIssuePhaseTolerance, true);
 }
 
 TEST(BeamSeaRao, LongWavesGiveHeaveOneAndRollTheWaveSlope) {

@@ -14,6 +14,7 @@
 #include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
 #include "towsim/engine/hydro_body_action_3d.h"
+#include "towsim/engine/strip_memory.h"
 #include "towsim/hydro/attitude.h"
 
 namespace towsim {
@@ -67,6 +68,10 @@ struct FreeHullOptions {
   double start_speed_mps = 0.0;         ///< along x
   /// 6-DOF only: the sea's waves ramped in over this time (DirectionalSea::WithRamp), 0 none.
   double wave_ramp_s = 0.0;
+  /// 6-DOF only: > 0 radiates heave, sway and roll by the Cummins memory term
+  /// (BuildRadiationKernels, the kernels sampled at this step, which must be Step's dt) instead
+  /// of at the radiation frequency; 0 none.
+  double memory_time_step_s = 0.0;
 };
 
 /// One hull alone in its own Bullet world, as towsim sets bodies up (engine/adapters.h): free in
@@ -80,11 +85,11 @@ class FreeHull {
  public:
   FreeHull(const BoxHull& hull, double omega, const hydro::RegularWave& wave,
            const FreeHullOptions& options = {})
-      : model_(hull.Model(omega, &heave_z_)),
+      : model_(hull.Model(options.memory_time_step_s > 0.0 ? 0.0 : omega, &heave_z_)),
         wave_(wave),
         sea_(hydro::DirectionalSea::FromRegular(wave).WithRamp(options.wave_ramp_s)) {
-    if (options.planar && options.wave_ramp_s > 0.0) {
-      throw std::invalid_argument("FreeHull: a wave ramp needs the 6-DOF hull");
+    if (options.planar && (options.wave_ramp_s > 0.0 || options.memory_time_step_s > 0.0)) {
+      throw std::invalid_argument("FreeHull: a wave ramp or the memory term needs the 6-DOF hull");
     }
     hydro::RigidState eq;
     eq.position_W = {0.0, 0.0, heave_z_};
@@ -124,6 +129,13 @@ class FreeHull {
     } else {
       hydro3_ = std::make_unique<HydroBodyAction3>(body_.get(), &model_, &sea_, &clock_, split_,
                                                    &impulses_);
+      if (options.memory_time_step_s > 0.0) {
+        RadiationKernelBuild build;
+        build.time_step_s = options.memory_time_step_s;
+        build.sway_roll = true;
+        hydro3_->UseRadiationMemory(
+            BuildRadiationKernels(model_, heave_z_, BoxHull::kRho, BoxHull::kG, build));
+      }
     }
     for (btActionInterface* a : Actions()) world_.addAction(a);
   }

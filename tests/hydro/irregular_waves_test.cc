@@ -313,7 +313,9 @@ TEST(IrregularWave, StripForcesInOneComponentMatchTheRegularWave) {
   }
   // The memory exchange needs one entry per strip in each span it is given.
   std::vector<double> mu(30, 0.0), w_rel(29, 0.0);
-  StripRadiationIO io{mu, w_rel};
+  StripRadiationIO io;
+  io.force_per_length = mu;
+  io.relative_velocity = w_rel;
   EXPECT_THROW(body.Forces(s, Sea(w), 0.0, &io), std::invalid_argument);
   w_rel.resize(30);
   io.relative_velocity = w_rel;

@@ -6,6 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
+#include <span>
+#include <stdexcept>
+#include <vector>
 
 #include "towsim/hydro/attitude.h"
 #include "towsim/hydro/strip_body.h"
@@ -330,6 +333,15 @@ TEST(StripBody3d, ViscousRollDampingIsLinearPlusQuadratic) {
   }
 }
 
+// A hull at its calm heave swaying at 0.3 m/s and rolling at 0.05 rad/s in calm water.
+RigidState SwayingAndRolling(double heave_z) {
+  RigidState st;
+  st.position_W = {0.0, 0.0, heave_z};
+  st.velocity_W = {0.0, 0.3, 0.0};
+  st.angular_velocity_W = {0.05, 0.0, 0.0};
+  return st;
+}
+
 TEST(StripBody3d, HeaveByMemoryKeepsSwayAndRollAtTheirOwnFrequency) {
   // radiation_frequency 0 (heave radiates by the memory term) with sway_roll_frequency ω: each
   // piercing strip has a∞ and no b33 in heave, and in sway and roll the 2-D solver's
@@ -362,14 +374,13 @@ TEST(StripBody3d, HeaveByMemoryKeepsSwayAndRollAtTheirOwnFrequency) {
     if (c.b22 > 0.0) ++piercing;
   }
   EXPECT_EQ(piercing, 36);
-  RigidState st;
-  st.position_W = {0.0, 0.0, heave_z};
-  st.velocity_W = {0.0, 0.3, 0.0};
-  st.angular_velocity_W = {0.05, 0.0, 0.0};
+  const RigidState st = SwayingAndRolling(heave_z);
   const DirectionalSea calm = DirectionalSea::Calm(kRho, kG);
   DirectionalSea::Column column;
   std::vector<double> mu(36, 0.0), w(36, 0.0);
-  StripRadiationIO io{mu, w};
+  StripRadiationIO io;
+  io.force_per_length = mu;
+  io.relative_velocity = w;
   const StripForces3 fc = constant.Forces(st, calm, 0.0, &column);
   const StripForces3 fm = memory.Forces(st, calm, 0.0, &column, &io);
   const StripForces3 fn = neither.Forces(st, calm, 0.0, &column, &io);
@@ -378,6 +389,56 @@ TEST(StripBody3d, HeaveByMemoryKeepsSwayAndRollAtTheirOwnFrequency) {
   EXPECT_LT(fc.total.force_W.y(), -100.0);  // the damping resists the sway
   EXPECT_GT(std::abs(fn.total.force_W.y() - fc.total.force_W.y()),
             0.5 * std::abs(fc.total.force_W.y()));
+}
+
+TEST(StripBody3d, SwayAndRollByMemoryApplyTheSuppliedForcesAtTheWaterline) {
+  // With the sway spans of StripRadiationIO the kernel hands out each piercing strip's sway
+  // velocity at its calm waterline point O relative to the water and the roll rate, and applies
+  // −μ2,i along y_B at O and −μ4,i about x_B. Fed back the constant-coefficient hull's damping of
+  // those velocities, μ2 = b22 v_O + b24 p and μ4 = b24 v_O + b44 p, a hull holding a∞ (the
+  // memory model's) meets the sway force and roll moment of the hull radiating at ω, to
+  // round-off: the memory forces act where the constant damping does.
+  const double omega = 1.7;
+  double heave_z = 0.0;
+  const StripBody constant = ReferenceShip(omega, &heave_z);
+  StripBodyDef d = constant.def();
+  d.radiation_frequency_radps = 0.0;
+  const StripBody memory = StripBody::Create(d).WithSectionRadiation(heave_z, kRho, kG);
+  const RigidState st = SwayingAndRolling(heave_z);
+  const DirectionalSea calm = DirectionalSea::Calm(kRho, kG);
+  DirectionalSea::Column column;
+  const size_t n = constant.strips().size();
+  std::vector<double> mu(n, 0.0), w(n, 0.0), mu2(n, 0.0), mu4(n, 0.0), v_O(n, 0.0);
+  StripRadiationIO io;
+  io.force_per_length = mu;
+  io.relative_velocity = w;
+  io.sway_force_per_length = mu2;
+  io.roll_moment_per_length = mu4;
+  io.sway_relative_velocity = v_O;
+  memory.Forces(st, calm, 0.0, &column, &io);
+  EXPECT_EQ(io.roll_rate_radps, 0.05);
+  for (size_t i = 0; i < n; ++i) {
+    // O is the calm waterline's point on the centreline; ω × r_O = (0, −p z_O, 0) in the world.
+    const double z_O = 0.0 - heave_z;  // the waterline z = 0 from the CG (the ship is level)
+    EXPECT_NEAR(v_O[i], 0.3 - 0.05 * z_O, 1e-12) << i;
+    const SectionRadiation& c = constant.strip_section_radiation()[i];
+    mu2[i] = c.b22 * v_O[i] + c.b24 * 0.05;
+    mu4[i] = c.b24 * v_O[i] + c.b44 * 0.05;
+  }
+  const StripForces3 fm = memory.Forces(st, calm, 0.0, &column, &io);
+  const StripForces3 fc = constant.Forces(st, calm, 0.0, &column);
+  EXPECT_LT(fc.total.force_W.y(), -100.0);  // the damping resists the sway
+  EXPECT_NEAR(fm.total.force_W.y(), fc.total.force_W.y(), 1e-9 * std::abs(fc.total.force_W.y()));
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(fm.total.moment_W[k], fc.total.moment_W[k],
+                1e-9 * fc.total.moment_W.norm() + 1e-9)
+        << k;
+  }
+  // Sway and roll by memory on top of constant sway and roll damping would count them twice.
+  EXPECT_THROW(constant.Forces(st, calm, 0.0, &column, &io), std::invalid_argument);
+  // One entry per strip.
+  io.sway_relative_velocity = std::span<double>(v_O).first(n - 1);
+  EXPECT_THROW(memory.Forces(st, calm, 0.0, &column, &io), std::invalid_argument);
 }
 
 TEST(StripBody3d, AddedMass6HasThePlanarTermsAndTheSymmetriesOfTheHull) {

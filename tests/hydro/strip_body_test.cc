@@ -246,11 +246,14 @@ TEST(StripBody, MemoryRadiationReplacesTheConstantDampingAlongTheNormal) {
   s.velocity_W = {0.0, 0.1};
   const RegularWave calm = RegularWave::Calm(kRho, kG);
   const Sea sea(calm);
-  StripRadiationIO history_only{{}, w_rel};
+  StripRadiationIO history_only;
+  history_only.relative_velocity = w_rel;
   const StripForces f0 = b.Forces(s, sea, 0.0, &history_only);
   EXPECT_NEAR(f0.dynamic_force_W.norm(), 0.0, 1e-9);  // no constant b33 with the exchange
   for (double v : w_rel) EXPECT_NEAR(v, 0.1, 1e-12);
-  StripRadiationIO with_memory{mu, w_rel};
+  StripRadiationIO with_memory;
+  with_memory.force_per_length = mu;
+  with_memory.relative_velocity = w_rel;
   const StripForces f = b.Forces(s, sea, 0.0, &with_memory);
   EXPECT_NEAR(f.dynamic_force_W.x(), 0.0, 1e-9);
   EXPECT_NEAR(f.dynamic_force_W.y(), force, 1e-9 * std::abs(force));
@@ -262,8 +265,15 @@ TEST(StripBody, MemoryRadiationReplacesTheConstantDampingAlongTheNormal) {
   for (double v : w_rel) EXPECT_EQ(v, 0.0);
   // One entry per strip.
   std::vector<double> short_history(n - 1);
-  StripRadiationIO bad{{}, short_history};
+  StripRadiationIO bad;
+  bad.relative_velocity = short_history;
   EXPECT_THROW(b.Forces(s, sea, 0.0, &bad), std::invalid_argument);
+  // Sway and roll memory is the 3-D kernel's: the planar kernel refuses it.
+  std::vector<double> sway(n, 0.0);
+  with_memory.sway_force_per_length = sway;
+  with_memory.roll_moment_per_length = sway;
+  with_memory.sway_relative_velocity = sway;
+  EXPECT_THROW(b.Forces(s, sea, 0.0, &with_memory), std::invalid_argument);
 }
 
 TEST(StripBody, LiftingSurfaceForceActsAtItsCentreOnlyUnderWater) {

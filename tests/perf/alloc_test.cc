@@ -155,7 +155,8 @@ TEST(NoAllocation, StepAndCurrentSampleInAJonswapSea) {
 // 6 x 6 added-mass split, the autopilot and the 3-D catenary allocate nothing per step either,
 // over 120 s of the reference run through the start of control at 100 s; and in a
 // short-crested JONSWAP sea from 135 deg with the lumped cable in a cross current, where the
-// 3-D sea's sum and the cable's 3-D nodes are in the loop.
+// 3-D sea's sum, the cable's 3-D nodes and the memory term's heave, sway and roll histories are
+// in the loop.
 TEST(NoAllocation, StepAndCurrentSampleInSixDegreesOfFreedom) {
   SceneDef scene = ReferenceScene();
   scene.simulation.motion = Motion::kSixDof;

@@ -57,14 +57,10 @@ ShipMemory ShipSectionMemory(const SceneDef& s) {
   const hydro::StripBody probe = hydro::StripBody::Create(def);
   const double z_eq = probe.FloatingHeave(s.ship.mass_kg, rho);
   const hydro::StripBody model = probe.WithSectionRadiation(z_eq, rho, g);
-  const hydro::CalmPiercingSections sections = model.PiercingSectionsAt(z_eq, kMemoryTablePanels);
-  const hydro::SectionRadiationTable table = hydro::SectionRadiationTable::Create(
-      sections.contours[0], rho, g, {kMemoryTableFrequencies, 0.0});
-  hydro::RetardationKernelSettings ks;
-  ks.time_step_s = s.simulation.dt_s;
-  return {
-      model.strip_section_radiation_infinite().front().a33,
-      hydro::RetardationKernel::FromDamping([&table](double w) { return table.At(w).b33; }, ks)};
+  RadiationKernelBuild build;  // as the model builds the ship's
+  build.time_step_s = s.simulation.dt_s;
+  RadiationKernels kernels = BuildRadiationKernels(model, z_eq, rho, g, build);
+  return {model.strip_section_radiation_infinite().front().a33, std::move(kernels.kernels[0])};
 }
 
 // The box ship's heave transfer function at ω (zero speed) with the coefficients the memory term
