@@ -50,6 +50,7 @@ void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   }
   prev_ = s;
   has_prev_ = true;
+  applied_ = w;
   buffer_->AddWrench(body_, w, dt);
 }
 

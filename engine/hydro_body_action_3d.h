@@ -36,6 +36,9 @@ class HydroBodyAction3 : public btActionInterface {
 
   /// Forces of the last update (for outputs).
   const hydro::StripForces3& last_forces() const { return last_; }
+  /// The whole wrench the last update applied (world axes, moment about the body origin):
+  /// last_forces() and the explicit added-mass remainder.
+  const hydro::Wrench& last_applied() const { return applied_; }
 
   /// Radiates the surface-piercing strips by the Cummins memory term, as
   /// HydroBodyAction::UseRadiationMemory does (give the model radiation_frequency_radps = 0): in
@@ -58,6 +61,7 @@ class HydroBodyAction3 : public btActionInterface {
   Eigen::Matrix<double, 6, 1> prev_accel_ = Eigen::Matrix<double, 6, 1>::Zero();  // body axes
   bool has_prev_accel_ = false;
   hydro::StripForces3 last_;
+  hydro::Wrench applied_;
   std::unique_ptr<BodyMemoryTerm> memory_;  // UseRadiationMemory
 };
 

@@ -27,7 +27,7 @@ TrackAutopilotAction::TrackAutopilotAction(btRigidBody* ship,
       clock_(clock),
       buffer_(buffer),
       tow_(std::move(tow)),
-      disturbance_(settings.initial_disturbance - LoadAt(settings, 0.0)) {}
+      disturbance_(settings.initial_disturbance - settings.calm_load) {}
 
 void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState st = ReadRigidState(*ship_, buffer_->frame());

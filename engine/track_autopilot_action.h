@@ -25,8 +25,12 @@ struct TrackAutopilotSettings {
   double sway_mass_kg = 0.0;      ///< m + A22
   double yaw_inertia_kgm2 = 0.0;  ///< I66 + A66
   double start_x_m = 0.0;         ///< x0
-  /// The ship's hydrodynamic forces at t = 0 (world x, y and the moment about z): D̂ starts
-  /// there, so the run does not start with a transient.
+  /// The ship's steady hydrodynamic forces at t = 0 (world x, y and the moment about z), those
+  /// of its start pose in calm water (with the current): D̂ starts at their difference from
+  /// calm_load, what the track's load misses, so the run does not start with a transient and
+  /// the waves' mean load is fed forward from the start. (Started from the forces in the waves,
+  /// less the load, the feed-forward and the estimate summed to that t = 0 snapshot whatever
+  /// the load, which then had no effect in seas that are not ramped in.)
   Eigen::Vector3d initial_disturbance = Eigen::Vector3d::Zero();
   /// The ship's load on its nominal track in calm water and its mean in the waves (world x, y
   /// and the moment about z; sim's SystemModel::ship_calm_load, ship_wave_mean_load), fed
@@ -50,15 +54,18 @@ struct TrackAutopilotSettings {
 /// - −D̂: the rest of the ship's forces (the drift that its motions add, what the track's load
 ///   misses) low-passed with τ: D̂ follows D = M ë − F_previous − T_previous − L_previous,
 ///   F the command (the acceleration over the last step says what else pushed),
-///   D̂ ← D̂ + (dt/τ)(D − D̂), starting from the forces at t = 0 less L(0);
+///   D̂ ← D̂ + (dt/τ)(D − D̂), starting from the calm-water forces at t = 0 less L_calm;
 /// - a critically damped PD of time constant τ on the track error.
 /// So a wave force at ω ≫ 1/τ moves the ship as if it were free, the loops' reaction staying
 /// below 2/(ω τ) of its inertia force (1.9 % at the reference encounter frequency, τ = 60 s),
 /// and the mean track error decays with τ. What it costs: a steady force that appears after
-/// the start (the waves' added resistance) is learnt over τ, so the ship falls behind by up to
-/// D τ²/M and recovers at a speed off by up to about 1 % (measured on the reference scene:
-/// 9 m, +1.1 % over 150–400 s); a scene that needs the exact speed imposes it
-/// (ship.surge: imposed). Why the cable's pull is balanced at once: the
+/// the start and is not fed forward is learnt over τ, so the ship falls behind by up to
+/// D τ²/M and recovers at a speed off by up to about 1 %. The waves' added resistance in head
+/// and following seas is fed forward (the load's surge part, measured on the moving ship
+/// before the run: sim/model.cc), which took the reference ship's largest track error from
+/// 9.3 m to 2.6 m, what is left being the start (the ship starts at U while its wave-frequency
+/// surge has a velocity of its own); off the course the estimate learns it. A scene that needs
+/// the exact speed imposes it (ship.surge: imposed). Why the cable's pull is balanced at once: the
 /// reference ship (3.9 t) meets tension changes of hundreds of newtons as the vehicle changes
 /// depth; balanced only through a 60 s loop, each would slow it by ΔT τ/M ≈ 1.5 m/s per
 /// 100 N and leave it 100 m behind (measured before this feed-forward). Heave, roll and pitch

@@ -1,5 +1,7 @@
 #include "towsim/sim/model.h"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -7,6 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "towsim/engine/clock.h"
+#include "towsim/engine/contact_free_world.h"
+#include "towsim/engine/gravity_action.h"
+#include "towsim/engine/hydro_body_action_3d.h"
+#include "towsim/engine/impulse_buffer.h"
 #include "towsim/hydro/frames.h"
 #include "towsim/hydro/hull_mesh.h"
 #include "towsim/hydro/require.h"
@@ -104,6 +111,64 @@ Eigen::Vector3d TrackLoad(const hydro::StripBody& hull, const hydro::Directional
   return {f.total.force_W.x(), f.total.force_W.y(), f.total.moment_W.z()};
 }
 
+// The mean surge force [N, world x] on the ship moving at its speed U in a regular wave along its
+// course (head or following seas), free in heave and pitch: the calm resistance and the waves'
+// added resistance, which comes from its motions, mostly the forces normal to the hull tilted by
+// the pitch (the heave added mass's among them, which is why the whole wrench the hydrodynamic
+// action applies is averaged, its added-mass remainder included; the kernel's forces alone
+// give a third of it). The hull held upright on its track meets next to none of it. Measured in
+// a world of its own with the run's ship (its Bullet mass and inertia, the 3-D kernel with the
+// run's radiation), held in the x–z plane at U: the wave ramped in over one encounter period,
+// two more to settle, the mean over the next two (an integer number of periods: the
+// first-order force averages out). For the reference ship -36.35 N, within 0.02 % of the mean
+// over 20 periods after 20 (measured). At the run's own step: the mean of products of
+// first-order quantities moves with their phase errors, O(ω dt), and at twice the step it is
+// 17 % smaller; it is the run's integration whose mean force is to be fed forward. Without it
+// the autopilot learnt that force over its 60 s and let the ship fall 9.3 m behind its track
+// (tests/sim/six_dof_sim_test.cc, FreeSurgeUnderTheAutopilot…).
+double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
+                                double encounter_radps) {
+  const double dt = scene.simulation.dt_s, period = 2.0 * hydro::kPi / encounter_radps;
+  const double g = scene.simulation.gravity_mps2;
+  constexpr double kRampPeriods = 1.0, kSettlePeriods = 2.0, kMeasurePeriods = 2.0;
+  const hydro::DirectionalSea sea = Sea3Of(scene).WithRamp(kRampPeriods * period);
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  ContactFreeWorld world(&dispatcher, &broadphase, &solver, &config);
+  world.setGravity(btVector3(0, 0, 0));
+  btSphereShape shape(0.1);
+  const Eigen::Vector3d& J = m.ship_split6.bullet_inertia_B;
+  btRigidBody::btRigidBodyConstructionInfo info(m.ship_split6.bullet_mass_kg, nullptr, &shape,
+                                                btVector3(J.x(), J.y(), J.z()));
+  info.m_startWorldTransform.setOrigin(btVector3(0, 0, m.ship_equilibrium_z_m));
+  btRigidBody ship(info);
+  ship.setActivationState(DISABLE_DEACTIVATION);
+  ship.setLinearFactor(btVector3(0, 0, 1));  // x moves at U, y is held
+  ship.setAngularFactor(btVector3(0, 1, 0));
+  ship.setLinearVelocity(btVector3(scene.ship.speed_mps, 0, 0));
+  world.addRigidBody(&ship, 0, 0);
+  SimClock clock;
+  ClockAction clock_action(&clock, dt);
+  ImpulseBuffer impulses;
+  GravityAction gravity(&ship, scene.ship.mass_kg, g, &impulses);
+  HydroBodyAction3 hydro(&ship, m.ship_hull.get(), &sea, &clock, m.ship_split6, &impulses);
+  if (m.ship_memory) hydro.UseRadiationMemory(*m.ship_memory);
+  btActionInterface* actions[] = {&clock_action, &gravity, &hydro, &impulses};
+  for (btActionInterface* a : actions) world.addAction(a);
+  const long start = std::lround((kRampPeriods + kSettlePeriods) * period / dt);
+  const long n = std::lround(kMeasurePeriods * period / dt);
+  double sum = 0.0;
+  for (long i = 0; i < start + n; ++i) {
+    world.stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
+    if (i >= start) sum += hydro.last_applied().force_W.x();
+  }
+  for (btActionInterface* a : actions) world.removeAction(a);
+  world.removeRigidBody(&ship);
+  return sum / static_cast<double>(n);
+}
+
 // The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
 // ship_wave_mean_load; of the waves' mean only the yaw moment): the waves' mean is the average
 // over eight encounter periods of a
@@ -141,6 +206,13 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   // its line in beam seas with a 0.5 m/s cross current (2.8 m without it).
   m->ship_wave_mean_load = m->ship_calm_load;
   m->ship_wave_mean_load.z() = sum.z() / samples;
+  // The surge force, in a regular wave along the course: that of the ship moving in it
+  // (MovingShipMeanSurgeForce). The hull held on its track meets next to none of it. (In seas
+  // off the course the ship would need its sway and yaw free, and the autopilot, to move as in
+  // the run; there the estimate learns it, as in irregular seas.)
+  if (regular && encounter_radps > 0.0 && std::abs(std::sin(scene.waves.heading_rad)) <= 1e-6) {
+    m->ship_wave_mean_load.x() = MovingShipMeanSurgeForce(scene, *m, encounter_radps);
+  }
 }
 
 }  // namespace

@@ -53,8 +53,9 @@ struct SystemModel {
   /// calm draft, moving at U along +x), world x and y force [N] and moment about z at the CG
   /// [N m]: in calm water (the current's drag), and with the waves' mean yaw moment in place of
   /// the calm one (the mean over eight encounter periods of a regular wave, over the run's
-  /// duration in a spectrum; their mean surge and sway force is left to the autopilot's
-  /// estimate, model.cc says why). The autopilot feeds them forward.
+  /// duration in a spectrum) and, in a regular wave along the course, the mean surge force on
+  /// the ship moving in it (its added resistance); the rest of their mean surge and sway force
+  /// is left to the autopilot's estimate, model.cc says why. The autopilot feeds them forward.
   Eigen::Vector3d ship_calm_load = Eigen::Vector3d::Zero();
   Eigen::Vector3d ship_wave_mean_load = Eigen::Vector3d::Zero();
 

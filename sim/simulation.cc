@@ -68,12 +68,15 @@ Eigen::Vector3d TowPullOn(const btRigidBody& ship, const btVector3& towpoint_B,
   return {f.x(), f.y(), m.z()};
 }
 
-// The ship's hydrodynamic forces at the start (world x, y and the moment about z at its CG):
-// the autopilot's estimate of them starts there.
+// The ship's steady hydrodynamic forces at the start (world x, y and the moment about z at its
+// CG): those of its start pose and velocity in the current, without the waves, whose force at
+// t = 0 is a snapshot of a first-order force (their mean is fed forward).
 Eigen::Vector3d InitialShipDisturbance(const SystemModel& sm, const btRigidBody& ship) {
+  SceneDef calm_scene = sm.scene;
+  calm_scene.waves.enabled = false;
+  const hydro::DirectionalSea calm = Sea3Of(calm_scene);
   hydro::DirectionalSea::Column column;
-  const hydro::StripForces3 hydro =
-      sm.ship_hull->Forces(ReadRigidState(ship), sm.sea3, 0.0, &column);
+  const hydro::StripForces3 hydro = sm.ship_hull->Forces(ReadRigidState(ship), calm, 0.0, &column);
   return {hydro.total.force_W.x(), hydro.total.force_W.y(), hydro.total.moment_W.z()};
 }
 

@@ -34,8 +34,8 @@ SceneDef Reference() {
 
 // The reference run's samples every 0.1 s (its output interval).
 struct History {
-  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral, ship_y, ship_yaw,
-      ship_heave;
+  std::vector<double> t, vehicle_z, vehicle_pitch, weight, tension, lateral, ship_x, ship_y,
+      ship_yaw, ship_heave;
 };
 History RunOf(const SceneDef& scene) {
   Simulation sim(scene);
@@ -51,6 +51,7 @@ History RunOf(const SceneDef& scene) {
       h.vehicle_pitch.push_back(s.vehicle_pitch_deg);
       h.weight.push_back(s.weight_pos_m);
       h.tension.push_back(s.tension_towpoint_N);
+      h.ship_x.push_back(s.ship_x_m);
       h.ship_y.push_back(s.ship_y_m);
       h.ship_yaw.push_back(s.ship_yaw_deg);
       h.ship_heave.push_back(s.ship_heave_m);
@@ -172,11 +173,22 @@ TEST(SixDofWorld, HeadSeaMemoryRunHasThePlanarStageMeans) {
 
 TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   // The same with the ship's surge free under the mean-track autopilot (the default): the ship
-  // now surges at the wave frequency and its mean speed is held only over the autopilot's 60 s
-  // (engine/track_autopilot_action.h: 9 m behind at most, the speed within 1.1 % in the
-  // windows), so the vehicle's trim and the tension move by up to 5 % and 9 % (the free stage),
-  // but the depth it is controlled to keeps its stage means: within 0.5 % (measured: 0.22 % in
-  // the free stage, 0.08 % or better after). Lateral motion stays at round-off.
+  // now surges at the wave frequency and its mean speed is held over the autopilot's 60 s, the
+  // waves' added resistance on the moving ship fed forward (sim/model.cc,
+  // MovingShipMeanSurgeForce: -36 N). What is left is the start: the ship starts at U while its
+  // wave-frequency surge has a velocity of its own, so it runs up to 2.6 m ahead by 25 s and
+  // comes back over the free stage's window, 1.5 % slow there. So:
+  // - the depth it is controlled to keeps its stage means within 0.5 % (the bound;
+  //   measured 0.03 % or better);
+  // - the track error stays within 3 m (measured 2.6 m; before the feed-forward 9.3 m);
+  // - the tension's stage means within 4 % in the free stage (twice the speed's 1.5 %, as the
+  //   drag goes with U²; measured -3.7 %, before -9.1 %) and 1 % after (-0.73 %, before +2.0 %);
+  //   the vehicle's pitch within 1 % (0.76 %, before 1.3 %) and the weight within 1 % of its
+  //   0.4 m travel (0.95 %, before 2.6 %), both as the trim follows the tension.
+  // Lateral motion stays at round-off. With single-precision Bullet the weight's stage means
+  // scatter by 1e-3 m more (the planar run's last one moves by 0.9 mm between the two
+  // precisions).
+  constexpr double kWeightScatter = TOWSIM_BULLET_DOUBLE ? 0.0 : 1e-3;
   const SceneDef planar = Reference();
   SceneDef six = planar;
   six.simulation.motion = Motion::kSixDof;
@@ -184,9 +196,25 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   for (const auto& w : kWindows) {
     const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
                  z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
-    std::printf("[measured] %3.0f-%3.0f s: depth %+.4f %%\n", w[0], w[1], 100 * (z1 / z0 - 1));
+    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
+    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
+    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
+    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
+    std::printf(
+        "[measured] %3.0f-%3.0f s: depth %+.4f %%, tension %+.3f %%, pitch %+.3f %%, weight "
+        "%+.2e m\n",
+        w[0], w[1], 100 * (z1 / z0 - 1), 100 * (T1 / T0 - 1), 100 * (p1 / p0 - 1), L1 - L0);
     EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0));
+    EXPECT_NEAR(T1, T0, (w[0] < 100 ? 0.04 : 0.01) * T0);
+    EXPECT_NEAR(p1, p0, 0.01 * std::abs(p0));
+    EXPECT_NEAR(L1, L0, 0.01 * 0.4 + kWeightScatter);
   }
+  double track = 0.0;
+  for (size_t i = 0; i < b.t.size(); ++i) {
+    track = std::max(track, std::abs(b.ship_x[i] - b.ship_x[0] - six.ship.speed_mps * b.t[i]));
+  }
+  std::printf("[measured] largest track error %.2f m\n", track);
+  EXPECT_LT(track, 3.0);
   double lateral = 0.0;
   for (double v : b.lateral) lateral = std::max(lateral, v);
   EXPECT_LT(lateral, kZeroBySymmetry);
