@@ -24,7 +24,8 @@ namespace towsim {
 /// body-axis acceleration of this step, predicted from the last two). The body's Bullet mass and
 /// principal inertia must be the split's (bullet_mass_kg, bullet_inertia_B) and its centre of mass
 /// the strip model's body origin. The piercing strips radiate by the model's constant
-/// coefficients, or in heave by the memory term (UseRadiationMemory).
+/// coefficients, or by the memory term (UseRadiationMemory): in heave, and with sway and roll
+/// kernels in sway and roll.
 class HydroBodyAction3 : public btActionInterface {
  public:
   /// `model`, `sea` and `clock` must outlive the action.

@@ -99,6 +99,11 @@ BodyMemoryTerm::BodyMemoryTerm(const hydro::StripBody& body, RadiationKernels ke
   const std::vector<hydro::Strip>& strips = body.strips();
   CheckKernels(kernels_, strips.size());
   const bool sway_roll = kernels_.has_sway_roll();
+  if (sway_roll && !body.has_section_radiation()) {
+    throw std::invalid_argument(
+        "radiation memory: sway and roll kernels need the body's solved sections "
+        "(WithSectionRadiation at the heave the kernels were built at)");
+  }
   // One group per kernel that radiates (the zero kernel of dry or submerged strips has none).
   std::vector<int> group_of_kernel(kernels_.kernels.size(), -1);
   for (std::size_t i = 0; i < strips.size(); ++i) {

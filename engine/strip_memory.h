@@ -58,12 +58,15 @@ RadiationKernels BuildRadiationKernels(const hydro::StripBody& body, double heav
 /// along the body's axes at a point fixed in the body (heave along z_B at the strip's centre, sway
 /// along y_B at its calm waterline point O, roll about x_B), so by linearity the strips that share
 /// a kernel sum into a few convolutions of their summed (and x-weighted) velocities: per distinct
-/// section K33 on Σ L w and Σ L x w, K22 and K24 on Σ L v_O and Σ L x v_O, K24 and K44 on the roll
-/// rate. The reference ship's 36 strips of one box section then cost 8 convolutions a step instead
-/// of 36 × 3 + 2. (A group whose strips share one station, as each distinct section of a mesh hull
-/// usually is, needs no x-weighted ones.) The same forces as strip by strip but for rounding,
-/// and but for the strips' instantaneous wetness: a strip that emerges still carries its memory
-/// force, which in linear theory, about the calm pose, it does.
+/// section K33 on Σ L w and Σ L x w, K22 on Σ L v_O and Σ L x v_O, K24 on Σ L v_O, and K24 and
+/// K44 on the roll rate (times Σ L and Σ L x). The reference ship's 36 strips of one box section
+/// then cost 7 convolutions a step instead of 36 × 3 + 2. (A group whose strips share one
+/// station, as each distinct section of a mesh hull usually is, needs no x-weighted ones.) The
+/// same forces as strip by strip but for rounding, and but for the strips' instantaneous
+/// wetness: the kernel hands out w and v_O as 0 where a strip is dry or fully submerged, but
+/// the roll rate's terms act on every strip of a group, and a strip that has emerged still
+/// carries its memory force, as in linear theory about the calm pose. The kernels must have been
+/// built at the heave of the body's solved sections (O is at z_B = −calm_heave_z_m).
 class BodyMemoryTerm {
  public:
   /// The memory of `body` (which must outlive it, with the sections the kernels were built

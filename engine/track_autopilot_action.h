@@ -49,8 +49,9 @@ struct TrackAutopilotSettings {
 ///   `tow`), balanced at once, as a towing ship's propulsion and rudder balance their tow: the
 ///   ship is not dragged about by what it tows (its heave, roll and pitch still feel the cable);
 /// - −L: the ship's load on its nominal track, worked out before the run (the calm water's,
-///   a current's drag, and the waves' mean yaw moment on the hull held on the track), as a
-///   dynamic positioning system feeds forward the mean wave drift;
+///   a current's drag, the waves' mean yaw moment on the hull held on the track, and in head
+///   and following regular seas the mean surge force on the ship moving in them, its added
+///   resistance), as a dynamic positioning system feeds forward the mean wave drift;
 /// - −D̂: the rest of the ship's forces (the drift that its motions add, what the track's load
 ///   misses) low-passed with τ: D̂ follows D = M ë − F_previous − T_previous − L_previous,
 ///   F the command (the acceleration over the last step says what else pushed),

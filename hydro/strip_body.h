@@ -138,15 +138,15 @@ struct StripForces3 {
 /// The 3-D kernel also radiates sway and roll by memory when sway_relative_velocity is given
 /// (the planar kernel refuses it): it hands out, per strip, the sway velocity of the strip's calm
 /// waterline point O relative to the waves' orbital motion, v_O,i (0 where the strip has no
-/// solved section), and the roll rate p; and, if given, applies each strip's sway force μ2,i
-/// [N/m] (−μ2,i along y_B at O) and roll moment μ4,i [N m/m] (−μ4,i about x_B). The body's
-/// sections must then hold a∞ in sway and roll (StripBodyDef::sway_roll_frequency_radps and
-/// radiation_frequency_radps 0), or the kernel throws. With the force spans empty the kernel
-/// only hands out the velocities: the caller applies the memory itself (BodyMemoryTerm,
-/// engine/strip_memory.h, as one wrench on the body).
+/// solved section, or is dry or fully submerged), and the roll rate p; and, if given, applies each
+/// strip's sway force μ2,i [N/m] (−μ2,i along y_B at O) and roll moment μ4,i [N m/m] (−μ4,i about
+/// x_B). The body's sections must then hold a∞ in sway and roll
+/// (StripBodyDef::sway_roll_frequency_radps and radiation_frequency_radps 0), or the kernel throws.
+/// With the force spans empty the kernel only hands out the velocities: the caller applies the
+/// memory itself (BodyMemoryTerm, engine/strip_memory.h, as one wrench on the body).
 struct StripRadiationIO {
-  std::span<const double> force_per_length;  ///< μ_i [N/m]; empty: no memory force
-  std::span<double> relative_velocity;       ///< out: w_rel,i [m/s]
+  std::span<const double> force_per_length;        ///< μ_i [N/m]; empty: no memory force
+  std::span<double> relative_velocity;             ///< out: w_rel,i [m/s]
   std::span<const double> sway_force_per_length;   ///< μ2,i [N/m]; empty: none applied
   std::span<const double> roll_moment_per_length;  ///< μ4,i [N m/m]; with the sway forces
   std::span<double> sway_relative_velocity;        ///< out: v_O,i [m/s]; empty: no sway memory

@@ -187,8 +187,8 @@ void Describe(V& v, ShipDef& d) {
   v.Choice("radiation_frequency", d.radiation_frequency,
            "radiation damping of the hull: encounter (b33 at the regular wave's encounter "
            "frequency; in irregular seas, which have no one frequency, memory), fixed, or memory "
-           "(Cummins convolution of b33(omega); in 6dof sway and roll radiate at the encounter "
-           "frequency)",
+           "(Cummins convolution of b33(omega); in 6dof also of b22, b24 and b44 in sway and "
+           "roll)",
            {std::pair{"encounter", RadiationFrequency::kEncounter},
             std::pair{"fixed", RadiationFrequency::kFixed},
             std::pair{"memory", RadiationFrequency::kMemory}});

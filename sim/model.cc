@@ -131,13 +131,13 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   const double dt = scene.simulation.dt_s, period = 2.0 * hydro::kPi / encounter_radps;
   const double g = scene.simulation.gravity_mps2;
   constexpr double kRampPeriods = 1.0, kSettlePeriods = 2.0, kMeasurePeriods = 2.0;
+  const long start = std::lround((kRampPeriods + kSettlePeriods) * period / dt);
+  const long n = std::lround(kMeasurePeriods * period / dt);
+  // Long encounter periods (a following sea nearly at the wave's speed) would make the set-up
+  // longer than many runs: past 50 000 steps the estimate learns the force instead.
+  if (start + n > 50000) return std::nan("");
   const hydro::DirectionalSea sea = Sea3Of(scene).WithRamp(kRampPeriods * period);
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  ContactFreeWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, 0));
+  // The body, its shape and its actions outlive the world, which walks its bodies when it goes.
   btSphereShape shape(0.1);
   const Eigen::Vector3d& J = m.ship_split6.bullet_inertia_B;
   btRigidBody::btRigidBodyConstructionInfo info(m.ship_split6.bullet_mass_kg, nullptr, &shape,
@@ -148,7 +148,6 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   ship.setLinearFactor(btVector3(0, 0, 1));  // x moves at U, y is held
   ship.setAngularFactor(btVector3(0, 1, 0));
   ship.setLinearVelocity(btVector3(scene.ship.speed_mps, 0, 0));
-  world.addRigidBody(&ship, 0, 0);
   SimClock clock;
   ClockAction clock_action(&clock, dt);
   ImpulseBuffer impulses;
@@ -156,9 +155,14 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   HydroBodyAction3 hydro(&ship, m.ship_hull.get(), &sea, &clock, m.ship_split6, &impulses);
   if (m.ship_memory) hydro.UseRadiationMemory(*m.ship_memory);
   btActionInterface* actions[] = {&clock_action, &gravity, &hydro, &impulses};
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  ContactFreeWorld world(&dispatcher, &broadphase, &solver, &config);
+  world.setGravity(btVector3(0, 0, 0));
+  world.addRigidBody(&ship, 0, 0);
   for (btActionInterface* a : actions) world.addAction(a);
-  const long start = std::lround((kRampPeriods + kSettlePeriods) * period / dt);
-  const long n = std::lround(kMeasurePeriods * period / dt);
   double sum = 0.0;
   for (long i = 0; i < start + n; ++i) {
     world.stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
@@ -166,7 +170,7 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   }
   for (btActionInterface* a : actions) world.removeAction(a);
   world.removeRigidBody(&ship);
-  return sum / static_cast<double>(n);
+  return sum / static_cast<double>(n);  // NaN if the ship alone blew up
 }
 
 // The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
@@ -211,7 +215,9 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   // off the course the ship would need its sway and yaw free, and the autopilot, to move as in
   // the run; there the estimate learns it, as in irregular seas.)
   if (regular && encounter_radps > 0.0 && std::abs(std::sin(scene.waves.heading_rad)) <= 1e-6) {
-    m->ship_wave_mean_load.x() = MovingShipMeanSurgeForce(scene, *m, encounter_radps);
+    // NaN (a pre-run too long, or blown up: the run will say why): the estimate learns it.
+    const double surge = MovingShipMeanSurgeForce(scene, *m, encounter_radps);
+    if (std::isfinite(surge)) m->ship_wave_mean_load.x() = surge;
   }
 }
 

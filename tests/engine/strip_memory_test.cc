@@ -34,7 +34,9 @@ struct Fixture {
     d.beam_m = 2.0;
     d.height_m = 1.5;
     d.strips = 12;
-    return hydro::StripBody::Create(d);
+    // Solved at the kernels' calm heave, 0.35 m (the keel 0.4 m under the water): sway and
+    // roll kernels need the body's sections.
+    return hydro::StripBody::Create(d).WithSectionRadiation(0.35, kRho, kG);
   }();
   RadiationKernels kernels = [] {
     hydro::RetardationKernelSettings s;
@@ -156,6 +158,9 @@ TEST(BodyMemoryTerm, BadKernelsAreRefused) {
   k = f.kernels;
   k.roll.pop_back();
   EXPECT_THROW(BodyMemoryTerm(f.body, k), std::invalid_argument);
+  // Sway and roll kernels on a body without its solved sections (no calm waterline points).
+  hydro::StripBodyDef bare = f.body.def();
+  EXPECT_THROW(BodyMemoryTerm(hydro::StripBody::Create(bare), f.kernels), std::invalid_argument);
 }
 
 // The reference ship's box (9 × 2 × 2.09 m, 3867.97 kg) with its sections solved, in 9 strips.

@@ -46,7 +46,8 @@ class YawMomentAction : public btActionInterface {
 // One free body with the autopilot (no tow, no track load, at rest on its track) and a moment.
 class AutopilotRig {
  public:
-  explicit AutopilotRig(YawMomentAction::Moment moment) {
+  explicit AutopilotRig(YawMomentAction::Moment moment,
+                        const std::function<void(TrackAutopilotSettings*)>& configure = {}) {
     world_.setGravity(btVector3(0, 0, 0));
     btRigidBody::btRigidBodyConstructionInfo info(kMass, nullptr, &shape_,
                                                   btVector3(kYawI, kYawI, kYawI));
@@ -56,6 +57,7 @@ class AutopilotRig {
     settings_.surge_mass_kg = kMass;
     settings_.sway_mass_kg = kMass;
     settings_.yaw_inertia_kgm2 = kYawI;
+    if (configure) configure(&settings_);
     moment_ = std::make_unique<YawMomentAction>(body_.get(), &clock_, &impulses_, moment);
     autopilot_ = std::make_unique<TrackAutopilotAction>(body_.get(), settings_, &clock_, &impulses_,
                                                         [] { return Eigen::Vector3d::Zero(); });
@@ -73,6 +75,7 @@ class AutopilotRig {
     return hydro::EulerFromOrientation(ReadRigidState(*body_).orientation).yaw_rad;
   }
   double t() const { return clock_.t_s; }
+  double SurgeVelocity() const { return body_->getLinearVelocity().x(); }
   void Step() { world_.stepSimulation(kDt, 0, kDt); }
 
  private:
@@ -169,6 +172,25 @@ TEST(TrackAutopilot, HoldsTheHeadingOfAnUnstableHullAgainstASteadyMoment) {
               100.0 / (K - 66.0) / hydro::kPi * 180, rig.Yaw() / hydro::kPi * 180);
   EXPECT_LT(peak, 100.0 / (K - 66.0));
   EXPECT_LT(std::abs(rig.Yaw()), 1e-3 * hydro::kPi / 180.0);  // 0.001°: the modes' e^(−600/60)
+}
+
+TEST(TrackAutopilot, FeedsTheWavesMeanLoadForwardFromTheFirstStep) {
+  // Waves not ramped in, their mean surge load (the added resistance, −36 N) differing from the
+  // calm one (0), and the ship's calm-water forces at the start 0: the first command is
+  // −L_waves − (F_calm − L_calm) = +36 N, so the body, pushed by nothing else, gains
+  // 36 N · dt / m in the first step (Bullet's integration of the buffer's impulse, to rounding).
+  // The estimate used to start at the t = 0 forces less L(0), which cancelled the load: no push.
+  AutopilotRig rig([](double, double) { return 0.0; },
+                   [](TrackAutopilotSettings* s) {
+                     s->calm_load = Eigen::Vector3d::Zero();
+                     s->wave_mean_load = Eigen::Vector3d(-36.0, 0.0, 0.0);
+                     s->initial_disturbance = Eigen::Vector3d::Zero();
+                     s->wave_ramp_s = 0.0;
+                   });
+  rig.Step();
+  // To the rounding of Bullet's scalar: 1e-12 relative in double, 1e-6 in single precision.
+  const double expected = 36.0 * kDt / kMass;
+  EXPECT_NEAR(rig.SurgeVelocity(), expected, (TOWSIM_BULLET_DOUBLE ? 1e-12 : 1e-6) * expected);
 }
 
 }  // namespace
