@@ -64,8 +64,9 @@ struct TrackAutopilotSettings {
 /// D τ²/M and recovers at a speed off by up to about 1 %. The waves' added resistance in head
 /// and following seas is fed forward (the load's surge part, measured on the moving ship
 /// before the run: sim/model.cc), which took the reference ship's largest track error from
-/// 9.3 m to 2.6 m, what is left being the start (the ship starts at U while its wave-frequency
-/// surge has a velocity of its own); off the course the estimate learns it. A scene that needs
+/// 9.3 m to 2.6 m; the waves' ramp (sim's waves.ramp_time: auto with the surge free) took it
+/// to 0.85 m, as the ship started at U in full waves would carry its wave-frequency surge's
+/// velocity at t = 0 as a mean; off the course the estimate learns it. A scene that needs
 /// the exact speed imposes it (ship.surge: imposed). Why the cable's pull is balanced at once: the
 /// reference ship (3.9 t) meets tension changes of hundreds of newtons as the vehicle changes
 /// depth; balanced only through a 60 s loop, each would slow it by ΔT τ/M ≈ 1.5 m/s per

@@ -139,8 +139,9 @@ void Describe(V& v, WavesDef& d) {
             1, 512);
   v.Number("ramp_time", d.ramp_time_s, "s",
            "6dof: the waves ramp in over this long from t = 0 (a body started at rest then takes "
-           "no drift from the start); 0: none; auto: 6 periods of the (peak) wave in 6dof seas "
-           "off the course or short-crested, else 0",
+           "no drift from the start); 0: none; auto: 6 periods of the (peak) wave in 6dof "
+           "seas, except long-crested head or following seas with ship.surge: imposed (0 there, "
+           "as in the planar model)",
            Check::kNonNegativeOrAuto);
   v.Number("spreading", d.spreading, "-",
            "jonswap/pm: s of the spreading D(theta) ~ cos^(2s)(theta - heading), |theta - "

@@ -332,12 +332,19 @@ double WaveRampTimeOf(const SceneDef& scene) {
   const DominantWave d = DominantWaveOf(scene);
   if (d.omega_radps == 0.0) return 0.0;
   // Head or following long-crested seas are symmetric about the course: nothing starts a drift
-  // across it, and the run keeps the planar model's start (and its stage means).
+  // across it. With the ship's speed imposed the run then keeps the planar model's start (and
+  // its stage means). With its surge free (ship.surge: autopilot, the default) the ship started
+  // at U in full waves would take a drift from the start along it: its wave-frequency surge has
+  // a velocity of its own at t = 0 (about -0.2 m/s for the reference ship), so its mean speed
+  // starts 0.2 m/s fast and the 60 s track loop brings it back only by running slow through the
+  // free stage (1.5 % slow over 50-100 s, the tension's mean 3.7 % low there). Ramped in, the
+  // surge builds up with the waves and no drift starts (measured 0.23 % slow over 50-100 s;
+  // tests/sim/six_dof_sim_test.cc).
   bool symmetric = w.directions <= 1 && std::abs(std::sin(w.heading_rad)) <= 1e-6;
   for (const WaveComponentDef& c : w.components) {
     symmetric = symmetric && std::abs(std::sin(c.heading_rad)) <= 1e-6;
   }
-  if (symmetric) return 0.0;
+  if (symmetric && scene.ship.surge == SurgeModel::kImposed) return 0.0;
   return kAutoRampPeriods * 2.0 * hydro::kPi / d.omega_radps;
 }
 
