@@ -12,6 +12,7 @@
 #include "towsim/engine/added_mass_split.h"
 #include "towsim/engine/catenary_cable_action.h"
 #include "towsim/engine/clock.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/engine/contact_free_world.h"
 #include "towsim/engine/gravity_action.h"
 #include "towsim/engine/host_frame.h"

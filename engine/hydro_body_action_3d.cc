@@ -17,11 +17,11 @@ void HydroBodyAction3::UseRadiationMemory(RadiationKernels kernels) {
 
 void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   const hydro::RigidState s = ReadRigidState(*body_, buffer_->frame());
+  const Eigen::Matrix3d R = s.orientation.toRotationMatrix();  // body axes to world
   if (memory_) {
     last_ = model_->Forces(s, *sea_, clock_->t_s, &column_, memory_->Exchange());
     memory_->Push();
     // The memory wrench, in body axes at this step's attitude, joins the kernel's forces.
-    const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
     const Eigen::Vector3d f_W = R * memory_->wrench_B().head<3>();
     last_.dynamic_force_W += f_W;
     last_.total.force_W += f_W;
@@ -37,7 +37,6 @@ void HydroBodyAction3::updateAction(btCollisionWorld*, btScalar dt) {
   // the prediction leaves O((ω dt)²), and its iteration stays stable for every spectral ratio
   // r < 1 of the split (the roots of λ² − 2 r λ + r have |λ| = √r).
   if (has_prev_ && dt > 0) {
-    const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
     Eigen::Matrix<double, 6, 1> a_B;
     a_B << R.transpose() * (s.velocity_W - prev_.velocity_W) / dt,
         R.transpose() * (s.angular_velocity_W - prev_.angular_velocity_W) / dt;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "towsim/engine/clock.h"
-#include "towsim/engine/contact_free_world.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/engine/gravity_action.h"
 #include "towsim/engine/hydro_body_action_3d.h"
 #include "towsim/engine/impulse_buffer.h"
@@ -155,11 +155,8 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   HydroBodyAction3 hydro(&ship, m.ship_hull.get(), &sea, &clock, m.ship_split6, &impulses);
   if (m.ship_memory) hydro.UseRadiationMemory(*m.ship_memory);
   btActionInterface* actions[] = {&clock_action, &gravity, &hydro, &impulses};
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  ContactFreeWorld world(&dispatcher, &broadphase, &solver, &config);
+  ContactFreeBullet<> bullet;
+  ContactFreeWorld& world = bullet.world;
   world.setGravity(btVector3(0, 0, 0));
   world.addRigidBody(&ship, 0, 0);
   for (btActionInterface* a : actions) world.addAction(a);

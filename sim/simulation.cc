@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "towsim/engine/adapters.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/hydro/attitude.h"
 #include "towsim/hydro/frames.h"
 
@@ -89,11 +90,8 @@ struct Simulation::Impl {
   SimClock clock;
 
   // Bullet world (declaration order = construction order; destroyed in reverse).
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  JointSolver solver;
-  ContactFreeWorld world{&dispatcher, &broadphase, &solver, &config};
+  ContactFreeBullet<JointSolver> bullet;
+  ContactFreeWorld& world = bullet.world;
   btSphereShape marker{0.05};
   std::unique_ptr<btRigidBody> ship, vehicle, weight;
   std::unique_ptr<btSliderConstraint> slider;

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/engine/hydro_body_action_3d.h"
 #include "towsim/engine/strip_memory.h"
 #include "towsim/hydro/attitude.h"
@@ -168,7 +168,7 @@ class FreeHull {
   hydro::DirectionalSea sea_;
   AddedMassSplit planar_split_;
   AddedMassSplit6 split_;
-  ContactFreeTestWorld bullet_;
+  ContactFreeBullet<> bullet_;
   ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/hydro/sections.h"
 
 namespace towsim {
@@ -98,7 +98,7 @@ class FreeHull {
   hydro::StripBody model_;
   hydro::RegularWave waves_;
   AddedMassSplit split_;
-  ContactFreeTestWorld bullet_;
+  ContactFreeBullet<> bullet_;
   ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;

@@ -10,8 +10,8 @@
 #include <functional>
 #include <memory>
 
-#include "contact_free_test_world.h"
 #include "towsim/engine/adapters.h"
+#include "towsim/engine/contact_free_bullet.h"
 #include "towsim/engine/track_autopilot_action.h"
 #include "towsim/hydro/attitude.h"
 
@@ -83,7 +83,7 @@ class AutopilotRig {
     return {&clock_action_, moment_.get(), autopilot_.get(), &impulses_};
   }
   TrackAutopilotSettings settings_;
-  ContactFreeTestWorld bullet_;
+  ContactFreeBullet<> bullet_;
   ContactFreeWorld& world_ = bullet_.world;
   btSphereShape shape_{0.1};
   std::unique_ptr<btRigidBody> body_;
