@@ -316,17 +316,11 @@ class PySimulation {
   }
   // The lumped cable's nodes as cable_nodes.csv holds them (node 0 at the vehicle, x relative
   // to the towing point); (0, 2) for the catenary.
-  py::array_t<double> cable_nodes() const {
-    std::vector<Eigen::Vector2d> nodes;
-    study::CableNodesRelativeToTowpoint(*sim_, &nodes);
-    py::array_t<double> a({static_cast<py::ssize_t>(nodes.size()), py::ssize_t{2}});
-    auto m = a.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      m(static_cast<py::ssize_t>(i), 0) = nodes[i].x();
-      m(static_cast<py::ssize_t>(i), 1) = nodes[i].y();
-    }
-    return a;
-  }
+  py::array_t<double> cable_nodes() const { return CableNodes<2>(); }
+  // The same nodes in 3-D, N x 3 (x and z as cable_nodes(), y the world's across the course,
+  // 0 in the planar model), in both models: a 6-DOF run's cable_nodes.csv has y too, and
+  // cable_nodes() keeps its N x 2 for the callers that have it; (0, 3) for the catenary.
+  py::array_t<double> cable_nodes3() const { return CableNodes<3>(); }
   // The recorded samples as `towsim.run` gives them: complete once the scene's duration is
   // reached without a failure.
   py::dict result() const {
@@ -343,6 +337,18 @@ class PySimulation {
   std::shared_ptr<Scene> scene() const { return scene_; }
 
  private:
+  // The nodes as an N x D array: D = 2 gives x and z, D = 3 x, y and z.
+  template <int D>
+  py::array_t<double> CableNodes() const {
+    std::vector<Eigen::Matrix<double, D, 1>> nodes;
+    study::CableNodesRelativeToTowpoint(*sim_, &nodes);
+    py::array_t<double> a({static_cast<py::ssize_t>(nodes.size()), py::ssize_t{D}});
+    auto m = a.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      for (int j = 0; j < D; ++j) m(static_cast<py::ssize_t>(i), j) = nodes[i][j];
+    }
+    return a;
+  }
   void StepN(long n) {
     for (long i = 0; i < n; ++i) {
       const StepStatus st = sim_->Step();
@@ -638,6 +644,7 @@ PYBIND11_MODULE(_core, m) {
            "axes) before the next step, for disturbance and stability studies; a kick of the "
            "vehicle carries the weight with it. Planar bodies keep only their plane's part.")
       .def("cable_nodes", &PySimulation::cable_nodes)
+      .def("cable_nodes3", &PySimulation::cable_nodes3)
       .def("set_weight_command", &PySimulation::set_weight_command, py::arg("mps"),
            "controller.mode external: the weight speed [m/s, positive aft] from the next "
            "control period on, within the servo's limits.")

@@ -42,6 +42,7 @@ def test_sample_states_and_forces_agree(scene_path):
     assert sim.ship.position.shape == (3,) and sim.weight.velocity.shape == (3,)
     assert sim.state(towsim.Body.vehicle).position[0] == v.position[0]
     assert sim.cable_nodes().shape == (0, 2)  # the catenary has no nodes
+    assert sim.cable_nodes3().shape == (0, 3)
 
 
 def test_kick_changes_the_body_velocity_and_keeps_planar_bodies_planar(scene_path):
@@ -68,6 +69,29 @@ def test_lumped_cable_nodes(scene_path):
     nodes = sim.cable_nodes()
     assert nodes.shape == (21, 2)
     assert nodes[-1, 0] == 0.0  # x relative to the towing point, as cable_nodes.csv
+    # In 3-D: the same x and z, and y = 0 exactly in the planar model.
+    nodes3 = sim.cable_nodes3()
+    assert nodes3.shape == (21, 3)
+    assert (nodes3[:, [0, 2]] == nodes).all() and (nodes3[:, 1] == 0.0).all()
+
+
+def test_lumped_cable_nodes_in_6dof_have_the_csv_y(scene_path, tmp_path):
+    # A 6-DOF run with the waves abeam: the cable's nodes leave the x-z plane, and
+    # cable_nodes3() at the run's end gives them as the 6-DOF cable_nodes.csv's last row holds
+    # them (t_s, then x, y, z of each node from node 0 at the vehicle, relative to the towing
+    # point; the CSV prints 9 significant digits).
+    over = {**SHORT, "simulation.duration": 2, "cable.model": "lumped",
+            "simulation.motion": "6dof", "waves.heading_deg": 90, "waves.ramp_time": 1}
+    sim = towsim.Simulation(scene_path, set=over)
+    sim.step(sim.scene_steps)
+    nodes3 = sim.cable_nodes3()
+    assert nodes3.shape == (21, 3)
+    assert np.abs(nodes3[:, 1]).max() > 1e-6  # the beam sea sways the cable
+    assert (sim.cable_nodes() == nodes3[:, [0, 2]]).all()
+    towsim.run(scene_path, set=over, out=tmp_path)
+    last = np.loadtxt(tmp_path / "cable_nodes.csv", delimiter=",", skiprows=1)[-1]
+    assert last[0] == pytest.approx(2.0)
+    np.testing.assert_allclose(last[1:].reshape(-1, 3), nodes3, rtol=1e-8, atol=1e-9)
 
 
 def test_weight_command_needs_external_mode(scene_path):
