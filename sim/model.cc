@@ -160,6 +160,7 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   world.setGravity(btVector3(0, 0, 0));
   world.addRigidBody(&ship, 0, 0);
   for (btActionInterface* a : actions) world.addAction(a);
+  PrimeForces(&world, {&gravity, &hydro}, &impulses, dt);  // as the run's first step has them
   double sum = 0.0;
   for (long i = 0; i < start + n; ++i) {
     world.stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
