@@ -48,6 +48,16 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
         "with waves.ramp_time: 0: the ship, started at rest in full waves, turns up to 80 deg "
         "before its autopilot brings it back (at 135 deg); leave waves.ramp_time at auto or set "
         "it (30 s ramps them in within 2 deg, docs/six-dof.md)");
+  } else if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
+             s.waves.type != WaveType::kNone && s.ship.surge == SurgeModel::kAutopilot &&
+             s.waves.ramp_time_s == 0.0) {
+    out.emplace_back(
+        "simulation.motion: 6dof with the ship's surge free (ship.surge: autopilot) and "
+        "waves.ramp_time: 0: the ship, started at its speed in full waves, carries its "
+        "wave-frequency surge's velocity at t = 0 as a mean and its autopilot takes it back "
+        "over a minute (the reference ship then runs 1.5 % slow through the free stage, its "
+        "tension 3.7 % low); leave waves.ramp_time at auto or set ship.surge: imposed "
+        "(docs/six-dof.md)");
   }
   if (s.controller.enabled && s.controller.mode == ControllerMode::kExternal) {
     out.emplace_back(

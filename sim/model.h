@@ -109,8 +109,10 @@ inline constexpr double kAutoRampPeriods = 6.0;
 /// The ramp-in time the scene's waves get [s] (SystemModel::wave_ramp_s): waves.ramp_time when
 /// given; auto: kAutoRampPeriods periods of the (peak or largest) wave in a 6-DOF sea off the
 /// course or short-crested, where a body started at rest would otherwise drift and turn from
-/// the start (docs/six-dof.md), and 0 in calm water, head or following long-crested seas and
-/// the planar model.
+/// the start (docs/six-dof.md), and in head or following long-crested seas with the ship's
+/// surge free (ship.surge: autopilot), where it would start with its wave-frequency surge's
+/// velocity as a mean; 0 in calm water, head or following long-crested seas with the ship's
+/// speed imposed, and the planar model.
 double WaveRampTimeOf(const SceneDef& scene);
 
 /// `def` with its mesh strips loaded when it is a mesh hull (`hull.shape: mesh`): the hull's

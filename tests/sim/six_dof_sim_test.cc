@@ -181,26 +181,30 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   // low). What must hold:
   // - the depth it is controlled to keeps its stage means within 0.5 % (the bound;
   //   measured 0.075 % or better);
-  // - the ship's mean speed over each window within 0.5 % of U (measured 0.23 % at most), and
-  //   its track within 1.5 m of x0 + U t (measured 0.85 m; 2.6 m without the ramp, 9.3 m
-  //   before the feed-forward);
+  // - the ship's mean speed over each window within 0.5 % of U (measured 0.24 % at most; the
+  //   slope of a straight line fitted to its x over the window, as its ±0.125 m of surge would
+  //   move a speed from the window's ends by up to 0.2 %), and its track within 1.5 m of
+  //   x0 + U t (measured 0.85 m; 2.6 m without the ramp, 9.3 m before the feed-forward);
   // - the tension moves by what the vehicle's drag explains. Free surge moves the towing point
   //   along x with the ship, which changes how much the vehicle's speed through the water
   //   fluctuates (its drag's standard deviation falls from 214 N to 173 N over 350-400 s). A
-  //   quadratic drag D = c (U + u)² has the mean c U² + c σ_u², and σ_D = 2 c U σ_u to first
-  //   order, so its quasi-steady part c U² = D̄ − σ_D² / (4 D̄). That part must scale with the
-  //   mean speed squared (ΔS = S₁/S₀ − (U₁/U₀)², within 0.5 %; measured 0.23 % at most, what
-  //   is left being the induced drag, which does not go with U² alone, and the expansion's
-  //   fourth-order terms), and the tension's mean must move with the drag's (ΔT − ΔD within
-  //   0.5 % of T; measured 0.31 %, the cable's share of the vehicle's oscillation). So of the
-  //   tension's stage-mean moves (-1.2 % in the free stage, -0.97 % after) all but 0.3 % is the
-  //   smaller fluctuation and the mean speed;
-  // - the vehicle's pitch within 1.5 % (measured +1.27 % at 150-200 s, 0.025°; +0.82 % or less
-  //   elsewhere): its mean is set by moments whose second-order means move with the smaller
-  //   oscillation as the drag's does (0.4-0.7 % here), and by the mean speed (about 1.2 % of
-  //   pitch per 1 % of speed, as measured across runs with different start transients: 0.3 % at
-  //   the 0.25 % speed bound), and 0.5 % (the bound) for the rest. The weight within 1 %
-  //   of its 0.4 m travel (measured 0.65 %), as the trim follows.
+  //   quadratic drag D = c (U + u)², u of zero mean, has the mean c U² + c σ_u², and
+  //   σ_D = 2 c U σ_u to first order, so its quasi-steady part c U² = D̄ − σ_D² / (4 D̄) up to
+  //   a term in u's skewness, μ₃/U³ of it, and fourth-order ones (σ_u/U is 0.14-0.18 here:
+  //   about 0.05 %). That part must scale with the mean speed squared (ΔS = S₁/S₀ − (U₁/U₀)²,
+  //   within 0.5 %; measured 0.15 % at most, 0.16 % with single-precision Bullet, what is left
+  //   being the induced drag, which does not go with U² alone, and those terms), and the
+  //   tension's mean must move with the drag's (ΔT − ΔD within 0.5 % of T; measured 0.31 %,
+  //   the cable's share of the vehicle's oscillation). Without the fluctuation's term ΔS would
+  //   be 0.4-0.7 %. So of the tension's stage-mean moves (-1.2 % in the free stage, -0.97 %
+  //   after) all but 0.3 % is the smaller fluctuation and the mean speed;
+  // - the vehicle's pitch within 1.5 %: measured +1.27 % at 150-200 s (0.025°), +0.82 % or
+  //   less elsewhere (1 % before the ramp, which then measured 0.76 %). This move is not
+  //   decomposed here: the vehicle's mean moments have second-order parts that change with its
+  //   smaller oscillation (its pitch's standard deviation falls from 1.11° to 0.85° over
+  //   350-400 s), as the drag's mean does, and the pitch follows the window's mean speed (about
+  //   1.2 % of pitch per 1 % of speed across runs with different starts). The weight within
+  //   1 % of its 0.4 m travel (measured 0.65 %), as the trim follows.
   // Lateral motion stays at round-off. With single-precision Bullet the weight's stage means
   // scatter by 1e-3 m more (the planar run's last one moves by 0.9 mm between the two
   // precisions).
@@ -222,13 +226,19 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
     const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
     const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
     const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
-    // The ship's mean speed over the window, from its CG's x at the window's ends.
-    size_t i0 = 0, i1 = 0;
+    // The ship's mean speed over the window: the slope of the least-squares line through its
+    // CG's x.
+    double st = 0.0, sx = 0.0, stt = 0.0, stx = 0.0;
+    int n = 0;
     for (size_t i = 0; i < b.t.size(); ++i) {
-      if (b.t[i] <= w[0] + 1e-9) i0 = i;
-      if (b.t[i] <= w[1] + 1e-9) i1 = i;
+      if (b.t[i] < w[0] - 1e-9 || b.t[i] > w[1] + 1e-9) continue;
+      st += b.t[i];
+      sx += b.ship_x[i];
+      stt += b.t[i] * b.t[i];
+      stx += b.t[i] * b.ship_x[i];
+      ++n;
     }
-    const double speed = (b.ship_x[i1] - b.ship_x[i0]) / (b.t[i1] - b.t[i0]) / U;
+    const double speed = (n * stx - st * sx) / (n * stt - st * st) / U;
     const double dS = quasi_steady(b, w) / quasi_steady(a, w) - speed * speed;
     std::printf(
         "[measured] %3.0f-%3.0f s: depth %+.4f %%, speed %+.3f %%, tension %+.3f %%, drag %+.3f "
@@ -667,13 +677,13 @@ TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
   EXPECT_NEAR(BuildSystemModel(head)->ship_wave_mean_load.z(), 0.0, 1e-9);
 }
 
-TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveInSeasOffTheCourse) {
+TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveWhereTheShipWouldDriftFromTheStart) {
   // waves.ramp_time: auto (the default). In a 6-DOF sea off the course or short-crested, or
   // with the ship's surge free, six periods of the (peak) wave: the reference wave is 36 m long
   // in deep water, so its period is √(2π λ / g) = 4.8027 s and the ramp 28.816 s; the JONSWAP
   // peak period is the scene's tp. Head and following long-crested seas with the ship's speed
-  // imposed, calm water and the planar model get none, and only an explicit 0 off the course
-  // is warned about.
+  // imposed, calm water and the planar model get none. An explicit 0 is warned about off the
+  // course and, in head seas, with the surge free.
   const auto has_ramp_warning = [](const SceneDef& s) {
     for (const std::string& w : SceneWarnings(s)) {
       if (w.find("waves.ramp_time") != std::string::npos) return true;
@@ -685,7 +695,12 @@ TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveInSeasOffTheCourse) {
   scene.simulation.motion = Motion::kSixDof;
   const double period = std::sqrt(2.0 * hydro::kPi * 36.0 / scene.simulation.gravity_mps2);
   EXPECT_NEAR(WaveRampTimeOf(scene), 6.0 * period, 1e-9);  // head seas, surge free
+  EXPECT_FALSE(has_ramp_warning(scene));
+  scene.waves.ramp_time_s = 0.0;
+  EXPECT_TRUE(has_ramp_warning(scene));
   scene.ship.surge = SurgeModel::kImposed;
+  EXPECT_FALSE(has_ramp_warning(scene));
+  scene.waves.ramp_time_s = kAuto;
   EXPECT_EQ(WaveRampTimeOf(scene), 0.0);  // head seas, the speed imposed
   scene.waves.heading_rad = 0.75 * hydro::kPi;
   EXPECT_NEAR(WaveRampTimeOf(scene), 6.0 * period, 1e-9);
