@@ -194,10 +194,11 @@ TEST(ContactFreeWorld, StepsLikeBulletOnceABodyCanCollide) {
   world.removeRigidBody(&quiet);
 }
 
-// A world that collides past ContactFreeCollisionInfo's small pools (40 spheres on a ground
-// box: 40 contact manifolds and their algorithms against 16 pooled) draws the rest from the
-// heap, as Bullet does when its pools run out: its bodies move bit for bit as in Bullet's
-// default configuration (4096 pooled), and they rest on the ground.
+// A world that collides past ContactFreeCollisionInfo's small pools (40 spheres dropped on a
+// ground box: 40 contact manifolds and their algorithms against 16 pooled) draws the rest from
+// the heap, as Bullet does when its pools run out, and the spheres come to rest on the ground.
+// A smoke test of that fallback: pool or heap only changes where a manifold lives, so beside
+// Bullet's default configuration (4096 pooled) the bodies move bit for bit.
 TEST(ContactFreeWorld, ItsSmallPoolsCollideLikeBulletsDefaultConfiguration) {
   constexpr int kSpheres = 40;
   static_assert(kSpheres > kContactFreePoolSize);
@@ -210,7 +211,7 @@ TEST(ContactFreeWorld, ItsSmallPoolsCollideLikeBulletsDefaultConfiguration) {
       for (int i = 0; i < kSpheres; ++i) {
         btRigidBody::btRigidBodyConstructionInfo ci(1.0, nullptr, &sphere,
                                                     btVector3(0.1, 0.1, 0.1));
-        ci.m_startWorldTransform.setOrigin(btVector3(2.0 * i, 0, 0.6 + 0.01 * i));
+        ci.m_startWorldTransform.setOrigin(btVector3(2.0 * i, 0, 1.1 + 0.01 * i));
         balls.push_back(std::make_unique<btRigidBody>(ci));
         world.addRigidBody(balls.back().get());
       }
