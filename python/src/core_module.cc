@@ -317,8 +317,9 @@ class PySimulation {
   // The lumped cable's nodes as cable_nodes.csv holds them (node 0 at the vehicle, x relative
   // to the towing point); (0, 2) for the catenary.
   py::array_t<double> cable_nodes() const { return CableNodes<2>(); }
-  // The same nodes in 3-D, N x 3 (x and z as cable_nodes(), y the world's across the course,
-  // 0 in the planar model), in both models: a 6-DOF run's cable_nodes.csv has y too, and
+  // The same nodes in 3-D, N x 3 (x and z as cable_nodes(), y the world's relative to the
+  // towing point as x is, 0 in the planar model), in both models: a 6-DOF run's
+  // cable_nodes.csv has y too, and
   // cable_nodes() keeps its N x 2 for the callers that have it; (0, 3) for the catenary.
   py::array_t<double> cable_nodes3() const { return CableNodes<3>(); }
   // The recorded samples as `towsim.run` gives them: complete once the scene's duration is

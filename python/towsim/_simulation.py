@@ -13,7 +13,8 @@ class Simulation(_core.Simulation):
     ``weight`` (BodyState: position, orientation (w, x, y, z), velocity, angular_velocity, world
     frame, z up); ``cable_forces()`` (on_ship, on_vehicle [N]); ``cable_nodes()`` (the lumped
     cable's nodes as the planar cable_nodes.csv holds them, N x 2: x, z); ``cable_nodes3()`` (the
-    same N x 3: x, y, z, y = 0 in the planar model, as a 6-DOF cable_nodes.csv holds them);
+    same N x 3: x, y, z, x and y relative to the towing point, y = 0 in the planar model, as a
+    6-DOF cable_nodes.csv holds them);
     ``set_weight_command(mps)`` with
     ``controller.mode: external``; ``result()``: what was stepped so far as a RunResult (the
     samples at the output interval, as ``towsim run`` takes them).
