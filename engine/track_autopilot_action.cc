@@ -41,10 +41,10 @@ void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
     disturbance_ += (dt / s_.time_constant_s) * (pushed - disturbance_);
   }
   const double tau = s_.time_constant_s;
-  // The track loops' errors (their z, the heading's, is replaced below).
-  const Eigen::Vector3d error(st.position_W.x() - (s_.start_x_m + s_.speed_mps * clock_->t_s),
-                              st.position_W.y(), 0.0);
-  const Eigen::Vector3d error_rate(rate.x() - s_.speed_mps, rate.y(), 0.0);
+  // The track loops' errors, x − x_ref and y, and their rates.
+  const Eigen::Vector2d error(st.position_W.x() - (s_.start_x_m + s_.speed_mps * clock_->t_s),
+                              st.position_W.y());
+  const Eigen::Vector2d error_rate(rate.x() - s_.speed_mps, rate.y());
   // The wave filter, by semi-implicit Euler (ω_f dt = 0.006 at the reference's dt and τ_ψ), on
   // the heading unwrapped about the filtered one.
   const double tau_psi = s_.heading_time_constant_s;
@@ -56,14 +56,16 @@ void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
   }
   tow_pull_ = tow_();
   load_ = LoadAt(s_, clock_->t_s);
-  command_ = -tow_pull_ - load_ - disturbance_ -
-             inertia.cwiseProduct(2.0 * error_rate / tau + error / (tau * tau));
+  // The track loops' critically damped PD of τ, and the heading loop's PID of τ_ψ on the
+  // filtered heading.
+  const Eigen::Vector2d track =
+      inertia.head<2>().cwiseProduct(2.0 * error_rate / tau + error / (tau * tau));
   const double heading_error = std::remainder(heading_f_, 2.0 * hydro::kPi);  // ψ_ref = 0
   if (dt > 0) heading_integral_ += dt * heading_error;
-  command_.z() = -tow_pull_.z() - load_.z() - disturbance_.z() -
-                 inertia.z() / (tau_psi * tau_psi) *
-                     (2.0 * tau_psi * heading_rate_f_ + heading_error +
-                      heading_integral_ / (kHeadingIntegralRatio * tau_psi));
+  const double heading = inertia.z() / (tau_psi * tau_psi) *
+                         (2.0 * tau_psi * heading_rate_f_ + heading_error +
+                          heading_integral_ / (kHeadingIntegralRatio * tau_psi));
+  command_ = -tow_pull_ - load_ - disturbance_ - Eigen::Vector3d(track.x(), track.y(), heading);
   prev_rate_ = rate;
   has_prev_ = true;
   hydro::Wrench w;

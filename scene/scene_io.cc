@@ -101,13 +101,15 @@ class Reader {
     return node_[key];
   }
 
-  double ReadDouble(const YAML::Node& n, const std::string& p) const {
-    if (!n.IsScalar()) Fail(n, p, "must be a number");
+  // `what` names what the key takes, for the message.
+  double ReadDouble(const YAML::Node& n, const std::string& p,
+                    const std::string& what = "a number") const {
+    if (!n.IsScalar()) Fail(n, p, "must be " + what);
     double v = 0.0;
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      Fail(n, p, "must be a number, got '" + n.Scalar() + "'");
+      Fail(n, p, "must be " + what + ", got '" + n.Scalar() + "'");
     }
     return v;
   }
@@ -129,14 +131,8 @@ class Reader {
       x = kAuto;
       return;
     }
-    if (check == Check::kNonNegativeOrAuto && n.IsScalar()) {
-      try {
-        (void)n.as<double>();
-      } catch (const YAML::Exception&) {
-        Fail(n, p, "must be a number >= 0 or auto, got '" + n.Scalar() + "'");
-      }
-    }
-    const double v = ReadDouble(n, p);
+    const double v =
+        ReadDouble(n, p, check == Check::kNonNegativeOrAuto ? "a number >= 0 or auto" : "a number");
     if (std::isnan(v)) Fail(n, p, "must be a number, got NaN");
     if (std::isinf(v) && !(check == Check::kPositiveOrInf && v > 0)) {
       Fail(n, p, "must be finite, got " + n.Scalar());

@@ -205,7 +205,9 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   // Only the moment: the mean surge and sway force on the hull held on its track is mostly the
   // cross-flow drag of the water's orbital velocity, which a hull that sways with the water
   // (its sway RAO is near 1 in long waves) does not meet. Fed forward, it put the ship 28 m off
-  // its line in beam seas with a 0.5 m/s cross current (2.8 m without it).
+  // its line in beam seas with a 0.5 m/s cross current, when it was tried (without it 2.8 m
+  // then; 2.46 m at most now, re-measured 2026-12-18 with the reference scene at
+  // waves.heading_deg: 90, current.velocity: [0, 0.5, 0]).
   m->ship_wave_mean_load = m->ship_calm_load;
   m->ship_wave_mean_load.z() = sum.z() / samples;
   // The surge force, in a regular wave along the course: that of the ship moving in it

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "free_hull.h"
+#include "harmonic_fit.h"
 #include "towsim/study/rao.h"
 
 namespace towsim {
@@ -43,20 +44,6 @@ study::BoxBarge BargeOf(const BoxHull& hull) {
   b.density_kgpm3 = BoxHull::kRho;
   b.gravity_mps2 = BoxHull::kG;
   return b;
-}
-
-// The complex amplitude X of x(t) ≈ Re{X e^{iωt}} + c + d t, by least squares on cos ωt, sin ωt,
-// a constant and a linear trend (sway has no restoring and may carry a slow drift): x = a cos ωt +
-// b sin ωt + … gives X = a − i b.
-Complex HarmonicAt(const std::vector<double>& t, const std::vector<double>& x, double omega) {
-  Eigen::MatrixXd A(t.size(), 4);
-  Eigen::VectorXd y(t.size());
-  for (size_t i = 0; i < t.size(); ++i) {
-    A.row(i) << std::cos(omega * t[i]), std::sin(omega * t[i]), 1.0, t[i];
-    y(i) = x[i];
-  }
-  const Eigen::Vector4d c = A.colPivHouseholderQr().solve(y);
-  return {c(0), -c(1)};
 }
 
 // Sway of the CG and heave per ζa, roll per k ζa, relative to the elevation at the barge's mean

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 
+#include "harmonic_fit.h"
 #include "towsim/engine/adapters.h"
 #include "towsim/engine/contact_free_bullet.h"
 #include "towsim/engine/track_autopilot_action.h"
@@ -109,22 +110,6 @@ std::complex<double> HeadingPerMoment(const TrackAutopilotSettings& s, double om
   return (jw * tau / (1.0 + jw * tau)) / (I * jw * jw + C * F);
 }
 
-// Amplitude of the ω-component of x(t) sampled over whole periods (least squares on sin, cos).
-double AmplitudeAt(const std::vector<double>& t, const std::vector<double>& x, double omega) {
-  double ss = 0, cc = 0, sc = 0, xs = 0, xc = 0;
-  for (size_t i = 0; i < t.size(); ++i) {
-    const double s = std::sin(omega * t[i]), c = std::cos(omega * t[i]);
-    ss += s * s;
-    cc += c * c;
-    sc += s * c;
-    xs += x[i] * s;
-    xc += x[i] * c;
-  }
-  const double det = ss * cc - sc * sc;
-  const double a = (xs * cc - xc * sc) / det, b = (xc * ss - xs * sc) / det;
-  return std::hypot(a, b);
-}
-
 // A yaw moment at a wave frequency: the heading moves nearly as a free body's, M/(I ω²), changed
 // by the share the loop's transfer function says. Expected from HeadingPerMoment; 0.5 % allows
 // the loop's one-step lags (ω dt = 1.6e-2 rad of phase on a 5–10 % reaction) and the filter's
@@ -146,7 +131,7 @@ TEST(TrackAutopilot, WaveFrequencyYawIsTheLoopsTransferFunction) {
       }
     }
     const double expected = M0 * std::abs(HeadingPerMoment(rig.settings(), omega));
-    const double measured = AmplitudeAt(t, yaw, omega);
+    const double measured = std::abs(HarmonicAt(t, yaw, omega));
     const double free = M0 / (kYawI * omega * omega);
     std::printf("omega %.2f: yaw amplitude %.6f rad, loop %.6f, free %.6f (%+.2f %%)\n", omega,
                 measured, expected, free, 100.0 * (measured / free - 1.0));

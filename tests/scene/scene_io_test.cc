@@ -156,6 +156,8 @@ TEST(SceneIo, RampTimeIsANumberOrAuto) {
   EXPECT_TRUE(std::isnan(LoadSceneFromString(yaml, "as_run.yaml").waves.ramp_time_s));
   EXPECT_EQ(ErrorOf("waves:\n  ramp_time: soon\n"),
             "t.yaml:2:14: waves.ramp_time: must be a number >= 0 or auto, got 'soon'");
+  EXPECT_EQ(ErrorOf("waves:\n  ramp_time: [1, 2]\n"),
+            "t.yaml:2:14: waves.ramp_time: must be a number >= 0 or auto");
   EXPECT_EQ(ErrorOf("simulation: {motion: 6dof}\nwaves:\n  ramp_time: -1\n"),
             "t.yaml:3:14: waves.ramp_time: must be >= 0, got -1");
 }
