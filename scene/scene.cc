@@ -40,17 +40,16 @@ std::vector<std::string> SceneWarnings(const SceneDef& s) {
                   w.key.c_str(), w.steepness, w.length_m);
     out.emplace_back(buf);
   }
-  if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
-      s.waves.type != WaveType::kNone && std::abs(std::sin(s.waves.heading_rad)) > 1e-6 &&
-      s.waves.ramp_time_s == 0.0) {
+  // A 6-DOF sea switched on at full height at t = 0.
+  const bool unramped_6dof = s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
+                             s.waves.type != WaveType::kNone && s.waves.ramp_time_s == 0.0;
+  if (unramped_6dof && std::abs(std::sin(s.waves.heading_rad)) > 1e-6) {
     out.emplace_back(
         "simulation.motion: 6dof in seas off the ship's course (waves.heading_deg not 0 or 180) "
         "with waves.ramp_time: 0: the ship, started at rest in full waves, turns up to 80 deg "
         "before its autopilot brings it back (at 135 deg); leave waves.ramp_time at auto or set "
         "it (30 s ramps them in within 2 deg, docs/six-dof.md)");
-  } else if (s.simulation.motion == Motion::kSixDof && s.waves.enabled &&
-             s.waves.type != WaveType::kNone && s.ship.surge == SurgeModel::kAutopilot &&
-             s.waves.ramp_time_s == 0.0) {
+  } else if (unramped_6dof && s.ship.surge == SurgeModel::kAutopilot) {
     out.emplace_back(
         "simulation.motion: 6dof with the ship's surge free (ship.surge: autopilot) and "
         "waves.ramp_time: 0: the ship, started at its speed in full waves, carries its "

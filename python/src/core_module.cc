@@ -319,8 +319,8 @@ class PySimulation {
   py::array_t<double> cable_nodes() const { return CableNodes<2>(); }
   // The same nodes in 3-D, N x 3 (x and z as cable_nodes(), y the world's relative to the
   // towing point as x is, 0 in the planar model), in both models: a 6-DOF run's
-  // cable_nodes.csv has y too, and
-  // cable_nodes() keeps its N x 2 for the callers that have it; (0, 3) for the catenary.
+  // cable_nodes.csv has y too, and cable_nodes() keeps its N x 2 for the callers that have
+  // it; (0, 3) for the catenary.
   py::array_t<double> cable_nodes3() const { return CableNodes<3>(); }
   // The recorded samples as `towsim.run` gives them: complete once the scene's duration is
   // reached without a failure.
