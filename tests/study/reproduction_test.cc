@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "towsim/hydro/frames.h"
 #include "towsim/scene/scene_io.h"
@@ -95,6 +96,29 @@ TEST_F(ReferenceRun, PapersItemsHold) {
       EXPECT_FALSE(item.holds);
     } else {
       EXPECT_TRUE(item.holds);
+    }
+  }
+}
+
+// The "the paper's items unchanged" in six degrees of freedom (simulation.motion: 6dof),
+// in head seas as the reference scene is: with the ship's surge free under the autopilot (the
+// default; its stage means move by up to 1.5 % against the planar run's, docs/six-dof.md) and
+// imposed (the paper's ship moved in heave and pitch only). Every item's verdict is the planar
+// run's, item 7's known deviation included (measured: the same nine verdicts in both).
+TEST_F(ReferenceRun, PapersItemsHoldAsInThePlanarRunInSixDegreesOfFreedom) {
+  const study::Reproduction& planar = Result();
+  for (const SurgeModel surge : {SurgeModel::kAutopilot, SurgeModel::kImposed}) {
+    SceneDef six = Scene();
+    six.simulation.motion = Motion::kSixDof;
+    six.ship.surge = surge;
+    const std::string name = surge == SurgeModel::kAutopilot ? "6dof_free" : "6dof_imposed";
+    const study::Reproduction r =
+        study::EvaluateReproduction(Run(six, name), 2 * kPi / EncounterFrequencyOf(six));
+    ASSERT_EQ(r.items.size(), planar.items.size()) << name;
+    for (size_t i = 0; i < r.items.size(); ++i) {
+      SCOPED_TRACE(name + ", item " + std::to_string(r.items[i].number) + ": " + r.items[i].what +
+                   ": " + r.items[i].towsim + " (planar: " + planar.items[i].towsim + ")");
+      EXPECT_EQ(r.items[i].holds, planar.items[i].holds);
     }
   }
 }
