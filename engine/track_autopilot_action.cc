@@ -65,13 +65,37 @@ void TrackAutopilotAction::updateAction(btCollisionWorld*, btScalar dt) {
   const double heading = inertia.z() / (tau_psi * tau_psi) *
                          (2.0 * tau_psi * heading_rate_f_ + heading_error +
                           heading_integral_ / (kHeadingIntegralRatio * tau_psi));
-  command_ = -tow_pull_ - load_ - disturbance_ - Eigen::Vector3d(track.x(), track.y(), heading);
+  command_ = -BalancedPull(tow_pull_, dt) - load_ - disturbance_ -
+             Eigen::Vector3d(track.x(), track.y(), heading);
   prev_rate_ = rate;
   has_prev_ = true;
   hydro::Wrench w;
   w.force_W = {command_.x(), command_.y(), 0.0};
   w.moment_W = {0.0, 0.0, command_.z()};
   buffer_->AddWrench(ship_, w, dt);
+}
+
+Eigen::Vector3d TrackAutopilotAction::BalancedPull(const Eigen::Vector3d& pull, double dt) {
+  const double wc = s_.encounter_frequency_radps / kPullFilterRatio;
+  if (!(wc * s_.time_constant_s >= kMinimumPullFilterRatio)) return pull;
+  if (!pull_filter_primed_) {
+    pull_f_ = pull;  // at rest on the first pull
+    pull_filter_primed_ = true;
+  }
+  // x'' + 2 ζ ω_c x' + ω_c² x = ω_c² T by semi-implicit Euler (ω_c dt = 0.003 at the
+  // reference's), and H T = x + (2 ζ / ω_c) x'.
+  if (dt > 0) {
+    pull_rate_f_ +=
+        dt * (wc * wc * (pull - pull_f_) - 2.0 * kPullFilterDamping * wc * pull_rate_f_);
+    pull_f_ += dt * pull_rate_f_;
+  }
+  const Eigen::Vector3d wave_part = pull - pull_f_ - (2.0 * kPullFilterDamping / wc) * pull_rate_f_;
+  return pull - PullRelease(clock_->t_s, s_.wave_ramp_s) * wave_part;
+}
+
+double TrackAutopilotAction::PullRelease(double t_s, double wave_ramp_s) {
+  if (t_s < wave_ramp_s) return 0.0;
+  return hydro::DirectionalSea::RampFactor(t_s - wave_ramp_s, wave_ramp_s);
 }
 
 }  // namespace towsim

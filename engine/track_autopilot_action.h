@@ -39,15 +39,20 @@ struct TrackAutopilotSettings {
   Eigen::Vector3d calm_load = Eigen::Vector3d::Zero();
   Eigen::Vector3d wave_mean_load = Eigen::Vector3d::Zero();
   double wave_ramp_s = 0.0;
+  /// The encounter frequency ω_e of the sea's waves (its peak's) [rad/s]: the cable's pull is
+  /// balanced through the wave filter H of ω_c = ω_e/kPullFilterRatio, so that its
+  /// wave-frequency part surges and sways the ship. 0 (calm water), or ω_c below
+  /// kMinimumPullFilterRatio/τ: the pull is balanced at once.
+  double encounter_frequency_radps = 0.0;
 };
 
 /// A weak autopilot on surge, sway and yaw, acting at the ship's CG in world axes. Each loop
 /// (coordinate e: x − x_ref, y, ψ; inertia M) applies
 ///   F = −T − L − D̂ − M (2 ė/τ + e/τ²)
 /// (the heading loop with τ_ψ, on the filtered heading; below):
-/// - −T: the towing cable's pull (its x and y force and its moment about z at the CG, from
-///   `tow`), balanced at once, as a towing ship's propulsion and rudder balance their tow: the
-///   ship is not dragged about by what it tows (its heave, roll and pitch still feel the cable);
+/// - −H T: the towing cable's pull T (its x and y force and its moment about z at the CG, from
+///   `tow`) through a wave filter H, as a towing ship's propulsion and rudder balance their tow
+///   but not its wave-frequency part, which surges, sways and yaws the ship (below);
 /// - −L: the ship's load on its nominal track, worked out before the run (the calm water's,
 ///   a current's drag, the waves' mean yaw moment on the hull held on the track, and in head
 ///   and following regular seas the mean surge force on the ship moving in them, its added
@@ -65,13 +70,28 @@ struct TrackAutopilotSettings {
 /// and following seas is fed forward (the load's surge part, measured on the moving ship
 /// before the run: sim/model.cc), which took the reference ship's largest track error from
 /// 9.3 m to 2.6 m; the waves' ramp (sim's waves.ramp_time: auto with the surge free) took it
-/// to 0.85 m, as the ship started at U in full waves would carry its wave-frequency surge's
-/// velocity at t = 0 as a mean; off the course the estimate learns it. A scene that needs
-/// the exact speed imposes it (ship.surge: imposed). Why the cable's pull is balanced at once: the
-/// reference ship (3.9 t) meets tension changes of hundreds of newtons as the vehicle changes
-/// depth; balanced only through a 60 s loop, each would slow it by ΔT τ/M ≈ 1.5 m/s per
-/// 100 N and leave it 100 m behind (measured before this feed-forward). Heave, roll and pitch
-/// are not touched.
+/// to 0.85 m (1.0 m with the wave pull left to the ship, below), as the ship started at U in full
+/// waves would carry its wave-frequency surge's velocity at t = 0 as a mean; off the course the
+/// estimate learns it. A scene that needs the exact speed imposes it (ship.surge: imposed). Why the
+/// cable's pull is balanced by a feed- forward at all: the reference ship (3.9 t) meets tension
+/// changes of hundreds of newtons as the vehicle changes depth; balanced only through a 60 s loop,
+/// each would slow it by ΔT τ/M ≈ 1.5 m/s per 100 N and leave it 100 m behind (measured before this
+/// feed-forward).
+///
+/// The wave filter: H(s) = (ω_c² + 2 ζ ω_c s)/(s² + 2 ζ ω_c s + ω_c²), ω_c = ω_e/6, ζ = 0.5, so
+/// what the ship feels of the pull is (1 − H) T, a second-order high-pass,
+/// s²/(s² + 2 ζ ω_c s + ω_c²): at the encounter frequency 1.014 of the pull with a lead of 9.7°
+/// (the wave pull then surges the reference ship by ±0.05 m/s against its ±0.22 m/s from the
+/// waves), while a slow change of the pull leaves no lasting push (1 − H has a double zero at
+/// s = 0: a step ΔT moves the ship by at most 1.16 ΔT/(M ω_c²), 0.35 m for 100 N, measured 0.28 m,
+/// and the loops bring it back). A low-pass H (tried: 0.5 rad/s) let every tension step slow the
+/// ship for its lag (ΔT · 2/ω_c of impulse) and left it 15 m off its track; a notch at ω_e (tried,
+/// ζ = 0.5) did the same for its lag of 2 ζ/ω_e = 0.57 s, 2.9 m and 0.59 % fast through stage I.
+/// The wave part is released after the waves' ramp, over another ramp's length (PullRelease), so
+/// that the tow's start transient, as the vehicle settles while the waves come in, is balanced
+/// (released with the waves, it ran the reference ship 1 m ahead and left it 0.45 % slow through
+/// the free stage). Without waves (ω_e = 0), or where ω_c τ < 2 (a following sea's encounter
+/// frequency near zero), the pull is balanced at once. Heave, roll and pitch are not touched.
 ///
 /// The heading loop is faster, τ_ψ (6 s by default), and has an integral, because a 60 s loop
 /// cannot hold a hull without directional stability: the waves' mean yaw moment on the
@@ -96,10 +116,19 @@ class TrackAutopilotAction : public btActionInterface {
   static constexpr double kHeadingFilterRatio = 6.0;
   /// T_i / τ_ψ of the heading loop's integral.
   static constexpr double kHeadingIntegralRatio = 4.0;
+  /// ω_e/ω_c of the pull's wave filter.
+  static constexpr double kPullFilterRatio = 6.0;
+  /// ζ of the pull's wave filter.
+  static constexpr double kPullFilterDamping = 0.5;
+  /// The pull's wave filter is used only where ω_c τ reaches this.
+  static constexpr double kMinimumPullFilterRatio = 2.0;
   TrackAutopilotAction(btRigidBody* ship, const TrackAutopilotSettings& settings,
                        const SimClock* clock, ImpulseBuffer* buffer, TowPull tow);
   void updateAction(btCollisionWorld*, btScalar dt) override;
   void debugDraw(btIDebugDraw*) override {}
+  /// The share of the pull's wave part left to the ship at t: 0 until the waves' ramp of
+  /// `wave_ramp_s` is over, then rising over as long again as the ramp does (1 without a ramp).
+  static double PullRelease(double t_s, double wave_ramp_s);
   /// The force (world x, y) and yaw moment of the last update [N, N, N m].
   const Eigen::Vector3d& last_command() const { return command_; }
 
@@ -114,6 +143,11 @@ class TrackAutopilotAction : public btActionInterface {
   Eigen::Vector3d tow_pull_ = Eigen::Vector3d::Zero();   // T at the last update
   Eigen::Vector3d prev_rate_ = Eigen::Vector3d::Zero();  // (v_x, v_y, r) at the last update
   Eigen::Vector3d load_ = Eigen::Vector3d::Zero();       // L at the last update
+  // The pull the command balances: the cable's through the wave filter (or all of it).
+  Eigen::Vector3d BalancedPull(const Eigen::Vector3d& pull, double dt);
+  // The pull's wave filter: its low-pass state and that state's rate.
+  Eigen::Vector3d pull_f_ = Eigen::Vector3d::Zero(), pull_rate_f_ = Eigen::Vector3d::Zero();
+  bool pull_filter_primed_ = false;
   bool has_prev_ = false;
   double heading_f_ = 0.0, heading_rate_f_ = 0.0;  // the wave-filtered ψ and its rate
   double heading_integral_ = 0.0;                  // ∫ ψ_f dt

@@ -251,6 +251,7 @@ Simulation::Simulation(std::shared_ptr<const SystemModel> model) : impl_(std::ma
     ap.calm_load = sm.ship_calm_load;
     ap.wave_mean_load = sm.ship_wave_mean_load;
     ap.wave_ramp_s = sm.wave_ramp_s;
+    ap.encounter_frequency_radps = sm.encounter_frequency_radps;
     const btRigidBody* ship = m.ship.get();
     const CatenaryCableAction* cable = m.cable.get();
     const LumpedCableAction* lumped = m.lumped.get();

@@ -23,18 +23,28 @@ constexpr double kMass = 3867.97;  // the reference ship
 constexpr double kYawI = 19581.6;  // m (2.25 m)²: its yaw inertia without added mass
 constexpr double kDt = 0.01;
 
-// A yaw moment on the body from the test, M(t, ψ) [N m].
+// A yaw moment on the body from the test, M(t, ψ) [N m], and a tow's pull along x, T(t) [N].
 class YawMomentAction : public btActionInterface {
  public:
   using Moment = std::function<double(double t, double yaw)>;
-  YawMomentAction(btRigidBody* body, const SimClock* clock, ImpulseBuffer* buffer, Moment m)
-      : body_(body), clock_(clock), buffer_(buffer), moment_(std::move(m)) {}
+  using Pull = std::function<double(double t)>;
+  YawMomentAction(btRigidBody* body, const SimClock* clock, ImpulseBuffer* buffer, Moment m,
+                  Pull pull)
+      : body_(body),
+        clock_(clock),
+        buffer_(buffer),
+        moment_(std::move(m)),
+        pull_(std::move(pull)) {}
   void updateAction(btCollisionWorld*, btScalar dt) override {
     const hydro::RigidState st = ReadRigidState(*body_);
     hydro::Wrench w;
     w.moment_W.z() = moment_(clock_->t_s, hydro::EulerFromOrientation(st.orientation).yaw_rad);
+    pull_now_ = pull_ ? pull_(clock_->t_s) : 0.0;
+    w.force_W.x() = pull_now_;
     buffer_->AddWrench(body_, w, dt);
   }
+  /// The pull of the last update (the autopilot's update follows this action's).
+  double pull_now() const { return pull_now_; }
   void debugDraw(btIDebugDraw*) override {}
 
  private:
@@ -42,13 +52,16 @@ class YawMomentAction : public btActionInterface {
   const SimClock* clock_;
   ImpulseBuffer* buffer_;
   Moment moment_;
+  Pull pull_;
+  double pull_now_ = 0.0;
 };
 
 // One free body with the autopilot (no tow, no track load, at rest on its track) and a moment.
 class AutopilotRig {
  public:
   explicit AutopilotRig(YawMomentAction::Moment moment,
-                        const std::function<void(TrackAutopilotSettings*)>& configure = {}) {
+                        const std::function<void(TrackAutopilotSettings*)>& configure = {},
+                        YawMomentAction::Pull pull = {}) {
     world_.setGravity(btVector3(0, 0, 0));
     btRigidBody::btRigidBodyConstructionInfo info(kMass, nullptr, &shape_,
                                                   btVector3(kYawI, kYawI, kYawI));
@@ -59,9 +72,12 @@ class AutopilotRig {
     settings_.sway_mass_kg = kMass;
     settings_.yaw_inertia_kgm2 = kYawI;
     if (configure) configure(&settings_);
-    moment_ = std::make_unique<YawMomentAction>(body_.get(), &clock_, &impulses_, moment);
-    autopilot_ = std::make_unique<TrackAutopilotAction>(body_.get(), settings_, &clock_, &impulses_,
-                                                        [] { return Eigen::Vector3d::Zero(); });
+    moment_ = std::make_unique<YawMomentAction>(body_.get(), &clock_, &impulses_, moment,
+                                                std::move(pull));
+    const YawMomentAction* tow = moment_.get();
+    autopilot_ = std::make_unique<TrackAutopilotAction>(
+        body_.get(), settings_, &clock_, &impulses_,
+        [tow] { return Eigen::Vector3d(tow->pull_now(), 0.0, 0.0); });
     for (btActionInterface* a : Actions()) world_.addAction(a);
   }
   ~AutopilotRig() {
@@ -77,6 +93,7 @@ class AutopilotRig {
   }
   double t() const { return clock_.t_s; }
   double SurgeVelocity() const { return body_->getLinearVelocity().x(); }
+  double X() const { return body_->getCenterOfMassPosition().x(); }
   void Step() { world_.stepSimulation(kDt, 0, kDt); }
 
  private:
@@ -176,6 +193,89 @@ TEST(TrackAutopilot, FeedsTheWavesMeanLoadForwardFromTheFirstStep) {
   // To the rounding of Bullet's scalar: 1e-12 relative in double, 1e-6 in single precision.
   const double expected = 36.0 * kDt / kMass;
   EXPECT_NEAR(rig.SurgeVelocity(), expected, (TOWSIM_BULLET_DOUBLE ? 1e-12 : 1e-6) * expected);
+}
+
+// The tow's pull in waves: T(t) = −T0 + A sin(ω_e t) (aft) on a body that the autopilot holds at
+// rest on its track (U = 0), with nothing else acting. The estimate then sees nothing else push (D̂
+// = 0), so the loop as the header states it is M s² x = (1 − H) T − M (2 s/τ + 1/τ²) x:
+//   v/T = s (1 − H)/(M (s + 1/τ)²),  1 − H = s²/(s² + 2 ζ ω_c s + ω_c²),  ω_c = ω_e/6.
+// What the ship feels of the wave pull is that, against a free body's A/(M ω) (the pull
+// balanced at once would leave 0). Expected from the transfer function; 0.5 % allows the
+// one-step lags and the filter's semi-implicit Euler as in the heading test (measured: −0.13 %).
+// The body surges 1.24 % more than a free one would: |1 − H| = 36/|35 − 6i| = 1.014 at ω_e
+// (ω_e/ω_c = 6), with a lead of 9.7°; the loops' share, ω²/(ω² + 1/τ²), is 1 − 9e-5.
+TEST(TrackAutopilot, LeavesTheTowsWaveFrequencyPullToTheShip) {
+  const double omega = 1.757;  // the reference's encounter frequency
+  const double T0 = 900.0, A = 350.0;
+  AutopilotRig rig([](double, double) { return 0.0; },
+                   [omega](TrackAutopilotSettings* s) { s->encounter_frequency_radps = omega; },
+                   [=](double t) { return -T0 + A * std::sin(omega * t); });
+  std::vector<double> t, v;
+  const double period = 2.0 * hydro::kPi / omega;
+  const double start = 500.0, end = start + 40.0 * period;  // transients: e^(−500/60)
+  double x_peak = 0.0, x_mean = 0.0;
+  while (rig.t() < end - 0.5 * kDt) {
+    rig.Step();
+    x_peak = std::max(x_peak, std::abs(rig.X()));
+    if (rig.t() >= start) {
+      t.push_back(rig.t());
+      v.push_back(rig.SurgeVelocity());
+      x_mean += rig.X();
+    }
+  }
+  x_mean /= static_cast<double>(t.size());
+  const std::complex<double> s(0.0, omega);
+  const double wc = omega / TrackAutopilotAction::kPullFilterRatio;
+  const double zeta = TrackAutopilotAction::kPullFilterDamping;
+  const double tau = rig.settings().time_constant_s;
+  const std::complex<double> high = s * s / (s * s + 2.0 * zeta * wc * s + wc * wc);
+  const double expected = A * std::abs(s * high / (kMass * (s + 1.0 / tau) * (s + 1.0 / tau)));
+  const double measured = std::abs(HarmonicAt(t, v, omega));
+  const double free = A / (kMass * omega);
+  std::printf(
+      "surge velocity amplitude %.6f m/s, loop %.6f, free %.6f (%+.2f %%); |x| <= %.3f m, mean x "
+      "over the fit %.2e m\n",
+      measured, expected, free, 100.0 * (measured / free - 1.0), x_peak, x_mean);
+  EXPECT_NEAR(measured / expected, 1.0, 5e-3);
+  EXPECT_NEAR(measured / free, 1.0, 0.05);  // a free body's to 5 %: the filter's lead is 9.7°
+  // The steady pull T0 is balanced: over the fitted window the body oscillates about its track
+  // (T0 τ²/M = 840 m if it were left to the loops). What remains of the start (from rest, the
+  // sinusoid gives a free body a drift of A/(M ω); here the peak |x| in the first seconds) has
+  // decayed with the loops' e^(−t/τ) (1 + t/τ): 2e-3 of it by 500 s.
+  EXPECT_LT(std::abs(x_mean), 2e-3 * x_peak + 1e-4);
+}
+
+// A step of the pull, as when the vehicle changes depth: 1 − H has a double zero at s = 0, so the
+// step leaves no lasting push. Before the loops react the body moves by ΔT/M times the double
+// integral of the high-pass's step response, (1/ω_c²) times the low-pass's step response, whose
+// overshoot is 1 + e^(−π ζ/√(1 − ζ²)) = 1.163 at ζ = 0.5: at most 1.163 ΔT/(M ω_c²) (0.30 m
+// for 100 N; the loops only reduce it). Balanced through a 60 s loop alone it would be
+// ΔT τ²/M = 93 m. After 600 s the track loops (τ = 60 s) have brought it back.
+TEST(TrackAutopilot, BalancesASlowStepOfThePull) {
+  const double omega = 1.757, dT = 100.0;
+  AutopilotRig rig([](double, double) { return 0.0; },
+                   [omega](TrackAutopilotSettings* s) { s->encounter_frequency_radps = omega; },
+                   [=](double t) { return t < 50.0 ? -900.0 : -900.0 - dT; });
+  double peak = 0.0;
+  while (rig.t() < 650.0 - 0.5 * kDt) {
+    rig.Step();
+    peak = std::max(peak, std::abs(rig.X()));
+  }
+  const double wc = omega / TrackAutopilotAction::kPullFilterRatio;
+  const double bound = 1.163 * dT / (kMass * wc * wc);
+  std::printf("peak %.4f m (bound %.4f m), at 650 s %.2e m\n", peak, bound, rig.X());
+  EXPECT_LT(peak, bound);
+  EXPECT_LT(std::abs(rig.X()), 0.02 * bound);  // e^(−600/60) (1 + 600/60) of the peak: 5e-4
+}
+
+TEST(TrackAutopilot, ReleasesThePullsWavePartAfterTheWavesRampIn) {
+  // 0 through the waves' ramp, then the ramp's own ½ (1 − cos) over as long again; 1 at once
+  // without a ramp.
+  EXPECT_EQ(TrackAutopilotAction::PullRelease(10.0, 28.8), 0.0);
+  EXPECT_EQ(TrackAutopilotAction::PullRelease(28.8, 28.8), 0.0);
+  EXPECT_NEAR(TrackAutopilotAction::PullRelease(43.2, 28.8), 0.5, 1e-15);
+  EXPECT_EQ(TrackAutopilotAction::PullRelease(57.6, 28.8), 1.0);
+  EXPECT_EQ(TrackAutopilotAction::PullRelease(0.0, 0.0), 1.0);
 }
 
 }  // namespace

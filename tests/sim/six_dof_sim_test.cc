@@ -174,37 +174,42 @@ TEST(SixDofWorld, HeadSeaMemoryRunHasThePlanarStageMeans) {
 
 TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   // The same with the ship's surge free under the mean-track autopilot (the default): the ship
-  // now surges at the wave frequency (±0.22 m/s) and its mean speed is held over the autopilot's
-  // 60 s, the waves' added resistance on the moving ship fed forward (sim/model.cc,
-  // MovingShipMeanSurgeForce: -36 N), the waves ramped in over six periods (waves.ramp_time:
-  // auto; started in full waves the ship ran 1.5 % slow through the free stage, its tension 3.7 %
-  // low). What must hold:
+  // now surges at the wave frequency (±0.26 m/s; ±0.22 m/s with the cable's wave-frequency
+  // pull balanced at once, which the autopilot's wave filter now leaves to it) and its mean
+  // speed is held
+  // over the autopilot's 60 s, the waves' added resistance on the moving ship fed forward
+  // (sim/model.cc, MovingShipMeanSurgeForce: -36 N), the waves ramped in over six periods
+  // (waves.ramp_time: auto; started in full waves the ship ran 1.5 % slow through the free
+  // stage, its tension 3.7 % low). What must hold:
   // - the depth it is controlled to keeps its stage means within 0.5 % (the bound;
-  //   measured 0.075 % or better);
-  // - the ship's mean speed over each window within 0.5 % of U (measured 0.24 % at most; the
-  //   slope of a straight line fitted to its x over the window, as its ±0.125 m of surge would
-  //   move a speed from the window's ends by up to 0.2 %), and its track within 1.5 m of
-  //   x0 + U t (measured 0.85 m; 2.6 m without the ramp, 9.3 m before the feed-forward);
+  //   measured 0.10 % or better);
+  // - the ship's mean speed over each window within 0.5 % of U (measured 0.32 % at most, in the
+  //   free stage, as the estimate learns what the moving ship's added resistance differs from
+  //   the fed-forward one; the slope of a straight line fitted to its x over the window, as its
+  //   ±0.125 m of surge would move a speed from the window's ends by up to 0.2 %), and its track
+  //   within 1.5 m of x0 + U t (measured 1.01 m; 0.85 m with the cable's pull balanced at once,
+  //   2.6 m without the ramp, 9.3 m before the feed-forward);
   // - the tension moves by what the vehicle's drag explains. Free surge moves the towing point
   //   along x with the ship, which changes how much the vehicle's speed through the water
-  //   fluctuates (its drag's standard deviation falls from 214 N to 173 N over 350-400 s). A
-  //   quadratic drag D = c (U + u)², u of zero mean, has the mean c U² + c σ_u², and
-  //   σ_D = 2 c U σ_u to first order, so its quasi-steady part c U² = D̄ − σ_D² / (4 D̄) up to
-  //   a term in u's skewness, μ₃/U³ of it, and fourth-order ones (σ_u/U is 0.14-0.18 here:
+  //   fluctuates (its drag's standard deviation falls from 213 N to 162 N over
+  //   350-400 s). A quadratic drag D = c (U + u)², u of zero mean, has the mean c U² + c σ_u²,
+  //   and σ_D = 2 c U σ_u to first order, so its quasi-steady part c U² = D̄ − σ_D² / (4 D̄) up
+  //   to a term in u's skewness, μ₃/U³ of it, and fourth-order ones (σ_u/U is 0.14-0.18 here:
   //   about 0.05 %). That part must scale with the mean speed squared (ΔS = S₁/S₀ − (U₁/U₀)²,
-  //   within 0.5 %; measured 0.15 % at most, 0.16 % with single-precision Bullet, what is left
-  //   being the induced drag, which does not go with U² alone, and those terms), and the
-  //   tension's mean must move with the drag's (ΔT − ΔD within 0.5 % of T; measured 0.31 %,
-  //   the cable's share of the vehicle's oscillation). Without the fluctuation's term ΔS would
-  //   be 0.4-0.7 %. So of the tension's stage-mean moves (-1.2 % in the free stage, -0.97 %
-  //   after) all but 0.3 % is the smaller fluctuation and the mean speed;
-  // - the vehicle's pitch within 1.5 %: measured +1.27 % at 150-200 s (0.025°), +0.82 % or
-  //   less elsewhere (1 % before the ramp, which then measured 0.76 %). This move is not
-  //   decomposed here: the vehicle's mean moments have second-order parts that change with its
-  //   smaller oscillation (its pitch's standard deviation falls from 1.11° to 0.85° over
-  //   350-400 s), as the drag's mean does, and the pitch follows the window's mean speed (about
-  //   1.2 % of pitch per 1 % of speed across runs with different starts). The weight within
-  //   1 % of its 0.4 m travel (measured 0.65 %), as the trim follows.
+  //   within 0.5 %; measured 0.31 % at most, what is left being the induced drag, which does
+  //   not go with U² alone, and those terms), and the tension's mean must move with the drag's
+  //   (ΔT − ΔD within 0.5 % of T; measured 0.38 %, the cable's share of the vehicle's
+  //   oscillation). So of the tension's stage-mean moves (-1.5 % in the free stage, -0.01 % in
+  //   stage I, -1.2 % after; -1.2 % and -0.97 % with the pull balanced at once) all but 0.4 %
+  //   is the smaller fluctuation and the mean speed;
+  // - the vehicle's pitch within 1.5 %: measured +1.39 % at 150-200 s (0.028°), +1.06 % or
+  //   less elsewhere (1.27 % with the pull balanced at once; 1 % was the bound before the ramp,
+  //   which then measured 0.76 %). This move is not decomposed here: the vehicle's mean moments
+  //   have second-order parts that change with its smaller oscillation (its pitch's standard
+  //   deviation falls from 1.11° to 0.79° over 350-400 s), as the drag's mean does, and the
+  //   pitch follows the window's mean speed (about 1.2 % of pitch per 1 % of speed across runs
+  //   with different starts). The weight within 1 % of its 0.4 m travel (measured 0.93 %), as
+  //   the trim follows.
   // Lateral motion stays at round-off. With single-precision Bullet the weight's stage means
   // scatter by 1e-3 m more (the planar run's last one moves by 0.9 mm between the two
   // precisions).
