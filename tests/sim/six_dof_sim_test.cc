@@ -270,6 +270,45 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   EXPECT_LT(lateral, kZeroBySymmetry);
 }
 
+TEST(SixDofWorld, FreeSurgeInCalmWaterHasThePlanarStageMeans) {
+  // What free surge moves in the stage means is the waves' doing: in calm water the ship under
+  // the autopilot (the cable's pull balanced at once, as there is no wave filter without waves)
+  // gives the planar model's stage means, the depth and pitch within 0.05 %, the tension within
+  // 0.1 % and the weight within 0.1 mm (measured: 6e-4 %, 0.01 %, 0.031 %, 0.05 mm, the largest
+  // in the first two windows; the ship's track within 0.05 m). In the reference wave the same
+  // quantities move by up to 1.5 % (the test above): all of it comes with the waves, and it
+  // shrinks with them (at half the wave height, measured once from the CLI, the tension's moves
+  // are 0.3-0.4 of those and the pitch's 0.2 or less: near a second-order effect's 1/4, give or
+  // take what the autopilot's window speed adds).
+  if (!TOWSIM_BULLET_DOUBLE) {
+    // Single-precision Bullet rounds the two worlds differently by more than this resolves
+    // (measured: pitch 0.56 %, tension 0.46 %, weight 3.3 mm between the two calm runs; the
+    // planar run alone moves by 0.51 %, 0.24 % and 2 mm between the precisions).
+    GTEST_SKIP() << "needs double-precision Bullet";
+  }
+  SceneDef planar = Reference();
+  planar.waves.enabled = false;
+  SceneDef six = planar;
+  six.simulation.motion = Motion::kSixDof;
+  const History a = RunOf(planar), b = RunOf(six);
+  for (const auto& w : kWindows) {
+    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
+                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
+    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
+    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
+    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
+    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
+    std::printf(
+        "[measured] calm %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
+        "weight %+.2e m\n",
+        w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
+    EXPECT_NEAR(z1, z0, 5e-4 * std::abs(z0));
+    EXPECT_NEAR(p1, p0, 5e-4 * std::abs(p0));
+    EXPECT_NEAR(T1, T0, 1e-3 * T0);
+    EXPECT_NEAR(L1, L0, 1e-4);
+  }
+}
+
 TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
   // The reference scene with its wave from the starboard bow (135°) and abeam (90°), ramped in
   // over 30 s. The box hull has no directional stability and the waves' mean yaw moment on it
