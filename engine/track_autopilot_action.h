@@ -48,11 +48,12 @@ struct TrackAutopilotSettings {
 
 /// A weak autopilot on surge, sway and yaw, acting at the ship's CG in world axes. Each loop
 /// (coordinate e: x − x_ref, y, ψ; inertia M) applies
-///   F = −T − L − D̂ − M (2 ė/τ + e/τ²)
+///   F = −[H + (1 − ρ(t)) (1 − H)] T − L − D̂ − M (2 ė/τ + e/τ²)
 /// (the heading loop with τ_ψ, on the filtered heading; below):
-/// - −H T: the towing cable's pull T (its x and y force and its moment about z at the CG, from
+/// - the towing cable's pull T (its x and y force and its moment about z at the CG, from
 ///   `tow`) through a wave filter H, as a towing ship's propulsion and rudder balance their tow
-///   but not its wave-frequency part, which surges, sways and yaws the ship (below);
+///   but not its wave-frequency part, which surges, sways and yaws the ship; ρ(t) =
+///   PullRelease releases that part after the waves' ramp (below);
 /// - −L: the ship's load on its nominal track, worked out before the run (the calm water's,
 ///   a current's drag, the waves' mean yaw moment on the hull held on the track, and in head
 ///   and following regular seas the mean surge force on the ship moving in them, its added
@@ -73,7 +74,7 @@ struct TrackAutopilotSettings {
 /// to 0.85 m (1.0 m with the wave pull left to the ship, below), as the ship started at U in full
 /// waves would carry its wave-frequency surge's velocity at t = 0 as a mean; off the course the
 /// estimate learns it. A scene that needs the exact speed imposes it (ship.surge: imposed). Why the
-/// cable's pull is balanced by a feed- forward at all: the reference ship (3.9 t) meets tension
+/// cable's pull is balanced by a feed-forward at all: the reference ship (3.9 t) meets tension
 /// changes of hundreds of newtons as the vehicle changes depth; balanced only through a 60 s loop,
 /// each would slow it by ΔT τ/M ≈ 1.5 m/s per 100 N and leave it 100 m behind (measured before this
 /// feed-forward).
@@ -90,8 +91,9 @@ struct TrackAutopilotSettings {
 /// The wave part is released after the waves' ramp, over another ramp's length (PullRelease), so
 /// that the tow's start transient, as the vehicle settles while the waves come in, is balanced
 /// (released with the waves, it ran the reference ship 1 m ahead and left it 0.45 % slow through
-/// the free stage). Without waves (ω_e = 0), or where ω_c τ < 2 (a following sea's encounter
-/// frequency near zero), the pull is balanced at once. Heave, roll and pitch are not touched.
+/// the free stage). Without waves (ω_e = 0), or where ω_c τ < 10 (a following sea's low
+/// encounter frequency: 0.86 rad/s for the reference wave, ω_c τ = 8.6), the pull is balanced at
+/// once. Heave, roll and pitch are not touched.
 ///
 /// The heading loop is faster, τ_ψ (6 s by default), and has an integral, because a 60 s loop
 /// cannot hold a hull without directional stability: the waves' mean yaw moment on the
@@ -120,8 +122,10 @@ class TrackAutopilotAction : public btActionInterface {
   static constexpr double kPullFilterRatio = 6.0;
   /// ζ of the pull's wave filter.
   static constexpr double kPullFilterDamping = 0.5;
-  /// The pull's wave filter is used only where ω_c τ reaches this.
-  static constexpr double kMinimumPullFilterRatio = 2.0;
+  /// The pull's wave filter is used only where ω_c τ reaches this: a step ΔT of the pull moves
+  /// the ship by up to 1.163 ΔT/(M ω_c²) = 1.163 (ΔT τ²/M)/(ω_c τ)², under 1.1 m per 100 N
+  /// for the reference ship at 10, and the loops (1/τ) stay well below ω_c.
+  static constexpr double kMinimumPullFilterRatio = 10.0;
   TrackAutopilotAction(btRigidBody* ship, const TrackAutopilotSettings& settings,
                        const SimClock* clock, ImpulseBuffer* buffer, TowPull tow);
   void updateAction(btCollisionWorld*, btScalar dt) override;
@@ -133,6 +137,9 @@ class TrackAutopilotAction : public btActionInterface {
   const Eigen::Vector3d& last_command() const { return command_; }
 
  private:
+  // The pull the command balances: the cable's through the wave filter (or all of it).
+  Eigen::Vector3d BalancedPull(const Eigen::Vector3d& pull, double dt);
+
   btRigidBody* ship_;
   TrackAutopilotSettings s_;
   const SimClock* clock_;
@@ -143,8 +150,6 @@ class TrackAutopilotAction : public btActionInterface {
   Eigen::Vector3d tow_pull_ = Eigen::Vector3d::Zero();   // T at the last update
   Eigen::Vector3d prev_rate_ = Eigen::Vector3d::Zero();  // (v_x, v_y, r) at the last update
   Eigen::Vector3d load_ = Eigen::Vector3d::Zero();       // L at the last update
-  // The pull the command balances: the cable's through the wave filter (or all of it).
-  Eigen::Vector3d BalancedPull(const Eigen::Vector3d& pull, double dt);
   // The pull's wave filter: its low-pass state and that state's rate.
   Eigen::Vector3d pull_f_ = Eigen::Vector3d::Zero(), pull_rate_f_ = Eigen::Vector3d::Zero();
   bool pull_filter_primed_ = false;

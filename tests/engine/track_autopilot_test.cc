@@ -202,8 +202,9 @@ TEST(TrackAutopilot, FeedsTheWavesMeanLoadForwardFromTheFirstStep) {
 // What the ship feels of the wave pull is that, against a free body's A/(M ω) (the pull
 // balanced at once would leave 0). Expected from the transfer function; 0.5 % allows the
 // one-step lags and the filter's semi-implicit Euler as in the heading test (measured: −0.13 %).
-// The body surges 1.24 % more than a free one would: |1 − H| = 36/|35 − 6i| = 1.014 at ω_e
-// (ω_e/ω_c = 6), with a lead of 9.7°; the loops' share, ω²/(ω² + 1/τ²), is 1 − 9e-5.
+// Predicted, the body surges 1.37 % more than a free one would: |1 − H| = 36/|35 − 6i| = 1.014
+// at ω_e (ω_e/ω_c = 6), with a lead of 9.7°, and the loops' share ω²/(ω² + 1/τ²) is 1 − 9e-5;
+// measured 1.24 %. A pull balanced at once would leave the body still, −100 % of it.
 TEST(TrackAutopilot, LeavesTheTowsWaveFrequencyPullToTheShip) {
   const double omega = 1.757;  // the reference's encounter frequency
   const double T0 = 900.0, A = 350.0;
@@ -237,20 +238,24 @@ TEST(TrackAutopilot, LeavesTheTowsWaveFrequencyPullToTheShip) {
       "over the fit %.2e m\n",
       measured, expected, free, 100.0 * (measured / free - 1.0), x_peak, x_mean);
   EXPECT_NEAR(measured / expected, 1.0, 5e-3);
-  EXPECT_NEAR(measured / free, 1.0, 0.05);  // a free body's to 5 %: the filter's lead is 9.7°
+  EXPECT_NEAR(measured / free, 1.0, 0.05);  // a free body's to 5 % (+1.37 % predicted)
   // The steady pull T0 is balanced: over the fitted window the body oscillates about its track
   // (T0 τ²/M = 840 m if it were left to the loops). What remains of the start (from rest, the
   // sinusoid gives a free body a drift of A/(M ω); here the peak |x| in the first seconds) has
-  // decayed with the loops' e^(−t/τ) (1 + t/τ): 2e-3 of it by 500 s.
-  EXPECT_LT(std::abs(x_mean), 2e-3 * x_peak + 1e-4);
+  // decayed with the loops' e^(−t/τ) (1 + t/τ): 2.2e-3 of it at 500 s, less over the window
+  // that follows (measured: the window's mean 2e-4 of the peak).
+  EXPECT_LT(std::abs(x_mean), 2.2e-3 * x_peak + 1e-4);
 }
 
 // A step of the pull, as when the vehicle changes depth: 1 − H has a double zero at s = 0, so the
 // step leaves no lasting push. Before the loops react the body moves by ΔT/M times the double
 // integral of the high-pass's step response, (1/ω_c²) times the low-pass's step response, whose
-// overshoot is 1 + e^(−π ζ/√(1 − ζ²)) = 1.163 at ζ = 0.5: at most 1.163 ΔT/(M ω_c²) (0.30 m
-// for 100 N; the loops only reduce it). Balanced through a 60 s loop alone it would be
-// ΔT τ²/M = 93 m. After 600 s the track loops (τ = 60 s) have brought it back.
+// overshoot is 1 + e^(−π ζ/√(1 − ζ²)) = 1.163 at ζ = 0.5: at most 1.163 ΔT/(M ω_c²) (0.35 m
+// for 100 N; the loops only reduce it), and it passes ΔT/(M ω_c²) = 0.30 m, where the
+// low-pass's response settles, but for what the loops take off (measured 0.28 m: 0.8 of that
+// is the lower bound; a pull balanced at once would leave the body still). Balanced through a
+// 60 s loop alone it would be ΔT τ²/M = 93 m. After 600 s the track loops (τ = 60 s) have
+// brought it back.
 TEST(TrackAutopilot, BalancesASlowStepOfThePull) {
   const double omega = 1.757, dT = 100.0;
   AutopilotRig rig([](double, double) { return 0.0; },
@@ -265,6 +270,7 @@ TEST(TrackAutopilot, BalancesASlowStepOfThePull) {
   const double bound = 1.163 * dT / (kMass * wc * wc);
   std::printf("peak %.4f m (bound %.4f m), at 650 s %.2e m\n", peak, bound, rig.X());
   EXPECT_LT(peak, bound);
+  EXPECT_GT(peak, 0.8 * bound / 1.163);
   EXPECT_LT(std::abs(rig.X()), 0.02 * bound);  // e^(−600/60) (1 + 600/60) of the peak: 5e-4
 }
 
