@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -126,17 +127,30 @@ Eigen::Vector3d TrackLoad(const hydro::StripBody& hull, const hydro::Directional
 // 17 % smaller; it is the run's integration whose mean force is to be fed forward. Without it
 // the autopilot learnt that force over its 60 s and let the ship fall 9.3 m behind its track
 // (tests/sim/six_dof_sim_test.cc, FreeSurgeUnderTheAutopilot…).
-double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
-                                double encounter_radps) {
-  const double dt = scene.simulation.dt_s, period = 2.0 * hydro::kPi / encounter_radps;
-  const double g = scene.simulation.gravity_mps2;
+double PeriodicMeanSurgeForce(const SystemModel& m, const hydro::DirectionalSea& waves,
+                              double encounter_radps) {
+  const double period = 2.0 * hydro::kPi / encounter_radps;
   constexpr double kRampPeriods = 1.0, kSettlePeriods = 2.0, kMeasurePeriods = 2.0;
-  const long start = std::lround((kRampPeriods + kSettlePeriods) * period / dt);
-  const long n = std::lround(kMeasurePeriods * period / dt);
   // Long encounter periods (a following sea nearly at the wave's speed) would make the set-up
   // longer than many runs: past 50 000 steps the estimate learns the force instead.
-  if (start + n > 50000) return std::nan("");
-  const hydro::DirectionalSea sea = Sea3Of(scene).WithRamp(kRampPeriods * period);
+  const double dt = m.scene.simulation.dt_s;
+  if ((kRampPeriods + kSettlePeriods + kMeasurePeriods) * period / dt > 50000) {
+    return std::nan("");
+  }
+  return MovingShipMeanSurgeForce(m, waves, kRampPeriods * period, kSettlePeriods * period,
+                                  kMeasurePeriods * period);
+}
+
+}  // namespace
+
+double MovingShipMeanSurgeForce(const SystemModel& m, const hydro::DirectionalSea& waves,
+                                double ramp_s, double settle_s, double measure_s) {
+  const SceneDef& scene = m.scene;
+  const double dt = scene.simulation.dt_s;
+  const double g = scene.simulation.gravity_mps2;
+  const long start = std::lround((ramp_s + settle_s) / dt);
+  const long n = std::max(1L, std::lround(measure_s / dt));
+  const hydro::DirectionalSea sea = waves.WithRamp(ramp_s);
   // The body, its shape and its actions outlive the world, which walks its bodies when it goes.
   btSphereShape shape(0.1);
   const Eigen::Vector3d& J = m.ship_split6.bullet_inertia_B;
@@ -169,6 +183,47 @@ double MovingShipMeanSurgeForce(const SceneDef& scene, const SystemModel& m,
   for (btActionInterface* a : actions) world.removeAction(a);
   world.removeRigidBody(&ship);
   return sum / static_cast<double>(n);  // NaN if the ship alone blew up
+}
+
+namespace {
+
+// The waves' added resistance in a long-crested irregular sea along the course [N, world x]:
+// the sum over its components of each one's own (the mean of products of two components of
+// different frequencies averages out; Pinkster's superposition of mean drift forces), each read
+// off the mean surge force on the moving ship in one regular wave at each of kNodes frequencies
+// across the sea's, of the amplitude of a regular wave of the sea's variance, √2 σ_η, divided
+// by that amplitude squared and interpolated linearly in ω. NaN if a node's pre-run would be too
+// long or blew up: the estimate learns the force then.
+double SuperposedAddedResistance(const SystemModel& m, const hydro::DirectionalSea& waves,
+                                 double calm_surge_N) {
+  constexpr int kNodes = 12;
+  const auto& c = waves.components();  // sorted by frequency
+  const double w0 = c.front().omega_radps, w1 = c.back().omega_radps;
+  const int nodes = w1 > w0 ? kNodes : 1;
+  const double zeta = waves.significant_height_m() / (2.0 * std::sqrt(2.0));
+  const double U = m.scene.ship.speed_mps, heading = c.front().heading_rad;
+  std::vector<double> omega(nodes), per_zeta2(nodes);
+  for (int j = 0; j < nodes; ++j) {
+    omega[j] = nodes > 1 ? w0 + (w1 - w0) * j / (nodes - 1) : w0;
+    const hydro::DirectionalSea one = hydro::DirectionalSea::Create(
+        {{zeta, omega[j], 0.0, heading}}, waves.depth_m(), waves.density_kgpm3(),
+        waves.gravity_mps2(), waves.current_mps());
+    const double encounter = std::abs(omega[j] - one.wave_number_radpm(0) * U * std::cos(heading));
+    if (!(encounter > 0.0)) return std::nan("");
+    per_zeta2[j] = (PeriodicMeanSurgeForce(m, one, encounter) - calm_surge_N) / (zeta * zeta);
+  }
+  double sum = 0.0;
+  for (const hydro::WaveComponent& ci : c) {
+    double r = per_zeta2.front();
+    if (nodes > 1) {
+      const double u = std::clamp((ci.omega_radps - w0) / (w1 - w0) * (nodes - 1), 0.0,
+                                  static_cast<double>(nodes - 1));
+      const int j = std::min(static_cast<int>(u), nodes - 2);
+      r = per_zeta2[j] + (u - j) * (per_zeta2[j + 1] - per_zeta2[j]);
+    }
+    sum += r * ci.amplitude_m * ci.amplitude_m;
+  }
+  return sum;  // NaN if a node's was
 }
 
 // The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
@@ -216,8 +271,17 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   // the run; there the estimate learns it, as in irregular seas.)
   if (regular && encounter_radps > 0.0 && std::abs(std::sin(scene.waves.heading_rad)) <= 1e-6) {
     // NaN (a pre-run too long, or blown up: the run will say why): the estimate learns it.
-    const double surge = MovingShipMeanSurgeForce(scene, *m, encounter_radps);
+    const double surge = PeriodicMeanSurgeForce(*m, waves, encounter_radps);
     if (std::isfinite(surge)) m->ship_wave_mean_load.x() = surge;
+  } else if (!regular && scene.waves.directions <= 1 && !waves.components().empty()) {
+    // A long-crested irregular sea along the course: the sum of its components' own.
+    bool along = true;
+    for (const hydro::WaveComponent& c : waves.components()) {
+      along = along && std::abs(std::sin(c.heading_rad)) <= 1e-6;
+    }
+    const double added =
+        along ? SuperposedAddedResistance(*m, waves, m->ship_calm_load.x()) : std::nan("");
+    if (std::isfinite(added)) m->ship_wave_mean_load.x() = m->ship_calm_load.x() + added;
   }
 }
 
@@ -338,7 +402,7 @@ double WaveRampTimeOf(const SceneDef& scene) {
   // a velocity of its own at t = 0 (about -0.2 m/s for the reference ship), so its mean speed
   // starts 0.2 m/s fast and the 60 s track loop brings it back only by running slow through the
   // free stage (1.5 % slow over 50-100 s, the tension's mean 3.7 % low there). Ramped in, the
-  // surge builds up with the waves and no drift starts (measured 0.23 % slow over 50-100 s;
+  // surge builds up with the waves and no drift starts (measured 0.32 % slow over 50-100 s;
   // tests/sim/six_dof_sim_test.cc).
   bool symmetric = w.directions <= 1 && std::abs(std::sin(w.heading_rad)) <= 1e-6;
   for (const WaveComponentDef& c : w.components) {

@@ -54,7 +54,9 @@ struct SystemModel {
   /// [N m]: in calm water (the current's drag), and with the waves' mean yaw moment in place of
   /// the calm one (the mean over eight encounter periods of a regular wave, over the run's
   /// duration in a spectrum) and, in a regular wave along the course, the mean surge force on
-  /// the ship moving in it (its added resistance); the rest of their mean surge and sway force
+  /// the ship moving in it (its added resistance; in a long-crested irregular sea along the
+  /// course the sum of its components', MovingShipMeanSurgeForce in regular waves at twelve
+  /// frequencies across the sea's); the rest of their mean surge and sway force
   /// is left to the autopilot's estimate, model.cc says why. The autopilot feeds them forward.
   Eigen::Vector3d ship_calm_load = Eigen::Vector3d::Zero();
   Eigen::Vector3d ship_wave_mean_load = Eigen::Vector3d::Zero();
@@ -103,6 +105,15 @@ hydro::DirectionalSea Sea3Of(const SceneDef& scene);
 /// Encounter frequency of the scene's wave at the ship's speed and heading (SystemModel's
 /// encounter_frequency_radps), without building the rest of the model.
 double EncounterFrequencyOf(const SceneDef& scene);
+
+/// The mean surge force [N, world x] on the model's 6-DOF ship moving at its speed U along +x in
+/// `waves`, free in heave and pitch and held in the x–z plane (y and the course held): the
+/// waves ramped in over `ramp_s`, `settle_s` more, then the mean of the ship's whole
+/// hydrodynamic wrench along x over `measure_s`. The calm resistance and the waves' added
+/// resistance, which the autopilot feeds forward (ship_wave_mean_load); NaN if the ship alone
+/// blew up. Needs the ship's 6-DOF model (simulation.motion: 6dof).
+double MovingShipMeanSurgeForce(const SystemModel& m, const hydro::DirectionalSea& waves,
+                                double ramp_s, double settle_s, double measure_s);
 
 /// waves.ramp_time: auto's multiple of the (peak) wave period.
 inline constexpr double kAutoRampPeriods = 6.0;

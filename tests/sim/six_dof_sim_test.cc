@@ -176,9 +176,8 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   // The same with the ship's surge free under the mean-track autopilot (the default): the ship
   // now surges at the wave frequency (±0.26 m/s; ±0.22 m/s with the cable's wave-frequency
   // pull balanced at once, which the autopilot's wave filter now leaves to it) and its mean
-  // speed is held
-  // over the autopilot's 60 s, the waves' added resistance on the moving ship fed forward
-  // (sim/model.cc, MovingShipMeanSurgeForce: -36 N), the waves ramped in over six periods
+  // speed is held over the autopilot's 60 s, the waves' added resistance on the moving ship fed
+  // forward (sim/model.cc, MovingShipMeanSurgeForce: -36 N), the waves ramped in over six periods
   // (waves.ramp_time: auto; started in full waves the ship ran 1.5 % slow through the free
   // stage, its tension 3.7 % low). What must hold:
   // - the depth it is controlled to keeps its stage means within 0.5 % (the bound;
@@ -209,7 +208,8 @@ TEST(SixDofWorld, FreeSurgeUnderTheAutopilotKeepsTheDepthStageMeans) {
   //   deviation falls from 1.11° to 0.79° over 350-400 s), as the drag's mean does, and the
   //   pitch follows the window's mean speed (about 1.2 % of pitch per 1 % of speed across runs
   //   with different starts). The weight within 1 % of its 0.4 m travel (measured 0.93 %), as
-  //   the trim follows.
+  //   the trim follows. These two are the test's tightest: 1.39 % of 1.5 % and 0.93 % of 1 % here,
+  //   1.41 % and 4.6 mm of 5 mm with single-precision Bullet (its 1 mm scatter below).
   // Lateral motion stays at round-off. With single-precision Bullet the weight's stage means
   // scatter by 1e-3 m more (the planar run's last one moves by 0.9 mm between the two
   // precisions).
@@ -307,6 +307,32 @@ TEST(SixDofWorld, FreeSurgeInCalmWaterHasThePlanarStageMeans) {
     EXPECT_NEAR(T1, T0, 1e-3 * T0);
     EXPECT_NEAR(L1, L0, 1e-4);
   }
+}
+
+TEST(SixDofWorld, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack) {
+  // The reference scene in a long-crested JONSWAP head sea (waves.type: jonswap, Hs 0.5 m, Tp
+  // 4.8 s, 64 components), the ship's surge free, for 200 s: with the waves' added resistance
+  // fed forward as the sum of its components' (TheAddedResistanceOfAnIrregularSea…) the ship
+  // stays within 6 m of its track (measured 3.3 m; it oscillates by about ±3 m over some 100 s,
+  // the slow drift of the sea's wave groups, which a 60 s autopilot lets through). Without the
+  // feed-forward its estimate learnt the resistance over τ and the ship fell 19 m behind by
+  // 100 s, 24 m by 150 s, its speed 12 % low over 50-100 s. Sway, roll and yaw stay at
+  // round-off (a long-crested sea along the course).
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  scene.waves.type = WaveType::kJonswap;
+  scene.simulation.duration_s = 200.0;
+  const History h = RunOf(scene);
+  const double U = scene.ship.speed_mps;
+  double track = 0.0, lateral = 0.0;
+  for (size_t i = 0; i < h.t.size(); ++i) {
+    track = std::max(track, std::abs(h.ship_x[i] - h.ship_x[0] - U * h.t[i]));
+    lateral = std::max(lateral, h.lateral[i]);
+  }
+  std::printf("[measured] JONSWAP head sea, 200 s: largest track error %.2f m, lateral %.2e\n",
+              track, lateral);
+  EXPECT_LT(track, 6.0);
+  EXPECT_LT(lateral, kZeroBySymmetry);
 }
 
 TEST(SixDofWorld, TheAutopilotHoldsHeadingAndTrackInSeasOffTheCourse) {
@@ -719,6 +745,50 @@ TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
   SceneDef head = Reference();
   head.simulation.motion = Motion::kSixDof;
   EXPECT_NEAR(BuildSystemModel(head)->ship_wave_mean_load.z(), 0.0, 1e-9);
+}
+
+TEST(SixDofModel, TheAddedResistanceOfAnIrregularSeaIsTheSumOfItsComponents) {
+  // The autopilot's feed-forward of the waves' added resistance in a long-crested irregular sea
+  // along the course (sim/model.cc, SuperposedAddedResistance) sums each component's own, read
+  // off regular-wave pre-runs at twelve frequencies across the sea's: the mean of a product of
+  // two first-order quantities of different frequencies averages out (the superposition of mean
+  // drift forces). Checked against the mean surge force measured directly on the ship moving in
+  // the two-component sea (the reference wave, 0.5 m at 4.8 s, and 0.3 m at 4.0 s, head seas)
+  // over 20 periods of the encounter beat (2π/|ω_e1 − ω_e2| = 13.7 s), after three to ramp and
+  // settle. The superposition is linear theory's; this ship is not linear in these waves (its
+  // 0.21 m draft against crests of 0.25 m and 0.15 m: its bottom emerges), so the sea's mean is
+  // not quite the sum: measured once, the components' pre-runs each at its own amplitude sum to
+  // -93.5 N against the direct -101.7 N (-8.1 %), and the 4.0 s component's, scaled from the
+  // pre-runs' common amplitude √2 σ_η = 0.29 m, is 6 % above its own. The direct mean over 40
+  // beats is 1 % above that over 20. 10 % bounds that non-additivity (measured -4.7 % with the
+  // common amplitude); a superposition that lost a component, or scaled by ζ instead of ζ², is
+  // off by 35 % or more. What is left the autopilot's estimate learns. Without the superposition
+  // the feed-forward was the calm load alone and the ship in a JONSWAP sea fell 24 m behind its
+  // track (3.7 m at most with it, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack).
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  WaveComponentDef extra;
+  extra.height_m = 0.3;
+  extra.period_s = 4.0;
+  scene.waves.components = {extra};
+  const auto m = BuildSystemModel(scene);
+  const double fed = m->ship_wave_mean_load.x() - m->ship_calm_load.x();
+  const hydro::DirectionalSea& sea = m->sea3;
+  ASSERT_EQ(sea.size(), 2);
+  const double U = scene.ship.speed_mps;
+  double we[2];
+  for (int i = 0; i < 2; ++i) {
+    we[i] = sea.components()[i].omega_radps + sea.wave_number_radpm(i) * U;  // head seas
+  }
+  const double beat = 2.0 * hydro::kPi / std::abs(we[1] - we[0]);
+  const double direct =
+      MovingShipMeanSurgeForce(*m, sea, beat, 2.0 * beat, 20.0 * beat) - m->ship_calm_load.x();
+  std::printf(
+      "[measured] added resistance in two components: fed forward %.3f N, direct %.3f N "
+      "(%+.2f %%), beat %.2f s\n",
+      fed, direct, 100.0 * (fed / direct - 1.0), beat);
+  EXPECT_LT(direct, 0.0);  // a resistance
+  EXPECT_NEAR(fed, direct, 0.10 * std::abs(direct));
 }
 
 TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveWhereTheShipWouldDriftFromTheStart) {
