@@ -65,7 +65,12 @@ TEST(Reproduction, RefusesARunTooShortForThePapersWindows) {
 class ReferenceRun : public ::testing::Test {
  protected:
   static Timeseries Run(const SceneDef& scene, const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("towsim_test_reproduction_" + name);
+    // One directory per test as well as per run: ctest runs each test in a process of its own,
+    // two at a time, and two tests that both ran the shared run into one directory read each
+    // other's half-written timeseries.csv (seen under the sanitizers: "the run covers 247.8 s").
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir =
+        fs::temp_directory_path() / ("towsim_test_reproduction_" + test + "_" + name);
     fs::remove_all(dir);
     const study::RunResult r = study::RunScene(scene, {dir.string(), {}, {}});
     EXPECT_TRUE(r.completed) << r.message;
