@@ -56,8 +56,9 @@ struct TrackAutopilotSettings {
 ///   PullRelease releases that part after the waves' ramp (below);
 /// - −L: the ship's load on its nominal track, worked out before the run (the calm water's,
 ///   a current's drag, the waves' mean yaw moment on the hull held on the track, and in head
-///   and following regular seas the mean surge force on the ship moving in them, its added
-///   resistance), as a dynamic positioning system feeds forward the mean wave drift;
+///   and following long-crested seas the mean surge force on the ship moving in them, its added
+///   resistance, in an irregular sea the sum of its components'), as a dynamic positioning
+///   system feeds forward the mean wave drift;
 /// - −D̂: the rest of the ship's forces (the drift that its motions add, what the track's load
 ///   misses) low-passed with τ: D̂ follows D = M ë − F_previous − T_previous − L_previous,
 ///   F the command (the acceleration over the last step says what else pushed),
@@ -124,7 +125,7 @@ class TrackAutopilotAction : public btActionInterface {
   static constexpr double kPullFilterDamping = 0.5;
   /// The pull's wave filter is used only where ω_c τ reaches this: a step ΔT of the pull moves
   /// the ship by up to 1.163 ΔT/(M ω_c²) = 1.163 (ΔT τ²/M)/(ω_c τ)², under 1.1 m per 100 N
-  /// for the reference ship at 10, and the loops (1/τ) stay well below ω_c.
+  /// for the reference ship at 10, and the track loops (1/τ) stay well below ω_c.
   static constexpr double kMinimumPullFilterRatio = 10.0;
   TrackAutopilotAction(btRigidBody* ship, const TrackAutopilotSettings& settings,
                        const SimClock* clock, ImpulseBuffer* buffer, TowPull tow);

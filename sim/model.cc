@@ -127,16 +127,20 @@ Eigen::Vector3d TrackLoad(const hydro::StripBody& hull, const hydro::Directional
 // 17 % smaller; it is the run's integration whose mean force is to be fed forward. Without it
 // the autopilot learnt that force over its 60 s and let the ship fall 9.3 m behind its track
 // (tests/sim/six_dof_sim_test.cc, FreeSurgeUnderTheAutopilot…).
+constexpr double kRampPeriods = 1.0, kSettlePeriods = 2.0, kMeasurePeriods = 2.0;
+
+// The steps of PeriodicMeanSurgeForce's pre-run at that encounter frequency.
+double PreRunSteps(const SystemModel& m, double encounter_radps) {
+  return (kRampPeriods + kSettlePeriods + kMeasurePeriods) * 2.0 * hydro::kPi / encounter_radps /
+         m.scene.simulation.dt_s;
+}
+
 double PeriodicMeanSurgeForce(const SystemModel& m, const hydro::DirectionalSea& waves,
                               double encounter_radps) {
   const double period = 2.0 * hydro::kPi / encounter_radps;
-  constexpr double kRampPeriods = 1.0, kSettlePeriods = 2.0, kMeasurePeriods = 2.0;
   // Long encounter periods (a following sea nearly at the wave's speed) would make the set-up
   // longer than many runs: past 50 000 steps the estimate learns the force instead.
-  const double dt = m.scene.simulation.dt_s;
-  if ((kRampPeriods + kSettlePeriods + kMeasurePeriods) * period / dt > 50000) {
-    return std::nan("");
-  }
+  if (PreRunSteps(m, encounter_radps) > 50000) return std::nan("");
   return MovingShipMeanSurgeForce(m, waves, kRampPeriods * period, kSettlePeriods * period,
                                   kMeasurePeriods * period);
 }
@@ -190,40 +194,59 @@ namespace {
 // The waves' added resistance in a long-crested irregular sea along the course [N, world x]:
 // the sum over its components of each one's own (the mean of products of two components of
 // different frequencies averages out; Pinkster's superposition of mean drift forces), each read
-// off the mean surge force on the moving ship in one regular wave at each of kNodes frequencies
-// across the sea's, of the amplitude of a regular wave of the sea's variance, √2 σ_η, divided
-// by that amplitude squared and interpolated linearly in ω. NaN if a node's pre-run would be too
-// long or blew up: the estimate learns the force then.
+// off the mean surge force on the moving ship in one regular wave at up to kNodes frequencies,
+// of the amplitude of a regular wave of the sea's variance, √2 σ_η, divided by that amplitude
+// squared and interpolated linearly in ω. The nodes are the components' own frequencies when
+// there are at most kNodes of them, else those of kNodes components evenly spaced in their
+// order, which for a spectrum's equal-energy bins (hydro/irregular_waves.h) are quantiles of
+// its energy, dense across the peak. NaN (the estimate learns the force then) if the sea is not
+// along one direction of the course (head or following, not both), if two components share a
+// frequency (their cross term does not average out), if the pre-runs together would take more
+// than kMaxPreRunSteps (an encounter frequency near zero in a following sea), or if one blew up.
 double SuperposedAddedResistance(const SystemModel& m, const hydro::DirectionalSea& waves,
                                  double calm_surge_N) {
   constexpr int kNodes = 12;
+  constexpr double kMaxPreRunSteps = 50000.0;
   const auto& c = waves.components();  // sorted by frequency
-  const double w0 = c.front().omega_radps, w1 = c.back().omega_radps;
-  const int nodes = w1 > w0 ? kNodes : 1;
-  const double zeta = waves.significant_height_m() / (2.0 * std::sqrt(2.0));
+  const int n = static_cast<int>(c.size());
   const double U = m.scene.ship.speed_mps, heading = c.front().heading_rad;
-  std::vector<double> omega(nodes), per_zeta2(nodes);
+  for (int i = 0; i < n; ++i) {
+    const bool along = std::abs(std::sin(c[i].heading_rad)) <= 1e-6 &&
+                       std::cos(c[i].heading_rad) * std::cos(heading) > 0.0;
+    if (!along || (i > 0 && !(c[i].omega_radps > c[i - 1].omega_radps))) return std::nan("");
+  }
+  const int nodes = std::min(n, kNodes);
+  std::vector<double> omega(nodes), encounter(nodes), per_zeta2(nodes);
+  double steps = 0.0;
   for (int j = 0; j < nodes; ++j) {
-    omega[j] = nodes > 1 ? w0 + (w1 - w0) * j / (nodes - 1) : w0;
+    const int i = nodes > 1 ? static_cast<int>(std::lround(j * (n - 1.0) / (nodes - 1.0))) : 0;
+    omega[j] = c[i].omega_radps;
+    encounter[j] = std::abs(omega[j] - waves.wave_number_radpm(i) * U * std::cos(heading));
+    if (!(encounter[j] > 0.0)) return std::nan("");
+    steps += PreRunSteps(m, encounter[j]);
+  }
+  if (!(steps <= kMaxPreRunSteps)) return std::nan("");
+  const double zeta = waves.significant_height_m() / (2.0 * std::sqrt(2.0));
+  for (int j = 0; j < nodes; ++j) {
     const hydro::DirectionalSea one = hydro::DirectionalSea::Create(
         {{zeta, omega[j], 0.0, heading}}, waves.depth_m(), waves.density_kgpm3(),
         waves.gravity_mps2(), waves.current_mps());
-    const double encounter = std::abs(omega[j] - one.wave_number_radpm(0) * U * std::cos(heading));
-    if (!(encounter > 0.0)) return std::nan("");
-    per_zeta2[j] = (PeriodicMeanSurgeForce(m, one, encounter) - calm_surge_N) / (zeta * zeta);
+    per_zeta2[j] = (PeriodicMeanSurgeForce(m, one, encounter[j]) - calm_surge_N) / (zeta * zeta);
+    if (!std::isfinite(per_zeta2[j])) return std::nan("");
   }
   double sum = 0.0;
+  int j = 0;
   for (const hydro::WaveComponent& ci : c) {
-    double r = per_zeta2.front();
+    while (j + 2 < nodes && ci.omega_radps > omega[j + 1]) ++j;
+    double r = per_zeta2[j];
     if (nodes > 1) {
-      const double u = std::clamp((ci.omega_radps - w0) / (w1 - w0) * (nodes - 1), 0.0,
-                                  static_cast<double>(nodes - 1));
-      const int j = std::min(static_cast<int>(u), nodes - 2);
-      r = per_zeta2[j] + (u - j) * (per_zeta2[j + 1] - per_zeta2[j]);
+      const double u =
+          std::clamp((ci.omega_radps - omega[j]) / (omega[j + 1] - omega[j]), 0.0, 1.0);
+      r += u * (per_zeta2[j + 1] - per_zeta2[j]);
     }
     sum += r * ci.amplitude_m * ci.amplitude_m;
   }
-  return sum;  // NaN if a node's was
+  return sum;
 }
 
 // The ship's calm and mean wave load on its nominal track (SystemModel::ship_calm_load,
@@ -268,19 +291,17 @@ void ShipTrackLoads(const SceneDef& scene, const hydro::StripBody& hull, double 
   // The surge force, in a regular wave along the course: that of the ship moving in it
   // (MovingShipMeanSurgeForce). The hull held on its track meets next to none of it. (In seas
   // off the course the ship would need its sway and yaw free, and the autopilot, to move as in
-  // the run; there the estimate learns it, as in irregular seas.)
+  // the run; there the estimate learns it, as in short-crested seas. In a long-crested
+  // irregular sea along the course it is the sum of the components': SuperposedAddedResistance.)
   if (regular && encounter_radps > 0.0 && std::abs(std::sin(scene.waves.heading_rad)) <= 1e-6) {
     // NaN (a pre-run too long, or blown up: the run will say why): the estimate learns it.
     const double surge = PeriodicMeanSurgeForce(*m, waves, encounter_radps);
     if (std::isfinite(surge)) m->ship_wave_mean_load.x() = surge;
-  } else if (!regular && scene.waves.directions <= 1 && !waves.components().empty()) {
-    // A long-crested irregular sea along the course: the sum of its components' own.
-    bool along = true;
-    for (const hydro::WaveComponent& c : waves.components()) {
-      along = along && std::abs(std::sin(c.heading_rad)) <= 1e-6;
-    }
-    const double added =
-        along ? SuperposedAddedResistance(*m, waves, m->ship_calm_load.x()) : std::nan("");
+  } else if (!regular && scene.waves.directions <= 1 && !waves.components().empty() &&
+             scene.ship.surge == SurgeModel::kAutopilot) {
+    // A long-crested irregular sea along the course: the sum of its components' own (with the
+    // speed imposed the surge force is not needed).
+    const double added = SuperposedAddedResistance(*m, waves, m->ship_calm_load.x());
     if (std::isfinite(added)) m->ship_wave_mean_load.x() = m->ship_calm_load.x() + added;
   }
 }

@@ -55,9 +55,10 @@ struct SystemModel {
   /// the calm one (the mean over eight encounter periods of a regular wave, over the run's
   /// duration in a spectrum) and, in a regular wave along the course, the mean surge force on
   /// the ship moving in it (its added resistance; in a long-crested irregular sea along the
-  /// course the sum of its components', MovingShipMeanSurgeForce in regular waves at twelve
-  /// frequencies across the sea's); the rest of their mean surge and sway force
-  /// is left to the autopilot's estimate, model.cc says why. The autopilot feeds them forward.
+  /// course the sum of its components', MovingShipMeanSurgeForce in regular waves at up to twelve
+  /// of its components' frequencies; not in short-crested seas, nor head and following together);
+  /// the rest of their mean surge and sway force is left to the autopilot's estimate, model.cc says
+  /// why. The autopilot feeds them forward.
   Eigen::Vector3d ship_calm_load = Eigen::Vector3d::Zero();
   Eigen::Vector3d ship_wave_mean_load = Eigen::Vector3d::Zero();
 

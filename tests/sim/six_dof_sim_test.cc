@@ -313,7 +313,7 @@ TEST(SixDofWorld, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack) {
   // The reference scene in a long-crested JONSWAP head sea (waves.type: jonswap, Hs 0.5 m, Tp
   // 4.8 s, 64 components), the ship's surge free, for 200 s: with the waves' added resistance
   // fed forward as the sum of its components' (TheAddedResistanceOfAnIrregularSea…) the ship
-  // stays within 6 m of its track (measured 3.3 m; it oscillates by about ±3 m over some 100 s,
+  // stays within 6 m of its track (measured 3.6 m; it oscillates by about ±3 m over some 100 s,
   // the slow drift of the sea's wave groups, which a 60 s autopilot lets through). Without the
   // feed-forward its estimate learnt the resistance over τ and the ship fell 19 m behind by
   // 100 s, 24 m by 150 s, its speed 12 % low over 50-100 s. Sway, roll and yaw stay at
@@ -750,21 +750,21 @@ TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
 TEST(SixDofModel, TheAddedResistanceOfAnIrregularSeaIsTheSumOfItsComponents) {
   // The autopilot's feed-forward of the waves' added resistance in a long-crested irregular sea
   // along the course (sim/model.cc, SuperposedAddedResistance) sums each component's own, read
-  // off regular-wave pre-runs at twelve frequencies across the sea's: the mean of a product of
-  // two first-order quantities of different frequencies averages out (the superposition of mean
-  // drift forces). Checked against the mean surge force measured directly on the ship moving in
-  // the two-component sea (the reference wave, 0.5 m at 4.8 s, and 0.3 m at 4.0 s, head seas)
-  // over 20 periods of the encounter beat (2π/|ω_e1 − ω_e2| = 13.7 s), after three to ramp and
-  // settle. The superposition is linear theory's; this ship is not linear in these waves (its
-  // 0.21 m draft against crests of 0.25 m and 0.15 m: its bottom emerges), so the sea's mean is
-  // not quite the sum: measured once, the components' pre-runs each at its own amplitude sum to
+  // off regular-wave pre-runs at up to twelve of its frequencies (here its two own): the mean of
+  // a product of two first-order quantities of different frequencies averages out (the
+  // superposition of mean drift forces). Checked against the mean surge force measured directly on
+  // the ship moving in the two-component sea (the reference wave, 0.5 m at 4.8 s, and 0.3 m at 4.0
+  // s, head seas) over 20 periods of the encounter beat (2π/|ω_e1 − ω_e2| = 13.7 s), after three to
+  // ramp and settle. The superposition is linear theory's; this ship is not linear in these waves
+  // (its 0.21 m draft against crests of 0.25 m and 0.15 m: its bottom emerges), so the sea's mean
+  // is not quite the sum: measured once, the components' pre-runs each at its own amplitude sum to
   // -93.5 N against the direct -101.7 N (-8.1 %), and the 4.0 s component's, scaled from the
   // pre-runs' common amplitude √2 σ_η = 0.29 m, is 6 % above its own. The direct mean over 40
   // beats is 1 % above that over 20. 10 % bounds that non-additivity (measured -4.7 % with the
   // common amplitude); a superposition that lost a component, or scaled by ζ instead of ζ², is
   // off by 35 % or more. What is left the autopilot's estimate learns. Without the superposition
   // the feed-forward was the calm load alone and the ship in a JONSWAP sea fell 24 m behind its
-  // track (3.7 m at most with it, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack).
+  // track (3.6 m at most with it, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack).
   SceneDef scene = Reference();
   scene.simulation.motion = Motion::kSixDof;
   WaveComponentDef extra;
@@ -789,6 +789,39 @@ TEST(SixDofModel, TheAddedResistanceOfAnIrregularSeaIsTheSumOfItsComponents) {
       fed, direct, 100.0 * (fed / direct - 1.0), beat);
   EXPECT_LT(direct, 0.0);  // a resistance
   EXPECT_NEAR(fed, direct, 0.10 * std::abs(direct));
+}
+
+TEST(SixDofModel, TheIrregularSeasAddedResistanceIsLeftToTheEstimateWhereTheSumDoesNotHold) {
+  // Where the superposition of the components' mean forces does not hold, or its pre-runs would
+  // take too long, the surge load fed forward is the calm one and the autopilot's estimate learns
+  // the rest (as before the superposition): head and following components together (one
+  // direction's pre-runs cannot stand for both), two components of one frequency (their cross
+  // term does not average out), and a time step so small that the pre-runs would take more than
+  // 50 000 steps.
+  const auto surge_load = [](const SceneDef& s) {
+    const auto m = BuildSystemModel(s);
+    return m->ship_wave_mean_load.x() - m->ship_calm_load.x();
+  };
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  WaveComponentDef extra;
+  extra.height_m = 0.3;
+  extra.period_s = 4.0;
+  scene.waves.components = {extra};
+  EXPECT_LT(surge_load(scene), -50.0);  // the sum (TheAddedResistanceOfAnIrregularSea…)
+  SceneDef both = scene;
+  both.waves.components[0].heading_rad = 0.0;  // following, the reference wave head
+  EXPECT_EQ(surge_load(both), 0.0);
+  SceneDef same = scene;
+  same.waves.components[0].period_s = 4.8;  // the reference wave's period (λ = 36 m)
+  same.waves.length_m = 0.0;
+  same.waves.period_s = 4.8;
+  EXPECT_EQ(surge_load(same), 0.0);
+  SceneDef fine = scene;
+  // Two pre-runs of five encounter periods (3.58 s and 2.83 s): 36 000 + 28 000 steps.
+  fine.simulation.dt_s = 0.0005;
+  fine.simulation.duration_s = 1.0;
+  EXPECT_EQ(surge_load(fine), 0.0);
 }
 
 TEST(SixDofModel, AnAutoRampIsSixPeriodsOfTheWaveWhereTheShipWouldDriftFromTheStart) {
