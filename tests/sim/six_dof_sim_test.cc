@@ -747,6 +747,18 @@ TEST(SixDofModel, TheShipsCalmLoadInACrossCurrentIsItsCrossFlowDrag) {
   EXPECT_NEAR(BuildSystemModel(head)->ship_wave_mean_load.z(), 0.0, 1e-9);
 }
 
+// The reference scene in 6-DOF in a head sea of two components: the reference wave (0.5 m,
+// 4.8 s) and an extra 0.3 m at 4.0 s.
+SceneDef TwoComponentHeadSea() {
+  SceneDef scene = Reference();
+  scene.simulation.motion = Motion::kSixDof;
+  WaveComponentDef extra;
+  extra.height_m = 0.3;
+  extra.period_s = 4.0;
+  scene.waves.components = {extra};
+  return scene;
+}
+
 TEST(SixDofModel, TheAddedResistanceOfAnIrregularSeaIsTheSumOfItsComponents) {
   // The autopilot's feed-forward of the waves' added resistance in a long-crested irregular sea
   // along the course (sim/model.cc, SuperposedAddedResistance) sums each component's own, read
@@ -765,12 +777,7 @@ TEST(SixDofModel, TheAddedResistanceOfAnIrregularSeaIsTheSumOfItsComponents) {
   // off by 35 % or more. What is left the autopilot's estimate learns. Without the superposition
   // the feed-forward was the calm load alone and the ship in a JONSWAP sea fell 24 m behind its
   // track (3.6 m at most with it, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack).
-  SceneDef scene = Reference();
-  scene.simulation.motion = Motion::kSixDof;
-  WaveComponentDef extra;
-  extra.height_m = 0.3;
-  extra.period_s = 4.0;
-  scene.waves.components = {extra};
+  SceneDef scene = TwoComponentHeadSea();
   const auto m = BuildSystemModel(scene);
   const double fed = m->ship_wave_mean_load.x() - m->ship_calm_load.x();
   const hydro::DirectionalSea& sea = m->sea3;
@@ -802,12 +809,7 @@ TEST(SixDofModel, TheIrregularSeasAddedResistanceIsLeftToTheEstimateWhereTheSumD
     const auto m = BuildSystemModel(s);
     return m->ship_wave_mean_load.x() - m->ship_calm_load.x();
   };
-  SceneDef scene = Reference();
-  scene.simulation.motion = Motion::kSixDof;
-  WaveComponentDef extra;
-  extra.height_m = 0.3;
-  extra.period_s = 4.0;
-  scene.waves.components = {extra};
+  SceneDef scene = TwoComponentHeadSea();
   EXPECT_LT(surge_load(scene), -50.0);  // the sum (TheAddedResistanceOfAnIrregularSea…)
   SceneDef both = scene;
   both.waves.components[0].heading_rad = 0.0;  // following, the reference wave head
