@@ -77,6 +77,35 @@ double MeanOver(const History& h, const std::vector<double>& x, double t0, doubl
 // The summary windows of the reference schedule: the last 50 s of each 100 s stage.
 constexpr double kWindows[][2] = {{50, 100}, {150, 200}, {250, 300}, {350, 400}};
 
+// Bounds on the stage means of one run against another: depth, pitch and tension relative,
+// the weight's position absolute [m].
+struct StageMeanBounds {
+  double depth, pitch, tension, weight_m;
+};
+
+// The stage means of depth, pitch, tension and weight of `b` against `a` over kWindows, printed
+// and expected within `bound`.
+void ExpectStageMeansAgree(const History& a, const History& b, const std::string& label,
+                           const StageMeanBounds& bound) {
+  for (const auto& w : kWindows) {
+    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
+                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
+    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
+    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
+    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
+    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
+    std::printf(
+        "[measured] %s %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
+        "weight %+.2e m\n",
+        label.c_str(), w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1),
+        L1 - L0);
+    EXPECT_NEAR(z1, z0, bound.depth * std::abs(z0)) << label;
+    EXPECT_NEAR(p1, p0, bound.pitch * std::abs(p0)) << label;
+    EXPECT_NEAR(T1, T0, bound.tension * T0) << label;
+    EXPECT_NEAR(L1, L0, bound.weight_m) << label;
+  }
+}
+
 // The 6-DOF world with the ship's speed imposed against the planar world on `planar` in head
 // seas: the stage means of depth, pitch and tension within 0.5 % (the bound), the
 // weight's position within 0.5 % of its travel (0.4 m; its free-stage mean is 1e-11 m), and
@@ -88,22 +117,8 @@ std::pair<History, History> ExpectHeadSeaStageMeansOfThePlanarModel(const SceneD
   six.simulation.motion = Motion::kSixDof;
   six.ship.surge = SurgeModel::kImposed;
   const History a = RunOf(planar), b = RunOf(six);
-  for (const auto& w : kWindows) {
-    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
-                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
-    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
-    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
-    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
-    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
-    std::printf(
-        "[measured] %s %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
-        "weight %+.2e m\n",
-        label, w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
-    EXPECT_NEAR(z1, z0, 0.005 * std::abs(z0)) << label;
-    EXPECT_NEAR(p1, p0, 0.005 * std::abs(p0)) << label;
-    EXPECT_NEAR(T1, T0, 0.005 * T0) << label;
-    EXPECT_NEAR(L1, L0, 0.005 * 0.4) << label;
-  }
+  // The 0.5 %; the weight on its travel (0.4 m).
+  ExpectStageMeansAgree(a, b, label, {0.005, 0.005, 0.005, 0.005 * 0.4});
   double lateral = 0.0;
   for (double v : b.lateral) lateral = std::max(lateral, v);
   std::printf("[measured] %s: lateral motions at most %.2e\n", label, lateral);
@@ -290,23 +305,7 @@ TEST(SixDofWorld, FreeSurgeInCalmWaterHasThePlanarStageMeans) {
   planar.waves.enabled = false;
   SceneDef six = planar;
   six.simulation.motion = Motion::kSixDof;
-  const History a = RunOf(planar), b = RunOf(six);
-  for (const auto& w : kWindows) {
-    const double z0 = MeanOver(a, a.vehicle_z, w[0], w[1]),
-                 z1 = MeanOver(b, b.vehicle_z, w[0], w[1]);
-    const double p0 = MeanOver(a, a.vehicle_pitch, w[0], w[1]);
-    const double p1 = MeanOver(b, b.vehicle_pitch, w[0], w[1]);
-    const double T0 = MeanOver(a, a.tension, w[0], w[1]), T1 = MeanOver(b, b.tension, w[0], w[1]);
-    const double L0 = MeanOver(a, a.weight, w[0], w[1]), L1 = MeanOver(b, b.weight, w[0], w[1]);
-    std::printf(
-        "[measured] calm %3.0f-%3.0f s: depth %+.4f %%, pitch %+.4f %%, tension %+.4f %%, "
-        "weight %+.2e m\n",
-        w[0], w[1], 100 * (z1 / z0 - 1), 100 * (p1 / p0 - 1), 100 * (T1 / T0 - 1), L1 - L0);
-    EXPECT_NEAR(z1, z0, 5e-4 * std::abs(z0));
-    EXPECT_NEAR(p1, p0, 5e-4 * std::abs(p0));
-    EXPECT_NEAR(T1, T0, 1e-3 * T0);
-    EXPECT_NEAR(L1, L0, 1e-4);
-  }
+  ExpectStageMeansAgree(RunOf(planar), RunOf(six), "calm", {5e-4, 5e-4, 1e-3, 1e-4});
 }
 
 TEST(SixDofWorld, FreeSurgeInAnIrregularHeadSeaKeepsItsTrack) {
